@@ -1,0 +1,111 @@
+"""Compose a trial's scene: Leo, the table, the teacher and N push buttons.
+
+Buttons stand in slots from Leo's left (+y) to its right (-y), evenly spaced and centred on
+Leo's midline, at a fixed distance in front of Leo on the table top.
+"""
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from description import DESCRIPTION_DIR, SCENE_XML
+
+BUTTON_XML = DESCRIPTION_DIR / "button.xml"
+
+MIN_BUTTONS = 2
+MAX_BUTTONS = 5
+SLOT_SPACING = 0.08
+"""Distance between neighbouring slots (m)."""
+SLOT_X = 0.2
+"""Distance of the slot row in front of Leo's base (m)."""
+TABLE_TOP_Z = 0.66
+"""Height of the table surface (m)."""
+PLUNGER_TRAVEL = 0.01
+"""Full travel of a button's cap (m)."""
+
+COLORS: dict[str, tuple[float, float, float]] = {
+    "red": (0.85, 0.12, 0.1),
+    "green": (0.1, 0.7, 0.2),
+    "blue": (0.12, 0.3, 0.9),
+    "yellow": (0.95, 0.82, 0.1),
+    "white": (0.92, 0.92, 0.9),
+    "orange": (0.95, 0.5, 0.08),
+    "purple": (0.55, 0.2, 0.75),
+}
+"""Cap colours (RGB) by name; the LED lights in a brighter tint of the same colour."""
+
+
+class SceneError(ValueError):
+    """A scene cannot be built from the buttons asked for."""
+
+
+@dataclass(frozen=True)
+class ButtonSlot:
+    """Where a button stands and what it looks like."""
+
+    index: int
+    color: str
+    position: tuple[float, float, float]
+
+    @property
+    def prefix(self) -> str:
+        """Name prefix of the button's bodies, joints, geoms and sites."""
+        return f"button{self.index}_"
+
+
+def slot_positions(n: int) -> np.ndarray:
+    """Positions (n, 3) of the housings' bottoms for n buttons, Leo's left first."""
+    _check_count(n)
+    y = (np.arange(n) - (n - 1) / 2.0) * -SLOT_SPACING
+    return np.column_stack([np.full(n, SLOT_X), y, np.full(n, TABLE_TOP_Z)])
+
+
+def button_slots(colors: Sequence[str]) -> list[ButtonSlot]:
+    """The slots for buttons of the given colours, Leo's left first."""
+    for i, color in enumerate(colors):
+        if color not in COLORS:
+            known = ", ".join(sorted(COLORS))
+            raise SceneError(f"button {i}: unknown colour {color!r} (known: {known})")
+    positions = slot_positions(len(colors))
+    return [
+        ButtonSlot(i, color, tuple(float(v) for v in p))
+        for i, (color, p) in enumerate(zip(colors, positions, strict=True))
+    ]
+
+
+def build_spec(colors: Sequence[str]) -> mujoco.MjSpec:
+    """The scene's MjSpec with one button per colour, Leo's left first."""
+    spec = mujoco.MjSpec.from_file(str(SCENE_XML))
+    for slot in button_slots(colors):
+        _attach_button(spec, slot)
+    _pad_keyframes(spec)
+    return spec
+
+
+def build_scene(colors: Sequence[str]) -> mujoco.MjModel:
+    """The compiled scene with one button per colour, Leo's left first."""
+    return build_spec(colors).compile()
+
+
+def _check_count(n: int) -> None:
+    if not MIN_BUTTONS <= n <= MAX_BUTTONS:
+        raise SceneError(f"a scene holds {MIN_BUTTONS} to {MAX_BUTTONS} buttons, not {n}")
+
+
+def _attach_button(spec: mujoco.MjSpec, slot: ButtonSlot) -> None:
+    button = mujoco.MjSpec.from_file(str(BUTTON_XML))
+    cap = button.geom("cap")
+    cap.rgba = [*COLORS[slot.color], 1.0]
+    frame = spec.worldbody.add_frame(pos=list(slot.position))
+    frame.attach_body(button.body("button"), slot.prefix, "")
+
+
+def _pad_keyframes(spec: mujoco.MjSpec) -> None:
+    """Extend Leo's keyframes with the buttons' rest positions (zero plunger travel)."""
+    nq_leo = sum(1 for j in spec.joints if j.type == mujoco.mjtJoint.mjJNT_HINGE)
+    n_buttons = len(spec.joints) - nq_leo
+    for key in spec.keys:
+        if len(key.qpos) == nq_leo:
+            key.qpos = [*key.qpos, *([0.0] * n_buttons)]

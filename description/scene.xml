@@ -1,0 +1,88 @@
+<mujoco model="leo scene">
+  <!-- Leo on its stool behind the table, the teacher across it. Buttons are added per trial
+       by description.scene.build_scene. -->
+  <include file="leo.xml"/>
+
+  <statistic center="0.35 0 0.85" extent="0.9"/>
+
+  <visual>
+    <headlight diffuse="0.55 0.55 0.55" ambient="0.35 0.35 0.35" specular="0 0 0"/>
+    <rgba haze="0.15 0.25 0.35 1"/>
+    <global azimuth="150" elevation="-20" offwidth="1280" offheight="720"/>
+    <quality shadowsize="0"/>
+  </visual>
+
+  <asset>
+    <texture type="skybox" builtin="gradient" rgb1="0.55 0.65 0.75" rgb2="0.1 0.12 0.15"
+      width="512" height="3072"/>
+    <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.32 0.3 0.28"
+      rgb2="0.26 0.24 0.22" markrgb="0.5 0.5 0.5" width="300" height="300"/>
+    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5"
+      reflectance="0.1"/>
+    <texture type="2d" name="wood" builtin="flat" mark="random" random="0.2" rgb1="0.55 0.42 0.3"
+      markrgb="0.48 0.36 0.25" width="256" height="256"/>
+    <material name="wood" texture="wood" texrepeat="4 4" specular="0.2"/>
+    <material name="stool" rgba="0.22 0.22 0.25 1" specular="0.3"/>
+    <material name="shirt" rgba="0.2 0.35 0.6 1" specular="0.1"/>
+    <material name="teacher_skin" rgba="0.87 0.7 0.58 1" specular="0.15"/>
+    <material name="hair" rgba="0.2 0.14 0.1 1"/>
+  </asset>
+
+  <default>
+    <default class="scenery">
+      <geom contype="0" conaffinity="0" group="1"/>
+    </default>
+    <default class="world_collision">
+      <geom contype="2" conaffinity="1" group="3" condim="3" rgba="0.5 0.5 0.5 0.3"/>
+    </default>
+  </default>
+
+  <worldbody>
+    <light name="key" pos="0.6 -0.6 2.2" dir="-0.2 0.3 -1" diffuse="0.6 0.6 0.6"
+      castshadow="false"/>
+    <light name="fill" pos="-0.5 0.8 2.0" dir="0.3 -0.3 -1" diffuse="0.3 0.3 0.3"
+      castshadow="false"/>
+    <geom name="floor" class="scenery" type="plane" size="0 0 0.05" material="groundplane"/>
+    <geom name="stool" class="scenery" type="cylinder" size="0.1 0.27" pos="-0.03 0 0.27"
+      material="stool"/>
+
+    <body name="table" pos="0.4 0 0">
+      <geom name="table_top" class="world_collision" type="box" size="0.28 0.42 0.02"
+        pos="0 0 0.64"/>
+      <geom name="table_top_visual" class="scenery" type="box" size="0.28 0.42 0.02"
+        pos="0 0 0.64" material="wood"/>
+      <geom name="leg_fl" class="scenery" type="box" size="0.02 0.02 0.31" pos="0.24 0.38 0.31" material="wood"/>
+      <geom name="leg_fr" class="scenery" type="box" size="0.02 0.02 0.31" pos="0.24 -0.38 0.31" material="wood"/>
+      <geom name="leg_bl" class="scenery" type="box" size="0.02 0.02 0.31" pos="-0.24 0.38 0.31" material="wood"/>
+      <geom name="leg_br" class="scenery" type="box" size="0.02 0.02 0.31" pos="-0.24 -0.38 0.31" material="wood"/>
+    </body>
+
+    <!-- The teacher: torso fixed, head and pointing arm as mocap bodies. -->
+    <geom name="teacher_torso" class="scenery" type="capsule" size="0.15 0.22" pos="1.02 0 0.88"
+      material="shirt"/>
+    <body name="teacher_head" mocap="true" pos="1.0 0 1.32">
+      <geom name="teacher_face" class="scenery" type="ellipsoid" size="0.09 0.08 0.11"
+        material="teacher_skin"/>
+      <geom name="teacher_hair" class="scenery" type="ellipsoid" size="0.095 0.085 0.06"
+        pos="0.01 0 0.06" material="hair"/>
+      <geom name="teacher_eye_l" class="scenery" type="sphere" size="0.012" pos="-0.08 -0.03 0.02"
+        rgba="0.1 0.1 0.1 1"/>
+      <geom name="teacher_eye_r" class="scenery" type="sphere" size="0.012" pos="-0.08 0.03 0.02"
+        rgba="0.1 0.1 0.1 1"/>
+      <site name="teacher_face" pos="-0.09 0 0.02" size="0.005" group="4"/>
+    </body>
+    <!-- The arm's x axis is the pointing ray; its origin is the teacher's shoulder. -->
+    <body name="teacher_arm" mocap="true" pos="0.98 -0.17 1.12" quat="0.7071068 0 0.7071068 0">
+      <geom name="teacher_upper_arm" class="scenery" type="capsule" size="0.04"
+        fromto="0 0 0 0.28 0 0" material="shirt"/>
+      <geom name="teacher_forearm" class="scenery" type="capsule" size="0.032"
+        fromto="0.28 0 0 0.5 0 0" material="teacher_skin"/>
+      <geom name="teacher_finger" class="scenery" type="capsule" size="0.01"
+        fromto="0.5 0 0 0.58 0 0" material="teacher_skin"/>
+      <site name="teacher_fingertip" pos="0.58 0 0" size="0.005" group="4"/>
+    </body>
+
+    <camera name="front" pos="1.3 -0.75 1.2" xyaxes="0.6 0.8 0 -0.2327 0.1745 0.9568"
+      fovy="50"/>
+  </worldbody>
+</mujoco>
