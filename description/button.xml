@@ -11,9 +11,9 @@
     <default class="button">
       <geom contype="2" conaffinity="1" condim="3" friction="1 0.02 0.001" solref="0.004 1"/>
       <joint type="slide" axis="0 0 1" range="-0.01 0" stiffness="250" springref="0.004"
-        damping="1.5" armature="0.001"/>
+        damping="1.5" armature="0.001" solreflimit="0.004 1"/>
       <default class="led">
-        <geom type="sphere" size="0.0055" contype="0" conaffinity="0" group="2"
+        <geom type="sphere" size="0.008" contype="0" conaffinity="0" group="2"
           material="led_off"/>
       </default>
     </default>
@@ -28,7 +28,7 @@
     <body name="button" childclass="button">
       <geom name="housing" type="cylinder" size="0.03 0.009" pos="0 0 0.009" material="housing"
         mass="0.1"/>
-      <geom name="led" class="led" pos="0.023 0 0.018"/>
+      <geom name="led" class="led" pos="0.022 0 0.017"/>
       <body name="cap" pos="0 0 0.028">
         <joint name="plunger"/>
         <geom name="cap" type="cylinder" size="0.017 0.006" mass="0.01" rgba="0.8 0.1 0.1 1"/>

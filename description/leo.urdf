@@ -2,7 +2,7 @@
 <robot name="leo">
   <!-- Generated from the compiled MJCF by `python -m description.urdf`; do not edit. -->
   <material name="cream">
-    <color rgba="1 1 1 1" />
+    <color rgba="0.89 0.77 0.61 1" />
   </material>
   <material name="dark_fur">
     <color rgba="0.3 0.19 0.1 1" />
@@ -11,7 +11,7 @@
     <color rgba="0.86 0.62 0.55 1" />
   </material>
   <material name="fur">
-    <color rgba="1 1 1 1" />
+    <color rgba="0.55 0.39 0.23 1" />
   </material>
   <material name="iris">
     <color rgba="0.42 0.24 0.09 1" />

@@ -94,10 +94,17 @@ def _check_count(n: int) -> None:
         raise SceneError(f"a scene holds {MIN_BUTTONS} to {MAX_BUTTONS} buttons, not {n}")
 
 
+def led_on_material(slot_index: int) -> str:
+    """Name of the material a lit LED of the given slot wears."""
+    return f"button{slot_index}_led_on"
+
+
 def _attach_button(spec: mujoco.MjSpec, slot: ButtonSlot) -> None:
     button = mujoco.MjSpec.from_file(str(BUTTON_XML))
-    cap = button.geom("cap")
-    cap.rgba = [*COLORS[slot.color], 1.0]
+    rgb = COLORS[slot.color]
+    button.geom("cap").rgba = [*rgb, 1.0]
+    lit = [min(1.0, 0.35 + 0.75 * c) for c in rgb]
+    button.add_material(name="led_on", rgba=[*lit, 1.0], emission=1.0, specular=0.9)
     frame = spec.worldbody.add_frame(pos=list(slot.position))
     frame.attach_body(button.body("button"), slot.prefix, "")
 

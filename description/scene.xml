@@ -58,9 +58,9 @@
     </body>
 
     <!-- The teacher: torso fixed, head and pointing arm as mocap bodies. -->
-    <geom name="teacher_torso" class="scenery" type="capsule" size="0.15 0.22" pos="1.02 0 0.88"
+    <geom name="teacher_torso" class="scenery" type="capsule" size="0.12 0.22" pos="1.08 0.02 0.88"
       material="shirt"/>
-    <body name="teacher_head" mocap="true" pos="1.0 0 1.32">
+    <body name="teacher_head" mocap="true" pos="1.06 0.02 1.32">
       <geom name="teacher_face" class="scenery" type="ellipsoid" size="0.09 0.08 0.11"
         material="teacher_skin"/>
       <geom name="teacher_hair" class="scenery" type="ellipsoid" size="0.095 0.085 0.06"
@@ -72,7 +72,7 @@
       <site name="teacher_face" pos="-0.09 0 0.02" size="0.005" group="4"/>
     </body>
     <!-- The arm's x axis is the pointing ray; its origin is the teacher's shoulder. -->
-    <body name="teacher_arm" mocap="true" pos="0.98 -0.17 1.12" quat="0.7071068 0 0.7071068 0">
+    <body name="teacher_arm" mocap="true" pos="1.04 -0.13 1.14" quat="0.7071068 0 0.7071068 0">
       <geom name="teacher_upper_arm" class="scenery" type="capsule" size="0.04"
         fromto="0 0 0 0.28 0 0" material="shirt"/>
       <geom name="teacher_forearm" class="scenery" type="capsule" size="0.032"
@@ -82,7 +82,7 @@
       <site name="teacher_fingertip" pos="0.58 0 0" size="0.005" group="4"/>
     </body>
 
-    <camera name="front" pos="1.3 -0.75 1.2" xyaxes="0.6 0.8 0 -0.2327 0.1745 0.9568"
-      fovy="50"/>
+    <camera name="front" pos="0.95 -0.85 1.3" xyaxes="0.8540 0.5203 0 -0.1983 0.3255 0.9245"
+      fovy="55"/>
   </worldbody>
 </mujoco>

@@ -122,12 +122,31 @@ def _effort(model: mujoco.MjModel, joint: int) -> float:
     return abs(model.actuator_gear[act, 0]) * np.abs(model.actuator_forcerange[act]).max()
 
 
+def _material_rgba(model: mujoco.MjModel, mat: int) -> np.ndarray:
+    """A material's colour, tinted by the mean texel of its colour texture if it has one.
+
+    The mean is rounded to 0.01 so that platform differences in MuJoCo's procedural textures do
+    not change the file.
+    """
+    rgba = model.mat_rgba[mat].astype(float)
+    tex = model.mat_texid[mat, mujoco.mjtTextureRole.mjTEXROLE_RGB]
+    if tex >= 0:
+        channels = model.tex_nchannel[tex]
+        size = model.tex_width[tex] * model.tex_height[tex] * channels
+        texels = model.tex_data[model.tex_adr[tex] : model.tex_adr[tex] + size]
+        rgba[:3] *= np.round(texels.reshape(-1, channels)[:, :3].mean(axis=0) / 255, 2)
+    return rgba
+
+
 def _rgba(model: mujoco.MjModel, geom: int) -> tuple[str, tuple[float, ...]]:
     """Material name and colour MuJoCo renders a geom with."""
     rgba = tuple(float(c) for c in model.geom_rgba[geom])
     mat = model.geom_matid[geom]
     if mat >= 0 and np.allclose(rgba, _DEFAULT_RGBA):
-        return _name(model, mujoco.mjtObj.mjOBJ_MATERIAL, mat), tuple(model.mat_rgba[mat])
+        rgba = tuple(float(c) for c in _material_rgba(model, mat))
+        name = _name(model, mujoco.mjtObj.mjOBJ_MATERIAL, mat)
+        if name:
+            return name, rgba
     return "rgba_" + "_".join(f"{c:.6g}" for c in rgba), rgba
 
 
@@ -152,7 +171,11 @@ def _shapes(model: mujoco.MjModel, geom: int) -> list[tuple[ET.Element, np.ndarr
 
 
 def _add_geoms(
-    link: ET.Element, model: mujoco.MjModel, body: int, offset: np.ndarray, materials: dict
+    link: ET.Element,
+    model: mujoco.MjModel,
+    body: int,
+    offset: np.ndarray,
+    materials: dict[str, tuple[float, ...]],
 ) -> None:
     """Append visual (groups 0-2, shown by default) and collision (colliding) elements."""
     first = model.body_geomadr[body]
@@ -163,9 +186,10 @@ def _add_geoms(
         if model.geom_contype[geom] or model.geom_conaffinity[geom]:
             tags.append("collision")
         name = _name(model, mujoco.mjtObj.mjOBJ_GEOM, geom)
+        attrib = {"name": name} if name else {}
         for tag in tags:
             for shape, pos in _shapes(model, geom):
-                element = ET.SubElement(link, tag, name=name) if name else ET.SubElement(link, tag)
+                element = ET.SubElement(link, tag, attrib)
                 _origin(element, pos - offset, model.geom_quat[geom])
                 ET.SubElement(element, "geometry").append(shape)
                 if tag == "visual":
@@ -273,7 +297,7 @@ def _check_names(robot: ET.Element) -> None:
 
 
 def urdf_from_model(model: mujoco.MjModel, velocity_limit: float | None = None) -> str:
-    """URDF text of a compiled fixed-base, hinge-only MuJoCo model (deterministic).
+    """URDF text of a compiled fixed-base, hinge-only, primitive-geom MuJoCo model (deterministic).
 
     Args:
         model: compiled model; body 0 becomes the root link `world`.
@@ -302,7 +326,7 @@ def urdf_from_model(model: mujoco.MjModel, velocity_limit: float | None = None) 
     return '<?xml version="1.0"?>\n' + ET.tostring(robot, encoding="unicode") + "\n"
 
 
-def write_urdf(path: Path = LEO_URDF, xml: Path = LEO_XML) -> Path:
+def write_urdf(path: Path | str = LEO_URDF, xml: Path | str = LEO_XML) -> Path:
     """Compile the MJCF at `xml` and write its URDF to `path`."""
     model = mujoco.MjModel.from_xml_path(str(xml))
     path = Path(path)
@@ -310,7 +334,7 @@ def write_urdf(path: Path = LEO_URDF, xml: Path = LEO_XML) -> Path:
     return path
 
 
-def check_urdf(path: Path = LEO_URDF) -> list[str]:
+def check_urdf(path: Path | str = LEO_URDF) -> list[str]:
     """Load a URDF with Pinocchio and with yourdfpy; return the problems found (empty: ok).
 
     The two parsers are independent implementations (urdfdom and lxml-based), so a file both
@@ -328,9 +352,14 @@ def check_urdf(path: Path = LEO_URDF) -> list[str]:
         pin_joints = list(pin_model.names)[1:]
         if not pin_model.nq == pin_model.nv == pin_model.njoints - 1:
             problems.append("pinocchio: some joints are not 1-DoF")
+        for kind in (pin.GeometryType.VISUAL, pin.GeometryType.COLLISION):
+            try:
+                pin.buildGeomFromUrdf(pin_model, str(path), kind)
+            except Exception as error:  # Likewise.
+                problems.append(f"pinocchio cannot load its {kind.name.lower()} geometry: {error}")
     try:
         urdf = yourdfpy.URDF.load(str(path), build_scene_graph=False, load_meshes=False)
-    except Exception as error:  # Same as above.
+    except Exception as error:  # Likewise.
         problems.append(f"yourdfpy cannot load it: {error}")
         return problems
     if not urdf.validate():

@@ -11,8 +11,11 @@ buttons)" whichever way its ties are broken. A run counts the trials and the pre
 spent until the first trial after which the policy is optimal.
 
 The paper does not give the learning rate, the discount or the tie-breaking. We use
-``ALPHA = 0.5``, ``GAMMA = 0.5`` and uniformly random tie-breaking among equal maxima (seeded);
-:func:`sweep` shows how the numbers move with the two rates.
+``ALPHA = 0.1``, ``GAMMA = 0.5`` and uniformly random tie-breaking among equal maxima (seeded);
+:func:`sweep` shows how the numbers move with the two rates. Pure greedy action on a .5
+initialisation only explores while an untried action's .5 beats a tried detour's discounted
+value, so from ``GAMMA**2 > .5`` on a run can stick to a detour forever; the sweep reports those
+pairs as not converging (within ``MAX_TRIALS``) instead of inventing numbers.
 
 The seeded configuration follows the paper: the Q-values of actions 0 and 1 in a three-button
 state are copied from the two-button state made of buttons 0 and 1 (so ``{01, 0}`` seeds ``{001,
@@ -27,10 +30,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-ALPHA = 0.5
+from learning.errors import NotConvergedError
+
+ALPHA = 0.1
 GAMMA = 0.5
 INITIAL_Q = 0.5
-MAX_TRIALS = 10_000
+MAX_TRIALS = 1_000
+TIE_BREAKING = "random"
 
 PAPER = {
     (3, False): {"trials": {"mean": 12, "min": 5, "max": 35},
@@ -102,9 +108,7 @@ def learn(q: np.ndarray, rng: np.random.Generator, alpha: float, gamma: float) -
         actions += run_trial(q, rng, alpha, gamma)
         if is_optimal(q):
             return RunResult(trial, actions, q)
-    raise RuntimeError(
-        f"Q-learning did not converge in {MAX_TRIALS} trials (alpha={alpha}, gamma={gamma})"
-    )
+    raise NotConvergedError(q.shape[1], MAX_TRIALS, alpha, gamma)
 
 
 def run_configuration(
@@ -138,18 +142,30 @@ def run_table(
             "actions": _stats([r.actions for r in results]),
             "paper": PAPER[(buttons, seeded)],
         })
-    return {"alpha": alpha, "gamma": gamma, "runs": runs, "tie_breaking": "random",
+    return {"alpha": alpha, "gamma": gamma, "runs": runs, "tie_breaking": TIE_BREAKING,
             "configurations": configurations}
 
 
 def sweep(
-    alphas: tuple[float, ...] = (0.1, 0.3, 0.5, 0.7, 0.9),
-    gammas: tuple[float, ...] = (0.3, 0.5, 0.7, 0.9, 0.99),
+    alphas: tuple[float, ...] = (0.1, 0.3, 0.5, 0.9),
+    gammas: tuple[float, ...] = (0.3, 0.5, 0.7, 0.9),
     runs: int = 25,
     seed: int = 0,
 ) -> list[dict]:
-    """:func:`run_table` for every learning rate and discount pair, to show what they change."""
-    return [run_table(runs, seed, alpha, gamma) for alpha in alphas for gamma in gammas]
+    """:func:`run_table` for every learning rate and discount pair, to show what they change.
+
+    A pair under which some run does not converge gets ``"configurations": None`` and the
+    reason under ``"error"``.
+    """
+    results = []
+    for alpha in alphas:
+        for gamma in gammas:
+            try:
+                results.append(run_table(runs, seed, alpha, gamma))
+            except NotConvergedError as error:
+                results.append({"alpha": alpha, "gamma": gamma, "runs": runs,
+                                "configurations": None, "error": str(error)})
+    return results
 
 
 def _cell(stats: dict) -> str:
@@ -179,6 +195,9 @@ def format_sweep(results: list[dict]) -> str:
     header = "".join(f"{name + ' trials/acts':>18}" for name in names)
     lines = [f"{'alpha':>6}{'gamma':>7}{header}"]
     for result in results:
+        if result["configurations"] is None:
+            lines.append(f"{result['alpha']:>6}{result['gamma']:>7}   {result['error']}")
+            continue
         cells = "".join(
             f"{c['trials']['mean']:>9.1f}{c['actions']['mean']:>9.1f}"
             for c in result["configurations"]

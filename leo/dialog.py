@@ -19,20 +19,11 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
+from description.scene import COLORS as SCENE_COLORS
 from leo.errors import LeoError
 
-COLORS: Mapping[str, tuple[float, float, float, float]] = MappingProxyType(
-    {
-        "red": (0.85, 0.10, 0.10, 1.0),
-        "green": (0.10, 0.70, 0.20, 1.0),
-        "blue": (0.15, 0.30, 0.90, 1.0),
-        "yellow": (0.95, 0.85, 0.10, 1.0),
-        "white": (0.95, 0.95, 0.95, 1.0),
-        "orange": (1.00, 0.50, 0.05, 1.0),
-        "purple": (0.55, 0.20, 0.75, 1.0),
-    }
-)
-"""The known button colours, name -> RGBA in 0..1 (used by the world for caps and LEDs)."""
+COLORS: Mapping[str, tuple[float, float, float]] = MappingProxyType(dict(SCENE_COLORS))
+"""The known button colours, name -> RGB in 0..1 (the scene's palette)."""
 
 LOCATIONS: tuple[str, ...] = ("far-left", "left", "middle", "right", "far-right")
 """The location words, from Leo's left to right."""

@@ -1,4 +1,4 @@
-"""Teaching scenarios: the TOML files of the DESIGN ("Scenario files"), checked before anything runs.
+"""Teaching scenarios: the TOML files of the DESIGN ("Scenario files"), checked before they run.
 
 A scenario names its trials (the buttons on the table, what the teacher says, whether the automatic
 teacher gives feedback, which of Leo's presses fail) and the teacher's ground-truth goal of each
@@ -15,6 +15,7 @@ mumbled or garbled utterance fails once and the teacher's repeat of ``text`` is 
 from __future__ import annotations
 
 import bisect
+import contextlib
 import difflib
 import re
 import tomllib
@@ -145,9 +146,11 @@ class Trial:
     speech_failure_rate: float = 0.0
 
     @property
-    def tasks(self) -> tuple[str, ...]:
-        """The tasks the trial's words name ("Let's learn X", "Do X", ...), in order, once each."""
-        names: dict[str, None] = {}
+    def task(self) -> str | None:
+        """The trial's task: the first one its words name ("Let's learn X", "Do X", ...).
+
+        Tasks named later, such as "Do buttons-on" while teaching on-then-off, are sub-tasks.
+        """
         for utterance in self.say:
             try:
                 act = parse(utterance.text)
@@ -156,8 +159,8 @@ class Trial:
             if isinstance(act, CanYou):
                 act = act.act
             if isinstance(act, BeginTask | EndTask | DoTask):
-                names[act.task] = None
-        return tuple(names)
+                return act.task
+        return None
 
 
 @dataclass(frozen=True)
@@ -173,18 +176,15 @@ class Scenario:
     speech_failure_rate: float = 0.0
     source: str = "<string>"
 
-    def goal_of(self, trial: Trial) -> tuple[str, GoalSpec] | None:
-        """The first task named in ``trial`` that has a ground-truth goal, with that goal."""
-        for task in trial.tasks:
-            if task in self.goals:
-                return task, self.goals[task]
-        return None
+    def goal_of(self, trial: Trial) -> GoalSpec | None:
+        """The ground-truth goal of the trial's task, if the scenario gives one."""
+        return None if trial.task is None else self.goals.get(trial.task)
 
 
 def load_scenario(name_or_path: str | PathLike[str]) -> Scenario:
     """A built-in scenario by name, or a scenario file by path; raises :class:`ScenarioError`."""
     path = Path(name_or_path)
-    if path.suffix == ".toml" or path.exists():
+    if path.suffix == ".toml" or path.is_file():
         try:
             text = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as error:
@@ -266,11 +266,10 @@ class _Checker:
         )
         for trial in scenario.trials:
             if trial.feedback == "auto" and scenario.goal_of(trial) is None:
-                named = ", ".join(trial.tasks) or "none"
                 self.fail(
                     ("trials", trial.index - 1, "feedback"),
-                    f"feedback = 'auto' needs a [goals.<task>] for a task the trial names "
-                    f"(named: {named})",
+                    f"feedback = 'auto' needs [goals.<task>] for the trial's task "
+                    f"({trial.task or 'none named'})",
                 )
         return scenario
 
@@ -450,7 +449,9 @@ def _shown(value: Any) -> str:
     kinds = {bool: "a boolean", str: "a string", float: "a float", int: "an integer"}
     kinds |= {list: "a list", dict: "a table"}
     kind = kinds.get(type(value), type(value).__name__)
-    return f"{value!r} ({kind})" if isinstance(value, bool | str | float | int) else kind
+    if isinstance(value, bool):
+        return f"{str(value).lower()} ({kind})"
+    return f"{value!r} ({kind})" if isinstance(value, str | float | int) else kind
 
 
 def _field_name(path: FieldPath) -> str:
@@ -481,10 +482,8 @@ class _Locator:
         self._newlines = [match.start() for match in re.finditer("\n", text)]
         self._arrays_of_tables: dict[FieldPath, int] = {}
         self.lines: dict[FieldPath, int] = {}
-        try:
+        with contextlib.suppress(_LocatorStopError):
             self._document()
-        except _LocatorStopError:
-            pass
 
     def line_of(self, path: FieldPath) -> int | None:
         """The line of ``path``, or of its nearest enclosing field that has one."""

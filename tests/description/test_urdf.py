@@ -21,13 +21,15 @@ N_CONFIGS = 200
 # A small tree exercising everything the exporter converts: a tilted base pose, joint positions off
 # the body origin, tilted axes, a branch, a jointless body rotated by exactly 90 degrees about y
 # (rpy gimbal lock), full inertias (non-trivial iquat), capsules, ellipsoids, a geared motor,
-# non-default gravity and sites with rotated frames, one of them at gimbal lock.
+# a textured material, non-default gravity and sites with rotated frames, one at gimbal lock.
 SYNTHETIC_XML = """
 <mujoco model="synthetic">
   <compiler angle="radian" eulerseq="XYZ"/>
   <option gravity="0.4 -0.3 -9.7"/>
   <asset>
     <material name="red" rgba="0.8 0.1 0.1 1"/>
+    <texture name="fur" type="2d" builtin="flat" rgb1="0.5 0.4 0.2" width="8" height="8"/>
+    <material name="fur" texture="fur"/>
   </asset>
   <default>
     <joint armature="0.01" damping="0.2" frictionloss="0.05"/>
@@ -63,7 +65,7 @@ SYNTHETIC_XML = """
         </body>
         <body name="side" pos="0.02 -0.03 0.05" quat="0.5 0.5 -0.5 0.5">
           <joint name="j4" pos="0.01 0 0" axis="0 -1 0" range="-1.2 0.3"/>
-          <geom type="box" size="0.02 0.01 0.03" pos="0.02 0 0"/>
+          <geom type="box" size="0.02 0.01 0.03" pos="0.02 0 0" material="fur"/>
           <site name="side_site" pos="0.04 0 0.01" euler="-0.5 0.2 2.5"/>
         </body>
       </body>
@@ -183,15 +185,14 @@ def test_synthetic_structure(synthetic_model: mujoco.MjModel) -> None:
     robot = ET.fromstring(urdf_from_model(synthetic_model))
     links = {link.get("name"): link for link in robot.findall("link")}
     joints = {joint.get("name"): joint for joint in robot.findall("joint")}
-    assert set(links) == {"world", "base", "link1", "link2", "bracket", "link3", "side"} | {
-        "tip",
-        "side_site",
-    }
+    bodies = {"world", "base", "link1", "link2", "bracket", "link3", "side"}
+    assert set(links) == bodies | {"tip", "side_site"}
     assert joints["world_to_base"].get("type") == "fixed"
     assert joints["link2_to_bracket"].get("type") == "fixed"
     j1 = joints["j1"]
     assert j1.get("type") == "revolute"
-    assert j1.find("limit").attrib == {"lower": "-1", "upper": "1.5", "effort": "4", "velocity": "10"}
+    limit = {"lower": "-1", "upper": "1.5", "effort": "4", "velocity": "10"}  # effort: gear * 2
+    assert j1.find("limit").attrib == limit
     assert j1.find("dynamics").attrib == {"damping": "0.2", "friction": "0.05"}
     # A capsule is a cylinder and two end spheres, in both visual and collision.
     for tag in ("visual", "collision"):
@@ -201,6 +202,7 @@ def test_synthetic_structure(synthetic_model: mujoco.MjModel) -> None:
     assert float(ellipsoid.get("radius")) == pytest.approx(np.mean([0.03, 0.02, 0.05]))
     colors = {m.get("name"): m.find("color").get("rgba") for m in robot.findall("material")}
     assert colors["red"] == "0.8 0.1 0.1 1"
+    assert colors["fur"] == "0.5 0.4 0.2 1"  # the texture's mean colour
     assert links["link2"].find("visual/material").get("name") == "rgba_0.1_0.7_0.2_1"
     assert links["link2"].find("collision/geometry/cylinder") is not None
 
@@ -208,6 +210,15 @@ def test_synthetic_structure(synthetic_model: mujoco.MjModel) -> None:
 def test_synthetic_velocity_limit_argument(synthetic_model: mujoco.MjModel) -> None:
     robot = ET.fromstring(urdf_from_model(synthetic_model, velocity_limit=3.5))
     assert {limit.get("velocity") for limit in robot.iter("limit")} == {"3.5"}
+
+
+def test_synthetic_velocity_limit_numeric() -> None:
+    custom = '<custom><numeric name="velocity_limit" data="1 2 3 4"/></custom><worldbody>'
+    model = mujoco.MjModel.from_xml_string(SYNTHETIC_XML.replace("<worldbody>", custom))
+    robot = ET.fromstring(urdf_from_model(model))
+    joints = robot.findall("joint[limit]")
+    velocity = {joint.get("name"): joint.find("limit").get("velocity") for joint in joints}
+    assert [velocity[f"j{i}"] for i in range(1, 5)] == ["1", "2", "3", "4"]
 
 
 def test_unsupported_joint_is_rejected() -> None:
@@ -223,6 +234,15 @@ def test_synthetic_parsers(synthetic_model: mujoco.MjModel, tmp_path) -> None:
     path = tmp_path / "synthetic.urdf"
     path.write_text(urdf_from_model(synthetic_model))
     assert check_urdf(path) == []
+
+
+def test_check_urdf_reports_problems(tmp_path) -> None:
+    path = tmp_path / "broken.urdf"
+    path.write_text(
+        '<robot name="broken"><link name="a"/><link name="b"/>'
+        '<joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint></robot>'
+    )
+    assert check_urdf(path)
 
 
 def test_synthetic_matches_mujoco(synthetic_model: mujoco.MjModel) -> None:

@@ -1,0 +1,379 @@
+"""Task-space inverse kinematics for Leo with mink, on a model reduced to the joints that move.
+
+A gesture moves a few joints (one arm, the eyes and neck, ...). Rather than solving a 65-variable
+QP and freezing most of it, `ReducedModel` compiles Leo with only those hinges: every other joint
+is baked into its body's pose at its current value, visual geoms are dropped and the world's
+collision geoms (table top, buttons) are copied in as static obstacles. `IK` runs mink on that
+model until every target is met, and maps the answer back to the full joint vector.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+
+import mink
+import mujoco
+import numpy as np
+
+from control.errors import InvalidTargetError, UnreachableTargetError
+from description import LEO_XML
+from description.joints import GROUP_OF, JOINT_NAMES
+
+SOLVERS = ("daqp", "osqp", "quadprog")
+"""QP back ends the IK accepts."""
+DEFAULT_SOLVER = "daqp"
+"""The fastest solver on the press task set (`bench_ik`)."""
+
+IK_SPEED: dict[str, float] = {
+    "torso": 1.0, "neck": 3.0, "eyes": 8.0, "eyelids": 8.0, "brows": 8.0, "ears": 6.0,
+    "mouth": 8.0, "arms": 4.0, "hands": 6.0,
+}
+"""Per-group joint speed (rad/s) bounding each IK step; keeps steps small and the path smooth."""
+
+COLLISION_GEOM_GROUP = 3
+"""Geom group of the collision geoms, Leo's and the world's."""
+
+
+def hand_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
+    """Names of the collision geoms of one hand (palm, thumb and fingers) and its forearm."""
+    roots = (model.body(f"hand_{side}").id, model.body(f"forearm_{side}").id)
+    return tuple(
+        model.geom(g).name
+        for g in range(model.ngeom)
+        if model.geom_group[g] == COLLISION_GEOM_GROUP and _descends(model, g, roots)
+    )
+
+
+def body_geoms(model: mujoco.MjModel) -> tuple[str, ...]:
+    """Names of the collision geoms of Leo's trunk: the chest and the head."""
+    return tuple(n for n in ("chest_collision", "head_collision") if _has_geom(model, n))
+
+
+def obstacle_geoms(model: mujoco.MjModel) -> tuple[str, ...]:
+    """Names of the world's collision geoms (those Leo's collision geoms can touch)."""
+    leo_root = model.body("base").id
+    return tuple(
+        model.geom(g).name
+        for g in range(model.ngeom)
+        if model.geom_group[g] == COLLISION_GEOM_GROUP
+        and model.geom_contype[g] & 2
+        and not _descends(model, g, (leo_root,))
+    )
+
+
+def _descends(model: mujoco.MjModel, geom: int, roots: Iterable[int]) -> bool:
+    body = int(model.geom_bodyid[geom])
+    roots = set(roots)
+    while body != 0:
+        if body in roots:
+            return True
+        body = int(model.body_parentid[body])
+    return False
+
+
+def _has_geom(model: mujoco.MjModel, name: str) -> bool:
+    return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name) >= 0
+
+
+def _finite_vector(value: Sequence[float] | np.ndarray, size: int, what: str) -> np.ndarray:
+    vec = np.asarray(value, dtype=float).reshape(-1)
+    if vec.shape != (size,):
+        raise InvalidTargetError(f"{what} must have {size} numbers, got shape {vec.shape}")
+    if not np.all(np.isfinite(vec)):
+        raise InvalidTargetError(f"{what} is not finite: {vec.tolist()}")
+    return vec
+
+
+@dataclass(frozen=True)
+class Target:
+    """One task-space goal: its mink task, the residual it leaves and the tolerance on it.
+
+    `required` targets must end within tolerance or the solve fails; the others only shape the
+    answer (e.g. the head's share of a gaze, or a preferred finger tilt).
+    """
+
+    label: str
+    task: mink.Task
+    tolerance: float
+    unit: str
+    required: bool = True
+
+    def residual(self, configuration: mink.Configuration) -> float:
+        """How far the target is from being met, in `unit` (mm or degrees)."""
+        raise NotImplementedError
+
+
+@dataclass(frozen=True)
+class _PositionTarget(Target):
+    site: str = ""
+    position: np.ndarray = field(default_factory=lambda: np.zeros(3))
+
+    def residual(self, configuration: mink.Configuration) -> float:
+        pos = configuration.data.site(self.site).xpos
+        return float(np.linalg.norm(pos - self.position) * 1000.0)
+
+
+@dataclass(frozen=True)
+class _DirectionTarget(Target):
+    site: str = ""
+    point: np.ndarray | None = None
+    direction: np.ndarray | None = None
+
+    def residual(self, configuration: mink.Configuration) -> float:
+        site = configuration.data.site(self.site)
+        axis = site.xmat.reshape(3, 3)[:, 0]
+        want = self.point - site.xpos if self.point is not None else self.direction
+        return angle_deg(axis, want)
+
+
+def angle_deg(a: np.ndarray, b: np.ndarray) -> float:
+    """Angle between two vectors in degrees."""
+    cos = np.dot(a, b) / max(np.linalg.norm(a) * np.linalg.norm(b), 1e-12)
+    return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
+
+
+def reach(site: str, position: Sequence[float], cost: float = 1.0, tol_mm: float = 1.0) -> Target:
+    """Bring a site (a fingertip, a palm) to a world position; orientation left free."""
+    pos = _finite_vector(position, 3, f"{site} target position")
+    task = mink.FrameTask(site, "site", position_cost=cost, orientation_cost=0.0, lm_damping=1.0)
+    task.set_target(mink.SE3.from_translation(pos))
+    return _PositionTarget(f"{site} position", task, tol_mm, "mm", site=site, position=pos)
+
+
+def align(
+    site: str, direction: Sequence[float], cost: float = 0.2, tol_deg: float = 30.0,
+    required: bool = False,
+) -> Target:
+    """Turn a site's x axis along a world direction (e.g. a finger pointing down)."""
+    vec = _finite_vector(direction, 3, f"{site} target direction")
+    if np.linalg.norm(vec) < 1e-9:
+        raise InvalidTargetError(f"{site} target direction is zero")
+    task = mink.AxisAlignTask(site, "site", axis=(1.0, 0.0, 0.0), cost=cost)
+    task.set_target(vec)
+    return _DirectionTarget(
+        f"{site} direction", task, tol_deg, "deg", required, site=site, direction=vec
+    )
+
+
+def look_at(
+    site: str, point: Sequence[float], cost: float = 1.0, tol_deg: float = 0.5,
+    required: bool = True,
+) -> Target:
+    """Aim a site's x axis at a world point (an eye's line of sight, a pointing finger)."""
+    pos = _finite_vector(point, 3, f"{site} look-at point")
+    task = mink.LookAtTask(site, "site", axis=(1.0, 0.0, 0.0), cost=cost, lm_damping=1.0)
+    task.set_target(pos)
+    return _DirectionTarget(f"{site} aim", task, tol_deg, "deg", required, site=site, point=pos)
+
+
+@dataclass(frozen=True)
+class IKOptions:
+    """How the IK iterates: solver, step, damping, posture weight and stopping rules."""
+
+    solver: str = DEFAULT_SOLVER
+    dt: float = 0.02
+    """Pseudo-time of one IK tick (s); with `IK_SPEED` it bounds the step per tick."""
+    damping: float = 1e-3
+    posture_cost: float = 1e-2
+    max_ticks: int = 300
+    stall: float = 1e-7
+    """A tick that moves the joints less than this (rad) ends the solve."""
+    collision_margin: float = 0.004
+    """Minimum distance (m) kept between a hand and the table, the buttons or the body."""
+
+    def __post_init__(self) -> None:
+        if self.solver not in SOLVERS:
+            raise ValueError(f"unknown QP solver {self.solver!r}; choose one of {SOLVERS}")
+
+
+class ReducedModel:
+    """Leo's kinematics with only `joints` free, the rest baked in at their values in `qpos`.
+
+    `scene` is any compiled model holding Leo (the bare robot or a scene); the world's collision
+    geoms in it are copied in at their current poses as obstacles.
+    """
+
+    def __init__(
+        self,
+        scene: mujoco.MjModel,
+        qpos: np.ndarray,
+        joints: Sequence[str],
+        strip_visuals: bool = True,
+    ) -> None:
+        unknown = [j for j in joints if j not in GROUP_OF]
+        if unknown:
+            raise ValueError(f"not Leo's joints: {unknown}")
+        self.joints = tuple(j for j in JOINT_NAMES if j in set(joints))
+        self.scene_qposadr = np.array([scene.joint(j).qposadr[0] for j in self.joints])
+        spec = _leo_spec(strip_visuals)
+        _bake_frozen_joints(spec, scene, qpos, set(self.joints))
+        _add_obstacles(spec, scene, qpos)
+        self.model = spec.compile()
+        self.qposadr = np.array([self.model.joint(j).qposadr[0] for j in self.joints])
+
+    def reduce(self, qpos: np.ndarray) -> np.ndarray:
+        """The reduced joint vector from a full (scene) one."""
+        q = np.zeros(self.model.nq)
+        q[self.qposadr] = qpos[self.scene_qposadr]
+        return q
+
+    def expand(self, q: np.ndarray, qpos: np.ndarray) -> np.ndarray:
+        """A copy of the full vector `qpos` with the reduced joints set from `q`."""
+        out = np.array(qpos, dtype=float, copy=True)
+        out[self.scene_qposadr] = q[self.qposadr]
+        return out
+
+
+_LEO_SPECS: dict[bool, mujoco.MjSpec] = {}
+
+
+def _leo_spec(strip_visuals: bool) -> mujoco.MjSpec:
+    """A fresh copy of Leo's spec without actuators or keyframes (and visual geoms), parsed once."""
+    if strip_visuals not in _LEO_SPECS:
+        spec = mujoco.MjSpec.from_file(str(LEO_XML))
+        # Without its visual geoms a body may have no mass; kinematics does not care.
+        spec.compiler.boundmass = 1e-6
+        spec.compiler.boundinertia = 1e-9
+        drop = [*spec.actuators, *spec.keys]
+        if strip_visuals:
+            drop += [g for g in spec.geoms if g.group != COLLISION_GEOM_GROUP]
+        for element in drop:
+            spec.delete(element)
+        _LEO_SPECS[strip_visuals] = spec
+    return _LEO_SPECS[strip_visuals].copy()
+
+
+def _bake_frozen_joints(
+    spec: mujoco.MjSpec, scene: mujoco.MjModel, qpos: np.ndarray, free: set[str]
+) -> None:
+    """Delete every hinge not in `free`, turning its body by the joint's value in `qpos`."""
+    for joint in [j for j in spec.joints if j.name not in free]:
+        jnt = scene.joint(joint.name)
+        angle = float(qpos[jnt.qposadr[0]])
+        body = joint.parent
+        model_body = scene.body(jnt.bodyid[0])
+        turn = np.zeros(4)
+        mujoco.mju_axisAngle2Quat(turn, jnt.axis, angle)
+        pivot = jnt.pos
+        turned_pivot = np.zeros(3)
+        mujoco.mju_rotVecQuat(turned_pivot, pivot, turn)
+        offset = np.zeros(3)
+        mujoco.mju_rotVecQuat(offset, pivot - turned_pivot, model_body.quat)
+        quat = np.zeros(4)
+        mujoco.mju_mulQuat(quat, model_body.quat, turn)
+        body.pos = model_body.pos + offset
+        body.quat = quat
+        spec.delete(joint)
+
+
+def _add_obstacles(spec: mujoco.MjSpec, scene: mujoco.MjModel, qpos: np.ndarray) -> None:
+    """Copy the world's collision geoms of `scene`, posed at `qpos`, as static geoms."""
+    data = mujoco.MjData(scene)
+    data.qpos[:] = qpos
+    mujoco.mj_kinematics(scene, data)
+    for name in obstacle_geoms(scene):
+        geom = scene.geom(name)
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, data.geom(name).xmat)
+        spec.worldbody.add_geom(
+            name=name, type=mujoco.mjtGeom(geom.type[0]), size=geom.size, pos=data.geom(name).xpos,
+            quat=quat, contype=2, conaffinity=1, group=COLLISION_GEOM_GROUP,
+        )
+    # mink keeps only geom pairs that pass the contype/conaffinity test; Leo's geoms do not
+    # touch each other in the simulation, but the IK must see hand-to-body distances.
+    for geom in spec.geoms:
+        if geom.group == COLLISION_GEOM_GROUP and geom.contype == 1:
+            geom.conaffinity = 3
+
+
+class IK:
+    """mink on a `ReducedModel`: solve target sets for the free joints, one after another.
+
+    Each `solve` starts where the previous one ended (or at `q_init`), so a gesture's keyframes
+    chain smoothly. Nothing here touches a caller's MjData.
+    """
+
+    def __init__(
+        self,
+        scene: mujoco.MjModel,
+        qpos: np.ndarray,
+        joints: Sequence[str],
+        avoid: Sequence[tuple[Sequence[str], Sequence[str]]] = (),
+        options: IKOptions | None = None,
+        strip_visuals: bool = True,
+    ) -> None:
+        qpos = np.asarray(qpos, dtype=float)
+        if qpos.shape != (scene.nq,) or not np.all(np.isfinite(qpos)):
+            raise InvalidTargetError(f"start configuration must be {scene.nq} finite numbers")
+        self.options = options or IKOptions()
+        self.qpos = qpos.copy()
+        self.reduced = ReducedModel(scene, qpos, joints, strip_visuals)
+        model = self.reduced.model
+        self.configuration = mink.Configuration(model, self.reduced.reduce(qpos))
+        self.posture = mink.PostureTask(model, cost=self.options.posture_cost)
+        self.posture.set_target_from_configuration(self.configuration)
+        speeds = {j: IK_SPEED[GROUP_OF[j]] for j in self.reduced.joints}
+        self.limits: list[mink.Limit] = [
+            mink.ConfigurationLimit(model),
+            mink.VelocityLimit(model, speeds),
+        ]
+        pairs = [(a, b) for a, b in avoid if a and b]
+        if pairs:
+            self.limits.append(
+                mink.CollisionAvoidanceLimit(
+                    model, pairs,
+                    minimum_distance_from_collisions=self.options.collision_margin,
+                    collision_detection_distance=self.options.collision_margin + 0.02,
+                )
+            )
+
+    @property
+    def joints(self) -> tuple[str, ...]:
+        """The joints this IK moves, in table order."""
+        return self.reduced.joints
+
+    def tick(self, tasks: Sequence[mink.Task]) -> float:
+        """One mink step towards `tasks`; returns the largest joint move (rad)."""
+        opts = self.options
+        vel = mink.solve_ik(
+            self.configuration, [*tasks, self.posture], opts.dt, opts.solver,
+            damping=opts.damping, limits=self.limits,
+        )
+        if not np.all(np.isfinite(vel)):
+            raise UnreachableTargetError("IK step", {"solver": f"{opts.solver} returned NaN"})
+        self.configuration.integrate_inplace(vel, opts.dt)
+        return float(np.max(np.abs(vel)) * opts.dt)
+
+    def solve(self, targets: Sequence[Target], what: str = "IK") -> np.ndarray:
+        """Drive the free joints until every required target is met; the full joint vector.
+
+        Raises UnreachableTargetError (residuals in mm / degrees) when the solve stalls or runs
+        out of ticks short of a required target; the IK's own state is then rolled back.
+        """
+        start = self.configuration.q
+        tasks = [t.task for t in targets]
+        for _ in range(self.options.max_ticks):
+            if self._met(targets):
+                break
+            if self.tick(tasks) < self.options.stall:
+                break
+        missed = {
+            t.label: f"{t.residual(self.configuration):.2f} {t.unit}"
+            for t in targets
+            if t.required and t.residual(self.configuration) > t.tolerance
+        }
+        if missed:
+            self.configuration.update(start)
+            raise UnreachableTargetError(what, missed)
+        q = self.configuration.q
+        self.posture.set_target(q)
+        self.qpos = self.reduced.expand(q, self.qpos)
+        return self.qpos.copy()
+
+    def residuals(self, targets: Sequence[Target]) -> dict[str, float]:
+        """Each target's residual at the IK's current configuration."""
+        return {t.label: t.residual(self.configuration) for t in targets}
+
+    def _met(self, targets: Sequence[Target]) -> bool:
+        return all(t.residual(self.configuration) <= t.tolerance for t in targets if t.required)

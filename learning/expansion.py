@@ -1,0 +1,55 @@
+"""Expanding one task example into the hypotheses it supports (paper, section IV-C).
+
+For a state-change example whose actions are all the same primitive (on different objects),
+that primitive is the generalized task action (GTA); the changed objects' goal beliefs give a
+Common Goal Belief (CGB), and every combination of its features that keeps an expectation
+becomes a hypothesis "apply the GTA until this belief holds". Otherwise (just-do-it, mixed
+actions or sub-tasks, or nothing in common to expect) the example yields one hypothesis: its
+steps as recorded, with the goal observed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from learning.executable import AbstractAction, PrimitiveStep, SubtaskStep
+from learning.goal import Goal, GoalKind, combinations, common_goal_belief, infer_goal
+from learning.hypothesis import Hypothesis
+from learning.world import World
+
+
+@dataclass(frozen=True)
+class Example:
+    """One demonstration of a task: the world at its start and end, and the steps done."""
+
+    start: World
+    end: World
+    steps: tuple[PrimitiveStep | SubtaskStep, ...]
+
+
+def generalized_action(steps: Sequence[PrimitiveStep | SubtaskStep]) -> str | None:
+    """The GTA: the primitive all steps share, if every step is that primitive on an object.
+
+    Objects may repeat (a press retried after it failed to light is still the same action).
+    """
+    if not all(isinstance(s, PrimitiveStep) and s.target is not None for s in steps):
+        return None
+    names = {s.action for s in steps}
+    return names.pop() if len(names) == 1 else None
+
+
+def expand(example: Example) -> list[Hypothesis]:
+    """The hypotheses consistent with one example, each once."""
+    goal = infer_goal(example.start, example.end)
+    action = generalized_action(example.steps)
+    if goal.kind is GoalKind.STATE_CHANGE and action is not None:
+        executables = (AbstractAction(action),)
+        cgb = common_goal_belief(goal.beliefs)
+        hypotheses = [
+            Hypothesis(executables, Goal.state_change((belief,)))
+            for belief in combinations(cgb)
+        ]
+        if hypotheses:
+            return hypotheses
+    return [Hypothesis(example.steps, goal)]

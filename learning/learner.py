@@ -1,0 +1,203 @@
+"""The task learner: the teaching dialog, execution and feedback around the learned tasks.
+
+Teaching is a stack of lessons. "Let's learn X" opens one (inside another it becomes a sub-task
+of it); the actions and sub-tasks the teacher leads the robot through are recorded into it; "X
+is done" closes it into an example of X, expanded into hypotheses and merged by coverage. "Do
+X" executes the best hypothesis; "Good!" turns the attempt into a new example (paper, IV-D:
+every completed execution is expanded like a taught one), "Not quite" reopens the attempt as a
+lesson for the teacher to complete (refinement), closed again by "Good!".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from types import MappingProxyType
+
+from learning import persistence
+from learning.action import Action
+from learning.errors import TeachingError, UnknownTaskError
+from learning.executable import PrimitiveStep, SubtaskStep, primitive_step
+from learning.execution import MAX_ATTEMPTS, Execution
+from learning.expansion import Example, expand
+from learning.hypothesis import Hypothesis
+from learning.task import Task
+from learning.world import World, snapshot
+
+
+@dataclass
+class _Lesson:
+    """A task being taught (or refined): where it started, what was done, the latest world."""
+
+    name: str
+    start: World
+    steps: list[PrimitiveStep | SubtaskStep]
+    world: World
+    refinement: bool = False
+
+
+class TaskLearner:
+    """Learns tasks from a teacher's dialog and executes them on request."""
+
+    def __init__(self, tasks: Iterable[Task] = (), max_attempts: int = MAX_ATTEMPTS) -> None:
+        self._tasks: dict[str, Task] = {task.name: task for task in tasks}
+        self._lessons: list[_Lesson] = []
+        self._attempt: Execution | None = None
+        self.max_attempts = max_attempts
+
+    @property
+    def tasks(self) -> Mapping[str, Task]:
+        """The learned tasks by name (read-only)."""
+        return MappingProxyType(self._tasks)
+
+    @property
+    def teaching(self) -> str | None:
+        """The name of the task being taught or refined right now, if any."""
+        return self._lessons[-1].name if self._lessons else None
+
+    @property
+    def refining(self) -> bool:
+        """Whether the teacher is completing an attempt after "Not quite"."""
+        return bool(self._lessons) and self._lessons[-1].refinement
+
+    @property
+    def awaiting_feedback(self) -> bool:
+        """Whether an execution waits for "Good!" or "Not quite"."""
+        return self._attempt is not None
+
+    # -- teaching -------------------------------------------------------------------------
+
+    def begin(self, name: str, world: World) -> None:
+        """"Let's learn X": open a lesson; for a known X what follows is a new example of it."""
+        if any(lesson.name == name for lesson in self._lessons):
+            raise TeachingError(f"already teaching {name!r}; a task cannot contain itself")
+        self._attempt = None
+        start = snapshot(world)
+        self._lessons.append(_Lesson(name, start, [], start))
+
+    def record_action(self, action: Action, before: World, after: World) -> None:
+        """An action the teacher led the robot through, with the worlds before and after it."""
+        lesson = self._open_lesson(f"record {action.name}")
+        lesson.steps.append(primitive_step(action, before, after))
+        lesson.world = snapshot(after)
+
+    def record_subtask(self, name: str) -> None:
+        """A known task done as a step of the lesson ("Do buttons-on" while teaching)."""
+        lesson = self._open_lesson(f"record sub-task {name!r}")
+        self.task(name)
+        if any(open_lesson.name == name for open_lesson in self._lessons):
+            raise TeachingError(f"{name!r} is being taught; it cannot be its own sub-task")
+        lesson.steps.append(SubtaskStep(name))
+        self._attempt = None
+
+    def end(self, world: World, name: str | None = None) -> dict:
+        """"X is done": close the innermost lesson into an example of X; returns X's summary."""
+        lesson = self._open_lesson("end a task")
+        if name is not None and name != lesson.name:
+            raise TeachingError(f"{name!r} is done, but the task being taught is {lesson.name!r}")
+        self._lessons.pop()
+        summary = self._learn(lesson.name, Example(lesson.start, snapshot(world), tuple(lesson.steps)))
+        if self._lessons:
+            self._lessons[-1].steps.append(SubtaskStep(lesson.name))
+        return summary
+
+    # -- knowledge ------------------------------------------------------------------------
+
+    def knows(self, name: str) -> bool:
+        """Whether a task of this name has been learned."""
+        return name in self._tasks
+
+    def task(self, name: str) -> Task:
+        """The learned task of this name."""
+        if name not in self._tasks:
+            raise UnknownTaskError(name, self._tasks)
+        return self._tasks[name]
+
+    def best(self, name: str) -> tuple[Hypothesis, float]:
+        """The best hypothesis of a task and its confidence (posterior share)."""
+        return self.task(name).best()
+
+    def summary(self, name: str) -> dict:
+        """A task for reports, with its sub-tasks' best hypotheses nested under
+        ``best_hypothesis["subtasks"]``."""
+        summary = self.task(name).summary()
+        summary["best_hypothesis"]["subtasks"] = self._subtasks(name, (name,))
+        return summary
+
+    def _subtasks(self, name: str, lineage: tuple[str, ...]) -> list[dict]:
+        found = []
+        for sub in self.best(name)[0].subtasks:
+            hypothesis, confidence = self.best(sub)
+            nested = [] if sub in lineage else self._subtasks(sub, (*lineage, sub))
+            found.append(
+                {"name": sub, **hypothesis.describe(), "confidence": confidence, "subtasks": nested}
+            )
+        return found
+
+    # -- execution and feedback -----------------------------------------------------------
+
+    def execute(self, name: str, world: World) -> Execution:
+        """"Do X": an execution of X's best hypothesis, starting in ``world``."""
+        hypothesis, confidence = self.best(name)
+        self._attempt = Execution(
+            name, hypothesis, confidence, world, lambda sub: self.best(sub)[0], self.max_attempts
+        )
+        return self._attempt
+
+    def good(self, world: World | None = None) -> dict | None:
+        """"Good!": close a refinement, or turn the attempt into a new example.
+
+        Returns the task's summary, or None when there was nothing to confirm. An attempt that
+        did nothing (its goal already held) is confirmed without becoming an example.
+        """
+        if self.refining:
+            return self.end_refinement(world)
+        if self._lessons or self._attempt is None:
+            return None
+        attempt, self._attempt = self._attempt, None
+        if world is not None:
+            attempt.observe(world)
+        if not attempt.steps:
+            return self.summary(attempt.task)
+        return self._learn(attempt.task, attempt.example())
+
+    def not_quite(self, world: World | None = None) -> None:
+        """"Not quite": the teacher will now lead the robot through the rest of the attempt."""
+        if self._attempt is None or self._lessons:
+            raise TeachingError("'Not quite' needs an execution awaiting feedback; none is")
+        attempt, self._attempt = self._attempt, None
+        if world is not None:
+            attempt.observe(world)
+        self._lessons.append(
+            _Lesson(attempt.task, attempt.start, list(attempt.steps), attempt.world, True)
+        )
+
+    def end_refinement(self, world: World | None = None) -> dict:
+        """Close a refinement: the whole attempt, start to ``world`` (default: the latest world
+        seen), becomes a new example."""
+        if not self.refining:
+            raise TeachingError("no refinement is open; it starts with 'Not quite'")
+        return self.end(world if world is not None else self._lessons[-1].world)
+
+    # -- persistence ----------------------------------------------------------------------
+
+    def save(self, path: Path | str) -> None:
+        """Write the learned tasks to a JSON file, atomically."""
+        persistence.save_tasks(self._tasks.values(), path)
+
+    @classmethod
+    def load(cls, path: Path | str, max_attempts: int = MAX_ATTEMPTS) -> TaskLearner:
+        """A learner knowing the tasks saved in ``path``."""
+        return cls(persistence.load_tasks(path), max_attempts)
+
+    # -- helpers --------------------------------------------------------------------------
+
+    def _open_lesson(self, what: str) -> _Lesson:
+        if not self._lessons:
+            raise TeachingError(f"cannot {what}: no task is being taught (begin with 'Let's learn')")
+        return self._lessons[-1]
+
+    def _learn(self, name: str, example: Example) -> dict:
+        self._tasks.setdefault(name, Task(name)).add_example(expand(example))
+        return self.summary(name)

@@ -1,0 +1,120 @@
+"""The `leo` command: describe the robot, render a still, and (later) teach, bench, compare."""
+
+import argparse
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from description import LEO_URDF, LEO_XML
+from description.joints import JOINT_GROUPS
+from description.scene import COLORS, MAX_BUTTONS, MIN_BUTTONS
+from description.urdf import check_urdf
+from leo.errors import LeoError
+from leo.render import CAMERAS, FrameRenderer, RenderError, check_camera, parse_size, save_png
+from leo.scenario import ButtonSpec
+from leo.world import World
+
+
+class UsageError(LeoError):
+    """A command-line argument is wrong; the message names it and says why."""
+
+
+def parse_buttons(text: str) -> tuple[ButtonSpec, ...]:
+    """Buttons from "red:OFF,green:ON", Leo's left first."""
+    buttons = []
+    for i, item in enumerate(filter(None, (part.strip() for part in text.split(",")))):
+        color, sep, state = item.partition(":")
+        state = state.upper() if sep else "OFF"
+        if color not in COLORS:
+            raise UsageError(f"--buttons item {i} {item!r}: unknown colour {color!r} "
+                             f"(known: {', '.join(sorted(COLORS))})")
+        if state not in ("ON", "OFF"):
+            raise UsageError(f"--buttons item {i} {item!r}: state must be ON or OFF")
+        buttons.append(ButtonSpec(color, state))
+    if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
+        raise UsageError(f"--buttons {text!r}: {len(buttons)} buttons, "
+                         f"a scene holds {MIN_BUTTONS} to {MAX_BUTTONS}")
+    return tuple(buttons)
+
+
+def describe() -> str:
+    """The joint table, actuators, mass and URDF check, read off the compiled model."""
+    model = mujoco.MjModel.from_xml_path(str(LEO_XML))
+    names = {model.joint(i).name for i in range(model.njnt)}
+    lines = [f"Leo ({LEO_XML.name}): {model.njnt} joints, {model.nu} actuators, "
+             f"{model.nbody - 1} bodies, {model.ngeom} geoms", "",
+             f"{'group':<8} {'n':>3}  joints"]
+    total = 0
+    for group, joints in JOINT_GROUPS.items():
+        present = [j for j in joints if j in names]
+        total += len(present)
+        lines.append(f"{group:<8} {len(present):>3}  {', '.join(present)}")
+    lines.append(f"{'total':<8} {total:>3}")
+    lines += ["", f"{'actuators':<8} {'n':>3}  torque motors, force range (N·m)"]
+    for group, joints in JOINT_GROUPS.items():
+        limits = sorted({tuple(model.actuator(j).forcerange) for j in joints}, reverse=True)
+        shown = ", ".join(f"±{hi:g}" for _, hi in limits)
+        lines.append(f"{group:<8} {len(joints):>3}  {shown}")
+    problems = check_urdf(LEO_URDF)
+    lines += ["", f"total mass: {model.body_mass.sum():.2f} kg",
+              f"URDF check ({LEO_URDF.name}): {'ok' if not problems else '; '.join(problems)}"]
+    return "\n".join(lines)
+
+
+def snapshot(out: Path, camera: str, buttons: Sequence[ButtonSpec], size: str) -> Path:
+    """Render one still of Leo in its ready pose at the buttons."""
+    world = World(tuple(buttons))
+    renderer = FrameRenderer(world.model, check_camera(camera), parse_size(size))
+    frame = renderer.render(world.data)
+    renderer.close()
+    save_png(frame, out)
+    return out
+
+
+def _describe(args: argparse.Namespace) -> int:
+    print(describe())
+    return 0
+
+
+def _snapshot(args: argparse.Namespace) -> int:
+    buttons = parse_buttons(args.buttons)
+    print(f"wrote {snapshot(Path(args.out), args.camera, buttons, args.size)}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="leo", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    sub.add_parser("describe", help="the joint table, actuators and URDF check").set_defaults(
+        run=_describe
+    )
+    snap = sub.add_parser("snapshot", help="render a still frame offscreen")
+    snap.add_argument("--out", required=True, help="PNG file to write")
+    snap.add_argument("--camera", default="front", help=f"one of {', '.join(CAMERAS)}")
+    snap.add_argument("--buttons", default="red:OFF,green:ON,blue:OFF",
+                      help="colour:state list, Leo's left first (2 to 5)")
+    snap.add_argument("--size", default="640x480", help="WIDTHxHEIGHT")
+    snap.set_defaults(run=_snapshot)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the `leo` command; bad input exits 2 with the argument and the reason."""
+    args = build_parser().parse_args(argv)
+    run: Callable[[argparse.Namespace], int] = args.run
+    try:
+        return run(args)
+    except (UsageError, RenderError) as error:
+        print(f"leo {args.command}: {error}", file=sys.stderr)
+        return 2
+    except LeoError as error:
+        print(f"leo {args.command}: {error}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    np.set_printoptions(precision=4)
+    sys.exit(main())

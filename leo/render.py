@@ -1,0 +1,62 @@
+"""Offscreen frames of a scene from one of its cameras."""
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from PIL import Image
+
+from leo.errors import LeoError
+
+CAMERAS = ("front", "leo_eye")
+
+
+class RenderError(LeoError):
+    """A frame cannot be rendered as asked."""
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """Width and height from "WxH", e.g. "640x480"."""
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise RenderError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 640x480") from None
+    if not (16 <= width <= 1920 and 16 <= height <= 1080):
+        raise RenderError(f"--size {text!r}: width 16..1920 and height 16..1080")
+    return width, height
+
+
+def check_camera(camera: str) -> str:
+    """The camera name, if the scene has it."""
+    if camera not in CAMERAS:
+        raise RenderError(f"--camera {camera!r}: unknown camera (known: {', '.join(CAMERAS)})")
+    return camera
+
+
+class FrameRenderer:
+    """Renders frames of one model from one camera at a fixed size.
+
+    The scene option turns off what costs much on a CPU renderer and adds little here
+    (shadows, reflections are already off in the scene's visual settings).
+    """
+
+    def __init__(self, model: mujoco.MjModel, camera: str = "front", size=(640, 480)) -> None:
+        self.camera = check_camera(camera)
+        width, height = size
+        model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
+        model.vis.global_.offheight = max(model.vis.global_.offheight, height)
+        self._renderer = mujoco.Renderer(model, height=height, width=width)
+
+    def render(self, data: mujoco.MjData) -> np.ndarray:
+        """An RGB frame (height, width, 3) of the current state."""
+        self._renderer.update_scene(data, camera=self.camera)
+        return self._renderer.render()
+
+    def close(self) -> None:
+        self._renderer.close()
+
+
+def save_png(frame: np.ndarray, path: Path) -> None:
+    """Write a frame as PNG, creating the folder."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(frame).save(path)

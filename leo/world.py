@@ -1,0 +1,136 @@
+"""The world of one trial: the scene, the buttons' latches and LEDs, and the fault model.
+
+A button's latch is driven only by its plunger's physical depth: pressed past
+``PRESS_DEPTH`` of its travel, it toggles its LED once; it re-arms only after rising above
+``RELEASE_DEPTH``. A fault makes a full press fail to toggle, as the paper's buttons
+occasionally did. Leo's joint state carries over from one trial's world to the next.
+"""
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from description.scene import PLUNGER_TRAVEL, build_scene, led_on_material
+from leo.scenario import ButtonSpec
+
+PRESS_DEPTH = 0.7
+"""Share of the travel past which a press toggles the LED."""
+RELEASE_DEPTH = 0.3
+"""Share of the travel above which the latch re-arms."""
+LEO_DOFS = 65
+
+
+@dataclass(frozen=True)
+class PressEvent:
+    """One full press of a button, and whether it toggled the LED."""
+
+    time: float
+    button: int
+    lit: bool
+    failed: bool
+
+
+class FaultModel:
+    """Decides which of Leo's presses in a trial fail to toggle their button.
+
+    Args:
+        rate: Probability that any press fails.
+        seed: Seed of the draws, so a trial's faults are reproducible.
+        fail_presses: 1-based numbers of the trial's presses that fail whatever the draw.
+    """
+
+    def __init__(self, rate: float = 0.0, seed: int = 0, fail_presses: Sequence[int] = ()):
+        self.rate = rate
+        self.fail_presses = frozenset(fail_presses)
+        self._rng = np.random.default_rng(seed)
+
+    def fails(self, press_number: int) -> bool:
+        """Whether the press with this 1-based number in the trial fails."""
+        draw = self._rng.random()
+        return press_number in self.fail_presses or draw < self.rate
+
+
+@dataclass
+class LeoState:
+    """Leo's joint positions and velocities, carried from one trial's world to the next."""
+
+    qpos: np.ndarray
+    qvel: np.ndarray
+
+
+@dataclass
+class _Latch:
+    on: bool
+    armed: bool = True
+
+
+@dataclass
+class World:
+    """The simulated scene of one trial and its buttons' latches.
+
+    Call :meth:`on_step` after every physics step (the control runner does so).
+    """
+
+    buttons: tuple[ButtonSpec, ...]
+    faults: FaultModel = field(default_factory=FaultModel)
+    leo_state: LeoState | None = None
+
+    def __post_init__(self) -> None:
+        self.model = build_scene([b.color for b in self.buttons])
+        self.data = mujoco.MjData(self.model)
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key("ready").id)
+        if self.leo_state is not None:
+            self.data.qpos[:LEO_DOFS] = self.leo_state.qpos
+            self.data.qvel[:LEO_DOFS] = self.leo_state.qvel
+        mujoco.mj_forward(self.model, self.data)
+        self._plunger_qpos = np.array(
+            [self.model.joint(f"button{i}_plunger").qposadr[0] for i in range(len(self.buttons))]
+        )
+        self._leds = [self.model.geom(f"button{i}_led").id for i in range(len(self.buttons))]
+        self._led_off = [self.model.geom_matid[g] for g in self._leds]
+        self._led_on = [
+            mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_MATERIAL, led_on_material(i))
+            for i in range(len(self.buttons))
+        ]
+        self._latches = [_Latch(on=b.on) for b in self.buttons]
+        self.presses: list[PressEvent] = []
+        for i in range(len(self.buttons)):
+            self._show(i)
+
+    @property
+    def n_buttons(self) -> int:
+        return len(self.buttons)
+
+    def depth(self, button: int) -> float:
+        """How far the plunger is down, as a share of its travel (0 up, 1 fully down)."""
+        return float(-self.data.qpos[self._plunger_qpos[button]] / PLUNGER_TRAVEL)
+
+    def is_on(self, button: int) -> bool:
+        """The latch's state: whether the button's LED is lit."""
+        return self._latches[button].on
+
+    def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Advance every latch from its plunger's depth after a physics step."""
+        for i, latch in enumerate(self._latches):
+            depth = self.depth(i)
+            if latch.armed and depth > PRESS_DEPTH:
+                latch.armed = False
+                failed = self.faults.fails(len(self.presses) + 1)
+                if not failed:
+                    latch.on = not latch.on
+                    self._show(i)
+                self.presses.append(PressEvent(data.time, i, latch.on, failed))
+            elif not latch.armed and depth < RELEASE_DEPTH:
+                latch.armed = True
+
+    def leo(self) -> LeoState:
+        """Leo's joint state now, to carry into the next trial's world."""
+        return LeoState(self.data.qpos[:LEO_DOFS].copy(), self.data.qvel[:LEO_DOFS].copy())
+
+    def _show(self, button: int) -> None:
+        on = self._latches[button].on
+        self.model.geom_matid[self._leds[button]] = (
+            self._led_on[button] if on else self._led_off[button]
+        )
