@@ -9,7 +9,7 @@
     <headlight diffuse="0.55 0.55 0.55" ambient="0.35 0.35 0.35" specular="0 0 0"/>
     <rgba haze="0.15 0.25 0.35 1"/>
     <global azimuth="150" elevation="-20" offwidth="1280" offheight="720"/>
-    <quality shadowsize="0"/>
+    <quality shadowsize="0" offsamples="0" numslices="16" numstacks="12"/>
   </visual>
 
   <asset>
@@ -17,8 +17,7 @@
       width="512" height="3072"/>
     <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.32 0.3 0.28"
       rgb2="0.26 0.24 0.22" markrgb="0.5 0.5 0.5" width="300" height="300"/>
-    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5"
-      reflectance="0.1"/>
+    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5"/>
     <texture type="2d" name="wood" builtin="flat" mark="random" random="0.2" rgb1="0.55 0.42 0.3"
       markrgb="0.48 0.36 0.25" width="256" height="256"/>
     <material name="wood" texture="wood" texrepeat="4 4" specular="0.2"/>

@@ -54,10 +54,11 @@ class FaultModel:
 
 @dataclass
 class LeoState:
-    """Leo's joint positions and velocities, carried from one trial's world to the next."""
+    """Leo's joint positions and velocities and the sim clock, carried to the next trial."""
 
     qpos: np.ndarray
     qvel: np.ndarray
+    time: float
 
 
 @dataclass
@@ -84,6 +85,7 @@ class World:
         if self.leo_state is not None:
             self.data.qpos[:LEO_DOFS] = self.leo_state.qpos
             self.data.qvel[:LEO_DOFS] = self.leo_state.qvel
+            self.data.time = self.leo_state.time
         mujoco.mj_forward(self.model, self.data)
         self._plunger_qpos = np.array(
             [self.model.joint(f"button{i}_plunger").qposadr[0] for i in range(len(self.buttons))]
@@ -127,7 +129,8 @@ class World:
 
     def leo(self) -> LeoState:
         """Leo's joint state now, to carry into the next trial's world."""
-        return LeoState(self.data.qpos[:LEO_DOFS].copy(), self.data.qvel[:LEO_DOFS].copy())
+        data = self.data
+        return LeoState(data.qpos[:LEO_DOFS].copy(), data.qvel[:LEO_DOFS].copy(), data.time)
 
     def _show(self, button: int) -> None:
         on = self._latches[button].on

@@ -1,0 +1,84 @@
+"""What Leo perceives: one belief per object, read off the simulation.
+
+A belief is the learner's feature dict (``type``, ``color``, ``location``, ``state`` and, once
+taught, ``label``); the metric pose is kept apart for control. The teacher's pointing is
+resolved from the arm's ray in the physics state, never from a slot number.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from leo.world import World
+
+POINTING_CONE = np.radians(12.0)
+"""Half-angle of the cone around the teacher's pointing ray that a referent must lie in."""
+_MIDDLE = 0.02
+_FAR = 0.1
+
+
+def location_word(y: float) -> str:
+    """A location word for a lateral offset from Leo's midline (+y is Leo's left)."""
+    side = "left" if y > 0 else "right"
+    if abs(y) < _MIDDLE:
+        return "middle"
+    return f"far-{side}" if abs(y) > _FAR else side
+
+
+def object_id(button: int) -> str:
+    """The learner's id of a button within one trial."""
+    return f"button{button}"
+
+
+def button_of(object_id_: str) -> int:
+    """The slot index of a button's object id."""
+    return int(object_id_.removeprefix("button"))
+
+
+@dataclass
+class Perception:
+    """Leo's view of one trial's world: beliefs, poses, labels and the teacher's pointing."""
+
+    world: World
+    labels: dict[int, str] = field(default_factory=dict)
+
+    def beliefs(self) -> dict[str, dict[str, str]]:
+        """One feature dict per button, keyed by object id."""
+        return {object_id(i): self.belief(i) for i in range(self.world.n_buttons)}
+
+    def belief(self, button: int) -> dict[str, str]:
+        """The features of one button, as perceived now."""
+        features = {
+            "type": "button",
+            "color": self.world.buttons[button].color,
+            "location": location_word(self.cap_top(button)[1]),
+            "state": "ON" if self.world.is_on(button) else "OFF",
+        }
+        if button in self.labels:
+            features["label"] = self.labels[button]
+        return features
+
+    def cap_top(self, button: int) -> np.ndarray:
+        """World position of the top centre of a button's cap."""
+        return self.world.data.site(f"button{button}_cap_top").xpos.copy()
+
+    def teacher_face(self) -> np.ndarray:
+        """World position of the teacher's face."""
+        return self.world.data.site("teacher_face").xpos.copy()
+
+    def label(self, button: int, name: str) -> None:
+        """Remember the name the teacher gave a button."""
+        self.labels[button] = name
+
+    def pointed_button(self, cone: float = POINTING_CONE) -> int | None:
+        """The button nearest the teacher's pointing ray, if one lies within the cone."""
+        body = self.world.data.body("teacher_arm")
+        origin = body.xpos
+        direction = body.xmat.reshape(3, 3)[:, 0]
+        best, best_angle = None, cone
+        for i in range(self.world.n_buttons):
+            to_cap = self.cap_top(i) - origin
+            angle = np.arccos(np.clip(direction @ to_cap / np.linalg.norm(to_cap), -1.0, 1.0))
+            if angle < best_angle:
+                best, best_angle = i, angle
+        return best

@@ -1,0 +1,83 @@
+"""The teacher across the table: a body that points, a script, and an automatic judge.
+
+The scripted teacher says a trial's ``say`` list. The automatic teacher of
+``feedback = "auto"`` judges the world against the scenario's ground-truth goal after Leo's
+attempt: "Good!", or "Not quite" and then it leads Leo through what remains, pointing at each
+button still wrong and asking Leo to press it, and closes with "Good!".
+"""
+
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+
+from leo.scenario import GoalSpec, Utterance
+from leo.world import World
+
+_REST_QUAT = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])  # arm hangs down
+
+
+class TeacherBody:
+    """The teacher's mocap head and pointing arm in one trial's world."""
+
+    def __init__(self, world: World) -> None:
+        self._data = world.data
+        self._world = world
+        self._arm = world.model.body("teacher_arm").mocapid[0]
+
+    def point_at(self, button: int) -> None:
+        """Aim the arm's ray (its x axis) at a button's cap."""
+        origin = self._data.mocap_pos[self._arm]
+        target = self._data.site(f"button{button}_cap_top").xpos
+        self._data.mocap_quat[self._arm] = _quat_x_towards(target - origin)
+        mujoco.mj_kinematics(self._world.model, self._data)
+
+    def rest(self) -> None:
+        """Let the arm hang by the teacher's side."""
+        self._data.mocap_quat[self._arm] = _REST_QUAT
+        mujoco.mj_kinematics(self._world.model, self._data)
+
+
+def _quat_x_towards(direction: np.ndarray) -> np.ndarray:
+    """A quaternion (wxyz) turning the x axis onto a direction, with no roll."""
+    d = direction / np.linalg.norm(direction)
+    yaw = np.arctan2(d[1], d[0])
+    pitch = -np.arcsin(d[2])
+    qz = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
+    qy = np.array([np.cos(pitch / 2), 0.0, np.sin(pitch / 2), 0.0])
+    quat = np.zeros(4)
+    mujoco.mju_mulQuat(quat, qz, qy)
+    return quat
+
+
+class AutoTeacher:
+    """The automatic teacher of one attempt: judges, then leads Leo through what remains.
+
+    Call :meth:`next_line` with the world's beliefs after each of Leo's turns; it returns the
+    next thing to say, or None once it has closed with "Good!". A button that stays wrong
+    after ``max_asks`` requests is given up on, so a faulty button cannot loop forever.
+    """
+
+    def __init__(self, goal: GoalSpec, max_asks: int = 3) -> None:
+        self.goal = goal
+        self.max_asks = max_asks
+        self.led = False
+        self._asks: dict[int, int] = {}
+        self._done = False
+
+    def next_line(self, beliefs: Sequence[dict[str, str]]) -> Utterance | None:
+        """What the teacher says next, judging the world as it is now."""
+        if self._done:
+            return None
+        remaining = [
+            i for i in self.goal.remaining(beliefs) if self._asks.get(i, 0) < self.max_asks
+        ]
+        if not self.led and remaining:
+            self.led = True
+            return Utterance("Not quite")
+        if remaining:
+            button = remaining[0]
+            self._asks[button] = self._asks.get(button, 0) + 1
+            return Utterance("Press this", point=button)
+        self._done = True
+        return Utterance("Good!")

@@ -1,0 +1,141 @@
+"""Offscreen video of a teaching session, stamped with sim time and burned-in captions.
+
+Frames are taken at a steady rate of sim time (one every ``1/fps`` s, from the session's
+first physics step to its last), so the video's length equals the session's sim time. The
+captions show the teacher's current words, Leo's current cue, the trial, and the best
+hypothesis with its confidence as a bar; the first seconds carry a title card over the
+scene. Encoding is H.264 through imageio-ffmpeg, with a tqdm progress bar on stderr.
+"""
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import imageio.v2 as imageio
+import mujoco
+import numpy as np
+from PIL import Image, ImageDraw, ImageFont
+from tqdm import tqdm
+
+from leo.errors import LeoError
+from leo.render import FrameRenderer
+
+TITLE_SECONDS = 2.5
+"""How long the title card stays over the opening frames (s of sim time)."""
+
+
+class VideoError(LeoError):
+    """The video cannot be written as asked."""
+
+
+@dataclass
+class Captions:
+    """What the frames say; the agent updates it as the session goes."""
+
+    title: str = ""
+    subtitle: str = ""
+    trial: str = ""
+    teacher: str = ""
+    leo: str = ""
+    hypothesis: str = ""
+    confidence: float | None = None
+
+
+def check_writable(path: Path) -> None:
+    """Fail now, not after the simulation, if the video cannot be written at this path."""
+    if path.suffix.lower() != ".mp4":
+        raise VideoError(f"--video {path}: the file must end in .mp4")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with open(path, "wb"):
+            pass
+    except OSError as error:
+        raise VideoError(f"--video {path}: cannot write there ({error.strerror})") from None
+
+
+class VideoRecorder:
+    """Renders a frame every ``1/fps`` s of sim time and encodes the video.
+
+    Args:
+        path: The .mp4 file to write.
+        camera: The scene camera to film from.
+        size: Width and height in pixels (multiples of 16 encode without resizing).
+        fps: Frames per second of sim time.
+    """
+
+    def __init__(self, path: Path, camera: str, size: tuple[int, int], fps: int) -> None:
+        check_writable(path)
+        self.path = path
+        self.camera = camera
+        self.size = size
+        self.fps = fps
+        self.captions = Captions()
+        self.frames = 0
+        self._renderer: FrameRenderer | None = None
+        self._writer = imageio.get_writer(
+            path, fps=fps, codec="libx264", quality=7, macro_block_size=16,
+            pixelformat="yuv420p", ffmpeg_log_level="error",
+        )
+        self._progress = tqdm(desc="rendering", unit="frame", leave=False)
+        self._font = ImageFont.load_default(size=max(12, size[1] // 30))
+        self._big = ImageFont.load_default(size=max(18, size[1] // 14))
+
+    def use(self, model: mujoco.MjModel) -> None:
+        """Film a new trial's scene from here on."""
+        if self._renderer is not None:
+            self._renderer.close()
+        self._renderer = FrameRenderer(model, self.camera, self.size)
+
+    def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Take every frame whose time has come; call after each physics step."""
+        while self.frames / self.fps <= data.time + 1e-9:
+            self._capture(data)
+
+    def close(self) -> None:
+        """Finish the file."""
+        if self._renderer is not None:
+            self._renderer.close()
+        self._writer.close()
+        self._progress.close()
+
+    def _capture(self, data: mujoco.MjData) -> None:
+        assert self._renderer is not None, "use() a model before recording"
+        frame = self._renderer.render(data)
+        self._writer.append_data(self._caption(frame, self.frames / self.fps))
+        self.frames += 1
+        self._progress.update()
+
+    def _caption(self, frame: np.ndarray, time: float) -> np.ndarray:
+        image = Image.fromarray(frame).convert("RGBA")
+        overlay = Image.new("RGBA", image.size, (0, 0, 0, 0))
+        draw = ImageDraw.Draw(overlay)
+        width, height = image.size
+        line = self._font.size + 6
+        c = self.captions
+        draw.rectangle((0, 0, width, line + 4), fill=(0, 0, 0, 150))
+        draw.text((8, 4), f"{c.trial}   t = {time:5.1f} s", font=self._font, fill="white")
+        if c.hypothesis:
+            self._confidence_bar(draw, width, line, c)
+        bottom = height - 2 * line - 8
+        draw.rectangle((0, bottom, width, height), fill=(0, 0, 0, 150))
+        draw.text((8, bottom + 4), f"Teacher: {c.teacher}", font=self._font,
+                  fill=(255, 230, 150, 255))
+        draw.text((8, bottom + 4 + line), f"Leo: {c.leo}", font=self._font,
+                  fill=(170, 220, 255, 255))
+        if time < TITLE_SECONDS:
+            draw.rectangle((0, 0, width, height), fill=(10, 15, 25, 215))
+            draw.text((width // 2, height // 2 - line), c.title, font=self._big, fill="white",
+                      anchor="mm")
+            draw.text((width // 2, height // 2 + line), c.subtitle, font=self._font,
+                      fill=(220, 220, 220, 255), anchor="mm")
+        return np.asarray(Image.alpha_composite(image, overlay).convert("RGB"))
+
+    def _confidence_bar(self, draw: ImageDraw.ImageDraw, width: int, line: int,
+                        c: Captions) -> None:
+        bar_w = width // 6
+        x1 = width - bar_w - 8
+        text = f"{c.hypothesis}"
+        draw.text((x1 - 8, 4), text, font=self._font, fill="white", anchor="ra")
+        draw.rectangle((x1, 6, x1 + bar_w, line - 2), outline="white")
+        if c.confidence is not None:
+            fill = (90, 200, 90, 255) if c.confidence >= 0.5 else (230, 170, 60, 255)
+            draw.rectangle((x1, 6, x1 + int(bar_w * c.confidence), line - 2), fill=fill)
