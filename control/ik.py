@@ -22,7 +22,7 @@ from description.joints import GROUP_OF, JOINT_NAMES
 
 SOLVERS = ("daqp", "osqp", "quadprog")
 """QP back ends the IK accepts."""
-DEFAULT_SOLVER = "daqp"
+DEFAULT_SOLVER = "quadprog"
 """The fastest solver on the press task set (`bench_ik`)."""
 
 IK_SPEED: dict[str, float] = {
@@ -377,3 +377,71 @@ class IK:
 
     def _met(self, targets: Sequence[Target]) -> bool:
         return all(t.residual(self.configuration) <= t.tolerance for t in targets if t.required)
+
+
+# Benchmarks for `leo bench`: per-tick wall times (s) of the press task set.
+
+BENCH_COLORS = ("red", "green", "blue")
+"""The scene the IK benchmarks solve in."""
+BENCH_BUTTON = 0
+"""The button whose press the benchmarks solve."""
+
+
+def bench_ik(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[float]:
+    """IK ticks of the press task set on the reduced model (one arm and its index finger)."""
+    return _bench_press_ticks("reduced", solver, samples)
+
+
+def bench_ik_stock(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[float]:
+    """The same ticks with stock mink: the full model, all 65 joints free."""
+    return _bench_press_ticks("stock", solver, samples)
+
+
+def bench_ik_frozen(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[float]:
+    """The same ticks on the full model with mink's DofFreezingTask holding the other joints."""
+    return _bench_press_ticks("frozen", solver, samples)
+
+
+def _bench_press_ticks(mode: str, solver: str, samples: int) -> list[float]:
+    import time  # noqa: PLC0415
+
+    from description.scene import PLUNGER_TRAVEL, build_scene  # noqa: PLC0415
+
+    scene = build_scene(BENCH_COLORS)
+    data = mujoco.MjData(scene)
+    mujoco.mj_resetDataKeyframe(scene, data, scene.key("ready").id)
+    mujoco.mj_kinematics(scene, data)
+    top = data.site(f"button{BENCH_BUTTON}_cap_top").xpos.copy()
+    side = "l" if top[1] > 0 else "r"
+    arm = (*_arm(side), f"index_flex_{side}", f"index_curl_{side}")
+    hand = hand_geoms(scene, side)
+    others = tuple(g for g in obstacle_geoms(scene) if not g.startswith(f"button{BENCH_BUTTON}_"))
+    avoid = [(hand, others), (hand, body_geoms(scene))]
+    free = arm if mode == "reduced" else JOINT_NAMES
+    solver_ik = IK(scene, data.qpos, free, avoid, IKOptions(solver=solver), mode == "reduced")
+    constraints = []
+    if mode == "frozen":
+        model = solver_ik.reduced.model
+        frozen = [model.joint(j).dofadr[0] for j in JOINT_NAMES if j not in arm]
+        constraints = [mink.DofFreezingTask(model, frozen)]
+    tip = f"index_tip_{side}"
+    press = top + (0.0, 0.0, -PLUNGER_TRAVEL - 0.002)
+    tasks = [reach(tip, press).task, align(tip, (0.0, 0.0, -1.0)).task, solver_ik.posture]
+    config = solver_ik.configuration
+    q_start = config.q
+    opts = solver_ik.options
+    times = []
+    for _ in range(samples + 1):
+        config.update(q_start)
+        start = time.perf_counter()
+        vel = mink.solve_ik(
+            config, tasks, opts.dt, solver, damping=opts.damping, limits=solver_ik.limits,
+            constraints=constraints,
+        )
+        config.integrate_inplace(vel, opts.dt)
+        times.append(time.perf_counter() - start)
+    return times[1:]
+
+
+def _arm(side: str) -> tuple[str, ...]:
+    return tuple(j for j in JOINT_NAMES if GROUP_OF[j] == "arms" and j.endswith(f"_{side}"))

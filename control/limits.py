@@ -89,7 +89,7 @@ class Limits:
     def scaled(self, factor: float) -> "Limits":
         """The same joints moving `factor` times as fast (velocity, acceleration and jerk scaled
         so that the time-optimal profile is stretched in time by 1/factor)."""
-        if not 0.0 < factor:
+        if not factor > 0.0:
             raise LimitsError(f"speed factor must be positive, got {factor}")
         return Limits(
             names=self.names,

@@ -1,1 +1,86 @@
-"""learning."""
+"""learning: the socially guided task learner of Lockerd & Breazeal, and its Q-learning baseline.
+
+Pure Python (+ numpy for Q-learning); it knows nothing of the robot, so any robot that can
+describe its world as object beliefs and carry out named primitive actions can use it.
+
+World states
+    ``World``: ``{object_id: {feature: value}}``, e.g. ``{"button0": {"type": "button",
+    "color": "red", "location": "left", "state": "OFF"}}``. Ids are stable within a trial only;
+    everything learned is in features. ``label(world, object_id, name) -> world`` names an
+    object ("This is button A"): it gains the feature ``label=name``, usable as a criterion.
+
+Actions
+    ``Action(name, target=None)``: a primitive action request or record ("press", "point",
+    "look"), ``target`` an object id of the current world.
+
+The learner, ``TaskLearner(tasks=(), max_attempts=3)``
+    ``begin(name, world)``                 "Let's learn X" (for a known X: a new example of it;
+                                           inside another lesson: a sub-task of it)
+    ``record_action(action, before, after)`` an action the teacher led the robot through
+    ``record_subtask(name)``               a known task done as a step ("Do buttons-on")
+    ``end(world, name=None) -> dict``      "X is done": example -> hypotheses; X's summary
+    ``knows(name) -> bool``, ``task(name) -> Task``, ``tasks`` (read-only mapping)
+    ``best(name) -> (Hypothesis, confidence)``; confidence < .5 means act tentatively
+    ``summary(name) -> dict``              {"task", "best_hypothesis": {"executable", "kind",
+                                           "goal", "expectation", "coverage", "subtasks", ...},
+                                           "confidence", "tentative", "examples", "hypotheses"}
+    ``execute(name, world) -> Execution``  "Do X"
+    ``good(world=None) -> dict | None``    "Good!": the attempt (or refinement) becomes an example
+    ``not_quite(world=None)``              "Not quite": record_action the rest, then good()
+    ``end_refinement(world=None) -> dict`` close a refinement explicitly
+    ``teaching``, ``refining``, ``awaiting_feedback``: where the dialog stands
+    ``save(path)``, ``TaskLearner.load(path)``: JSON, versioned, atomic; TaskFileError if bad
+
+Execution (focus stack)
+    ``Execution.next(world) -> Action | None``: the next primitive for the world as it is now;
+    None when done. ``actions``, ``gave_up: list[GiveUp]`` (target, action, attempts, message),
+    ``achieved``, ``confidence``, ``tentative``, ``hypothesis``, ``done``.
+
+Q-learning baseline (``learning.qlearning``)
+    ``run_table(runs=25, seed=0, alpha=ALPHA, gamma=GAMMA) -> dict``, ``sweep(...) ->
+    list[dict]``, ``format_table(result) -> str``, ``format_sweep(results) -> str``.
+
+Scale (``learning.bench``)
+    ``expansion_benchmark(k, examples=10) -> seconds``.
+"""
+
+from learning.action import Action
+from learning.errors import (
+    ExecutionError,
+    LearningError,
+    NotConvergedError,
+    TaskFileError,
+    TeachingError,
+    UnknownTaskError,
+)
+from learning.executable import AbstractAction, PrimitiveStep, SubtaskStep
+from learning.execution import MAX_ATTEMPTS, Execution, GiveUp
+from learning.goal import Goal, GoalBelief, GoalKind
+from learning.hypothesis import Hypothesis
+from learning.learner import TaskLearner
+from learning.task import Task
+from learning.world import World, label
+
+__all__ = [
+    "MAX_ATTEMPTS",
+    "AbstractAction",
+    "Action",
+    "Execution",
+    "ExecutionError",
+    "GiveUp",
+    "Goal",
+    "GoalBelief",
+    "GoalKind",
+    "Hypothesis",
+    "LearningError",
+    "NotConvergedError",
+    "PrimitiveStep",
+    "SubtaskStep",
+    "Task",
+    "TaskFileError",
+    "TaskLearner",
+    "TeachingError",
+    "UnknownTaskError",
+    "World",
+    "label",
+]

@@ -6,6 +6,10 @@ Common Goal Belief (CGB), and every combination of its features that keeps an ex
 becomes a hypothesis "apply the GTA until this belief holds". Otherwise (just-do-it, mixed
 actions or sub-tasks, or nothing in common to expect) the example yields one hypothesis: its
 steps as recorded, with the goal observed.
+
+A CGB of k features stands for up to 2^k hypotheses, so an :class:`Expansion` keeps the GTA and
+the CGB and lets the task (:meth:`learning.task.Task.add_example`) build only the hypotheses it
+does not have yet.
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from learning.executable import AbstractAction, PrimitiveStep, SubtaskStep
-from learning.goal import Goal, GoalKind, combinations, common_goal_belief, infer_goal
+from learning.goal import Goal, GoalBelief, GoalKind, combinations, common_goal_belief, infer_goal
 from learning.hypothesis import Hypothesis
 from learning.world import World
 
@@ -28,6 +32,27 @@ class Example:
     steps: tuple[PrimitiveStep | SubtaskStep, ...]
 
 
+@dataclass(frozen=True)
+class Expansion:
+    """The hypotheses one example supports: the GTA over each combination of the CGB's
+    features, or else the single ``literal`` hypothesis."""
+
+    literal: Hypothesis | None = None
+    action: str | None = None
+    cgb: GoalBelief | None = None
+
+    def hypotheses(self) -> list[Hypothesis]:
+        """Every hypothesis of the expansion, built (the most specific first)."""
+        if self.literal is not None:
+            return [self.literal]
+        return [generalized(self.action, GoalBelief(c, e)) for c, e in combinations(self.cgb)]
+
+
+def generalized(action: str, belief: GoalBelief) -> Hypothesis:
+    """The hypothesis "apply ``action`` until ``belief`` holds"."""
+    return Hypothesis((AbstractAction(action),), Goal.state_change((belief,)))
+
+
 def generalized_action(steps: Sequence[PrimitiveStep | SubtaskStep]) -> str | None:
     """The GTA: the primitive all steps share, if every step is that primitive on an object.
 
@@ -39,17 +64,12 @@ def generalized_action(steps: Sequence[PrimitiveStep | SubtaskStep]) -> str | No
     return names.pop() if len(names) == 1 else None
 
 
-def expand(example: Example) -> list[Hypothesis]:
-    """The hypotheses consistent with one example, each once."""
+def expand(example: Example) -> Expansion:
+    """The hypotheses consistent with one example."""
     goal = infer_goal(example.start, example.end)
     action = generalized_action(example.steps)
     if goal.kind is GoalKind.STATE_CHANGE and action is not None:
-        executables = (AbstractAction(action),)
         cgb = common_goal_belief(goal.beliefs)
-        hypotheses = [
-            Hypothesis(executables, Goal.state_change((belief,)))
-            for belief in combinations(cgb)
-        ]
-        if hypotheses:
-            return hypotheses
-    return [Hypothesis(example.steps, goal)]
+        if cgb.expectation:
+            return Expansion(action=action, cgb=cgb)
+    return Expansion(literal=Hypothesis(example.steps, goal))

@@ -30,25 +30,23 @@ class GoalKind(StrEnum):
     JUST_DO_IT = "just-do-it"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class GoalBelief:
     """Criteria features that pick objects out, expectation features they must come to show."""
 
     criteria: Features
     expectation: Features = frozenset()
+    specificity: int = field(init=False, repr=False, compare=False)
+    """How many features the belief constrains; the prior prefers more."""
     _hash: int = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        # Hypotheses are merged by goal in dicts, up to 2^k of them per example: hash once.
+        # Up to 2^k beliefs per example are built and merged in dicts: count and hash once.
+        object.__setattr__(self, "specificity", len(self.criteria) + len(self.expectation))
         object.__setattr__(self, "_hash", hash((self.criteria, self.expectation)))
 
     def __hash__(self) -> int:
         return self._hash
-
-    @property
-    def specificity(self) -> int:
-        """How many features the belief constrains; the prior prefers more."""
-        return len(self.criteria) + len(self.expectation)
 
     def matches(self, belief: ObjectBelief) -> bool:
         """Whether one object meets the criteria."""
@@ -76,7 +74,7 @@ class GoalBelief:
         return dict(sorted(self.criteria | self.expectation))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Goal:
     """A goal: its kind and its goal beliefs (one per changed object, or one for just-do-it)."""
 
@@ -87,7 +85,7 @@ class Goal:
     _hash: int = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "specificity", sum(b.specificity for b in self.beliefs))
+        object.__setattr__(self, "specificity", sum([b.specificity for b in self.beliefs]))
         object.__setattr__(self, "_hash", hash((self.kind, self.beliefs)))
 
     def __hash__(self) -> int:
@@ -162,13 +160,15 @@ def _all_subsets(items: Features) -> list[Features]:
     ]
 
 
-def combinations(belief: GoalBelief) -> list[GoalBelief]:
-    """Every sub-belief of ``belief`` that keeps at least one expectation feature, itself first.
+def combinations(belief: GoalBelief) -> list[tuple[Features, Features]]:
+    """Every sub-belief of ``belief`` that keeps an expectation feature, as (criteria,
+    expectation) pairs, ``belief`` itself first; ``GoalBelief(*pair)`` makes one a belief.
 
     Of the 2^k subsets of the k features, those without an expectation feature are left out: they
     expect no change, so they cannot be the goal of a state change (and would hold everywhere).
-    With c criteria and e expectation features that leaves 2^c * (2^e - 1) beliefs.
+    With c criteria and e expectation features that leaves 2^c * (2^e - 1) sub-beliefs. Pairs, not
+    beliefs, so that a task can count coverage without building the beliefs it already has.
     """
     criteria = _all_subsets(belief.criteria)
     expectations = [e for e in _all_subsets(belief.expectation) if e]
-    return [GoalBelief(c, e) for e in expectations for c in criteria]
+    return [(c, e) for e in expectations for c in criteria]

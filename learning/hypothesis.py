@@ -13,7 +13,7 @@ from learning.goal import Goal
 from learning.world import World
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Hypothesis:
     """One candidate representation of a task: what to execute and what must hold after."""
 

@@ -2,27 +2,53 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections import Counter
 from dataclasses import dataclass, field
 
 from learning.choice import TENTATIVE_BELOW, choose, posterior
+from learning.expansion import Expansion, generalized
+from learning.goal import GoalBelief, combinations
 from learning.hypothesis import Hypothesis
+from learning.world import Features
 
 
 @dataclass
 class Task:
     """A named task: how many examples it has had, and for each hypothesis how many of them
-    were consistent with it (its coverage)."""
+    were consistent with it (its coverage), in the order the hypotheses were first seen."""
 
     name: str
     examples: int = 0
-    coverage: dict[Hypothesis, int] = field(default_factory=dict)
+    coverage: Counter[Hypothesis] = field(default_factory=Counter)
+    _generalized: dict[str, dict[tuple[Features, Features], Hypothesis]] = field(
+        init=False, repr=False, compare=False
+    )
 
-    def add_example(self, hypotheses: Iterable[Hypothesis]) -> None:
+    def __post_init__(self) -> None:
+        # Generalized hypotheses by action, then by (criteria, expectation): merging the 2^k
+        # combinations of an expansion then looks each up without building it first.
+        self.coverage = Counter(self.coverage)
+        self._generalized = {}
+        for hypothesis in self.coverage:
+            if hypothesis.generalized:
+                (belief,) = hypothesis.goal.beliefs
+                index = self._generalized.setdefault(hypothesis.executables[0].action, {})
+                index[belief.criteria, belief.expectation] = hypothesis
+
+    def add_example(self, expansion: Expansion) -> None:
         """Merge one example's expansion: known hypotheses gain coverage, new ones join."""
         self.examples += 1
-        for hypothesis in dict.fromkeys(hypotheses):
-            self.coverage[hypothesis] = self.coverage.get(hypothesis, 0) + 1
+        if expansion.literal is not None:
+            self.coverage[expansion.literal] += 1
+            return
+        index = self._generalized.setdefault(expansion.action, {})
+        pairs = combinations(expansion.cgb)
+        found = list(map(index.get, pairs))
+        if None in found:
+            for position, pair in enumerate(pairs):
+                if found[position] is None:
+                    found[position] = index[pair] = generalized(expansion.action, GoalBelief(*pair))
+        self.coverage.update(found)
 
     def best(self) -> tuple[Hypothesis, float]:
         """The hypothesis to execute next and its confidence."""

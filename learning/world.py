@@ -79,14 +79,20 @@ def label(world: World, object_id: str, name: FeatureValue) -> dict[str, dict[st
 
 
 def resolve(world: World, wanted: Features) -> str | None:
-    """The id of the object most like ``wanted`` (most equal features), or None if none shares any.
+    """The id of the object most like ``wanted``, or None if none shares a feature with it.
 
-    Used to find again, in a new world, the object a recorded action was done on. Ties go to the
-    object listed first.
+    Used to find again, in a new world, the object a recorded action was done on. Each equal
+    feature scores one, except an equal ``label``, which outweighs all the others together: a
+    name the teacher gave refers to one object. Ties go to the object listed first.
     """
+    label_weight = len(wanted) + 1
     best_id, best_score = None, 0
     for object_id, belief in world.items():
-        score = sum(1 for name, value in wanted if name in belief and belief[name] == value)
+        score = sum(
+            label_weight if name == LABEL else 1
+            for name, value in wanted
+            if name in belief and belief[name] == value
+        )
         if score > best_score:
             best_id, best_score = object_id, score
     return best_id

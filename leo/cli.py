@@ -1,7 +1,10 @@
-"""The `leo` command: describe the robot, render a still, and (later) teach, bench, compare."""
+"""The `leo` command: teach Leo in physics, list scenarios, compare Q-learning, bench, describe."""
 
 import argparse
+import json
+import os
 import sys
+import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -12,9 +15,18 @@ from description import LEO_URDF, LEO_XML
 from description.joints import JOINT_GROUPS
 from description.scene import COLORS, MAX_BUTTONS, MIN_BUTTONS
 from description.urdf import check_urdf
+from learning import qlearning
 from leo.errors import LeoError
 from leo.render import CAMERAS, FrameRenderer, RenderError, check_camera, parse_size, save_png
-from leo.scenario import ButtonSpec
+from leo.scenario import (
+    DEFAULT_SCENARIO,
+    ButtonSpec,
+    ScenarioError,
+    builtin_scenarios,
+    load_scenario,
+)
+from leo.session import Session
+from leo.video import VideoError, VideoRecorder, check_writable
 from leo.world import World
 
 
@@ -74,6 +86,81 @@ def snapshot(out: Path, camera: str, buttons: Sequence[ButtonSpec], size: str) -
     return out
 
 
+def write_json(path: Path, document: dict) -> None:
+    """Write a JSON file atomically: a crash mid-write leaves any old file whole."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            json.dump(document, f, indent=2)
+            f.write("\n")
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _check_report_path(path: Path) -> None:
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path.parent):
+            pass
+    except OSError as error:
+        raise UsageError(f"--report {path}: cannot write there ({error.strerror})") from None
+
+
+def _teach(args: argparse.Namespace) -> int:
+    scenario = load_scenario(args.scenario)
+    report_path = Path(args.report) if args.report else None
+    if report_path is not None:
+        _check_report_path(report_path)
+    video = None
+    if args.video:
+        check_camera(args.camera)
+        size = parse_size(args.size)
+        check_writable(Path(args.video))
+        video = VideoRecorder(Path(args.video), args.camera, size, args.fps)
+        video.captions.title = scenario.name
+        video.captions.subtitle = scenario.description
+    log = (lambda line: None) if args.quiet else print
+    session = Session(scenario, seed=args.seed, video=video, log=log)
+    try:
+        report = session.run()
+    finally:
+        if video is not None:
+            video.close()
+    if report_path is not None:
+        write_json(report_path, report)
+    if not args.quiet:
+        print(f"sim {report['sim_time_s']:.1f} s in {report['wall_time_s']:.1f} s wall "
+              f"({report['real_time_factor']}x real time)")
+    if video is not None:
+        print(f"video: {args.video} ({video.frames} frames)")
+    if report_path is not None:
+        print(f"report: {report_path}")
+    return 0
+
+
+def _scenarios(args: argparse.Namespace) -> int:
+    for scenario in builtin_scenarios():
+        print(f"{scenario.name:<20} {scenario.description}")
+    return 0
+
+
+def _qlearning(args: argparse.Namespace) -> int:
+    result = qlearning.run_table(runs=args.runs, seed=args.seed)
+    print(qlearning.format_table(result))
+    sweep = qlearning.sweep(runs=args.runs, seed=args.seed)
+    print()
+    print(qlearning.format_sweep(sweep))
+    if args.json:
+        write_json(Path(args.json), {**result, "sweep": sweep})
+        print(f"wrote {args.json}")
+    return 0
+
+
 def _describe(args: argparse.Namespace) -> int:
     print(describe())
     return 0
@@ -88,6 +175,23 @@ def _snapshot(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="leo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
+    teach = sub.add_parser("teach", help="run a teaching scenario in physics, headless")
+    teach.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO,
+                       help=f"a built-in name or a TOML file (default: {DEFAULT_SCENARIO})")
+    teach.add_argument("--seed", type=int, default=None, help="seed (default: the scenario's)")
+    teach.add_argument("--video", help="render the session offscreen to this .mp4")
+    teach.add_argument("--camera", default="front", help=f"one of {', '.join(CAMERAS)}")
+    teach.add_argument("--size", default="640x480", help="video WIDTHxHEIGHT")
+    teach.add_argument("--fps", type=int, default=30, help="video frames per second of sim time")
+    teach.add_argument("--report", help="write the JSON report here")
+    teach.add_argument("--quiet", action="store_true", help="no transcript on stdout")
+    teach.set_defaults(run=_teach)
+    sub.add_parser("scenarios", help="the built-in scenarios").set_defaults(run=_scenarios)
+    ql = sub.add_parser("qlearning", help="the paper's Table II beside ours")
+    ql.add_argument("--runs", type=int, default=25)
+    ql.add_argument("--seed", type=int, default=0)
+    ql.add_argument("--json", help="write the table here")
+    ql.set_defaults(run=_qlearning)
     sub.add_parser("describe", help="the joint table, actuators and URDF check").set_defaults(
         run=_describe
     )
@@ -107,7 +211,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     run: Callable[[argparse.Namespace], int] = args.run
     try:
         return run(args)
-    except (UsageError, RenderError) as error:
+    except (UsageError, RenderError, VideoError, ScenarioError) as error:
         print(f"leo {args.command}: {error}", file=sys.stderr)
         return 2
     except LeoError as error:

@@ -9,7 +9,6 @@ from description.scene import (
     SceneError,
     build_scene,
     build_spec,
-    slot_positions,
 )
 
 COLORS_5 = ["red", "green", "blue", "yellow", "red"]
@@ -79,7 +78,7 @@ def test_every_slot_is_within_reach_from_above() -> None:
         cap_top = data.site(f"button{i}_cap_top").xpos
         margins = []
         for shoulder, arm, hand in reach.values():
-            wrist_goal = cap_top + [0.0, 0.0, hand]
+            wrist_goal = cap_top + np.array([0.0, 0.0, hand])
             margins.append(arm - np.linalg.norm(wrist_goal - shoulder))
         assert max(margins) > 0.01, f"slot {i} is {-max(margins):.3f} m out of reach"
 
@@ -101,7 +100,7 @@ def test_mocap_finger_presses_the_cap_full_travel_and_the_spring_returns_it() ->
     data0 = mujoco.MjData(model0)
     mujoco.mj_forward(model0, data0)
     cap_top = data0.site("button1_cap_top").xpos.copy()
-    start = cap_top + [0.0, 0.0, 0.03]
+    start = cap_top + np.array([0.0, 0.0, 0.03])
     _add_mocap_finger(spec, start)
     model = spec.compile()
     data = mujoco.MjData(model)

@@ -1,0 +1,398 @@
+"""Execute a joint reference in a MuJoCo scene with the tracking controller, and log it.
+
+Every physics step: sample the reference at the sim time, tick the tracker, mj_step, then call
+the caller's `on_step` (the world's button latch lives outside control and is driven from
+there). The log holds what tests and the world need: joint and task errors over time, torques,
+Leo's contacts with the world, and each button's plunger travel.
+"""
+
+import math
+import re
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from control.dynamics import Dynamics
+from control.errors import ControlError
+from control.limits import N_JOINTS, joint_limits
+from control.tracking import Tracker
+from control.trajectory import JointTrajectory, Motion, Part, plan
+from description.scene import PLUNGER_TRAVEL, build_scene
+
+StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
+"""Called after every mj_step with the model and the data."""
+
+START_TOLERANCE = math.radians(3.0)
+"""Largest gap (rad) allowed between the reference's start and Leo's joint positions."""
+
+_PLUNGER = re.compile(r"button(\d+)_plunger")
+
+
+class RunError(ControlError):
+    """A reference cannot be run from the current state."""
+
+
+@dataclass(frozen=True)
+class Contact:
+    """A contact between one of Leo's geoms and a geom of the world, during one step."""
+
+    time: float
+    leo_geom: str
+    other_geom: str
+    position: np.ndarray
+    normal_force: float
+
+
+@dataclass(frozen=True)
+class RunLog:
+    """What happened during a run, one row per physics step (state before the step).
+
+    Attributes:
+        joint_names: Leo's joints, MuJoCo order (the columns of q, q_ref, tau).
+        time: Sim time of each step (s).
+        q_ref, qd_ref, qdd_ref: The reference sampled at each step.
+        q, qd: Leo's joint positions and velocities.
+        tau: Joint torques commanded (Nm).
+        site_names: Sites tracked, if asked.
+        site_pos: Their positions (steps, sites, 3).
+        site_ref: Where the reference configuration would put them (steps, sites, 3).
+        buttons: Slot index of each button joint found in the scene.
+        plunger_travel: Depth of each button's cap below its rest (steps, buttons), m.
+        contacts: Leo-world contacts, in time order.
+    """
+
+    joint_names: tuple[str, ...]
+    time: np.ndarray
+    q_ref: np.ndarray
+    qd_ref: np.ndarray
+    qdd_ref: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    tau: np.ndarray
+    site_names: tuple[str, ...]
+    site_pos: np.ndarray
+    site_ref: np.ndarray
+    buttons: tuple[int, ...]
+    plunger_travel: np.ndarray
+    contacts: tuple[Contact, ...]
+
+    @property
+    def joint_error(self) -> np.ndarray:
+        """Tracking error q - q_ref (rad), one column per joint."""
+        return self.q - self.q_ref
+
+    def rms_error_deg(self) -> np.ndarray:
+        """RMS tracking error of each joint over the run (degrees)."""
+        return np.degrees(np.sqrt(np.mean(self.joint_error**2, axis=0)))
+
+    def max_error_deg(self) -> np.ndarray:
+        """Largest absolute tracking error of each joint over the run (degrees)."""
+        return np.degrees(np.max(np.abs(self.joint_error), axis=0))
+
+    def task_error(self, site: str) -> np.ndarray:
+        """Distance (m) at each step between a tracked site and its reference position."""
+        if site not in self.site_names:
+            raise RunError(f"site {site!r} was not tracked (tracked: {self.site_names})")
+        k = self.site_names.index(site)
+        return np.linalg.norm(self.site_pos[:, k] - self.site_ref[:, k], axis=1)
+
+    def max_travel(self) -> dict[int, float]:
+        """Deepest plunger travel of each button over the run (m), by slot index."""
+        deepest = self.plunger_travel.max(axis=0, initial=0.0)
+        return {b: float(v) for b, v in zip(self.buttons, deepest, strict=True)}
+
+    def max_travel_fraction(self) -> dict[int, float]:
+        """Deepest plunger travel of each button as a fraction of its full travel."""
+        return {b: v / PLUNGER_TRAVEL for b, v in self.max_travel().items()}
+
+    def touched(self) -> set[tuple[str, str]]:
+        """The (Leo geom, world geom) pairs that were in contact at some step."""
+        return {(c.leo_geom, c.other_geom) for c in self.contacts}
+
+
+Reference = JointTrajectory | Motion
+"""What a runner executes: a trajectory (of all 65 joints, or of some, the rest held) or a
+motion."""
+
+
+class Runner:
+    """Runs references on one scene model with one tracker.
+
+    Args:
+        model: The scene (or Leo alone).
+        tracker: The controller; by default a `Tracker` with default gains on `dynamics`.
+        dynamics: Leo's dynamics for the default tracker (built from the model if omitted).
+    """
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        tracker: Tracker | None = None,
+        dynamics: Dynamics | None = None,
+    ) -> None:
+        self.model = model
+        self.tracker = tracker or Tracker(model, dynamics or Dynamics(model))
+        self.joint_names = joint_limits(model).names
+        leo = model.body("base").id
+        self._is_leo_geom = model.body_rootid[model.geom_bodyid] == leo
+        plungers = sorted(
+            (int(match.group(1)), j)
+            for j in range(model.njnt)
+            if (match := _PLUNGER.fullmatch(model.joint(j).name))
+        )
+        self.buttons = tuple(b for b, _ in plungers)
+        self._plunger_qpos = np.array([model.jnt_qposadr[j] for _, j in plungers], dtype=int)
+        self._scratch = mujoco.MjData(model)
+        self._force = np.zeros(6)
+
+    def run(
+        self,
+        data: mujoco.MjData,
+        reference: Reference,
+        *,
+        settle: float = 0.0,
+        on_step: StepCallback | None = None,
+        sites: Sequence[str] = (),
+    ) -> RunLog:
+        """Execute a reference from the current sim time, then hold its end for `settle` s.
+
+        A trajectory of only some joints runs with the other joints held where they are.
+
+        Raises:
+            RunError: The reference starts away from Leo's current joint positions.
+        """
+        if isinstance(reference, JointTrajectory) and len(reference.joints) < N_JOINTS:
+            reference = Motion(data.qpos[:N_JOINTS], [Part(reference)])
+        self._check_start(data, reference)
+        steps = math.ceil((reference.duration + settle) / self.model.opt.timestep - 1e-9)
+        return self._execute(data, reference, steps, on_step, tuple(sites))
+
+    def hold(
+        self,
+        data: mujoco.MjData,
+        duration: float,
+        *,
+        q: np.ndarray | None = None,
+        on_step: StepCallback | None = None,
+        sites: Sequence[str] = (),
+    ) -> RunLog:
+        """Hold Leo at q (its current joint positions by default) for `duration` s."""
+        target = data.qpos[:N_JOINTS].copy() if q is None else np.asarray(q, dtype=float)
+        motion = Motion(target, [])
+        steps = math.ceil(duration / self.model.opt.timestep - 1e-9)
+        return self._execute(data, motion, steps, on_step, tuple(sites))
+
+    def _check_start(self, data: mujoco.MjData, reference: Reference) -> None:
+        gap = np.abs(reference.sample(0.0)[0] - data.qpos[:N_JOINTS])
+        if np.max(gap) > START_TOLERANCE:
+            j = int(np.argmax(gap))
+            raise RunError(
+                f"the reference starts {math.degrees(gap[j]):.1f} degrees away from "
+                f"{self.joint_names[j]}'s current position; plan it from data.qpos"
+            )
+
+    def _execute(
+        self,
+        data: mujoco.MjData,
+        reference: Reference,
+        steps: int,
+        on_step: StepCallback | None,
+        sites: tuple[str, ...],
+    ) -> RunLog:
+        model, tracker = self.model, self.tracker
+        site_ids = [model.site(s).id for s in sites]
+        log = _Buffers(steps, len(sites), len(self.buttons))
+        contacts: list[Contact] = []
+        t0 = data.time
+        for k in range(steps):
+            q_ref, qd_ref, qdd_ref = reference.sample(data.time - t0)
+            tau = tracker.tick(data, q_ref, qd_ref, qdd_ref)
+            log.record(k, data, q_ref, qd_ref, qdd_ref, tau, self._plunger_qpos)
+            step_time = data.time
+            mujoco.mj_step(model, data)
+            if site_ids:  # mj_step leaves the kinematics of the state it started from
+                log.site_pos[k] = data.site_xpos[site_ids]
+                log.site_ref[k] = self._site_positions(q_ref, site_ids)
+            if data.ncon:
+                contacts.extend(self._contacts(data, step_time))
+            if on_step is not None:
+                on_step(model, data)
+        return log.finish(self.joint_names, sites, self.buttons, contacts)
+
+    def _site_positions(self, q: np.ndarray, site_ids: list[int]) -> np.ndarray:
+        scratch = self._scratch
+        scratch.qpos[:N_JOINTS] = q
+        mujoco.mj_kinematics(self.model, scratch)
+        return scratch.site_xpos[site_ids]
+
+    def _contacts(self, data: mujoco.MjData, step_time: float) -> list[Contact]:
+        found = []
+        for i in range(data.ncon):
+            contact = data.contact[i]
+            g1, g2 = int(contact.geom1), int(contact.geom2)
+            if self._is_leo_geom[g1] == self._is_leo_geom[g2]:
+                continue
+            leo, other = (g1, g2) if self._is_leo_geom[g1] else (g2, g1)
+            mujoco.mj_contactForce(self.model, data, i, self._force)
+            found.append(
+                Contact(
+                    time=step_time,
+                    leo_geom=self.model.geom(leo).name,
+                    other_geom=self.model.geom(other).name,
+                    position=contact.pos.copy(),
+                    normal_force=float(self._force[0]),
+                )
+            )
+        return found
+
+
+class _Buffers:
+    """Preallocated log arrays, filled one step at a time."""
+
+    def __init__(self, steps: int, n_sites: int, n_buttons: int) -> None:
+        self.time = np.zeros(steps)
+        self.q_ref = np.zeros((steps, N_JOINTS))
+        self.qd_ref = np.zeros((steps, N_JOINTS))
+        self.qdd_ref = np.zeros((steps, N_JOINTS))
+        self.q = np.zeros((steps, N_JOINTS))
+        self.qd = np.zeros((steps, N_JOINTS))
+        self.tau = np.zeros((steps, N_JOINTS))
+        self.site_pos = np.zeros((steps, n_sites, 3))
+        self.site_ref = np.zeros((steps, n_sites, 3))
+        self.travel = np.zeros((steps, n_buttons))
+
+    def record(
+        self,
+        k: int,
+        data: mujoco.MjData,
+        q_ref: np.ndarray,
+        qd_ref: np.ndarray,
+        qdd_ref: np.ndarray,
+        tau: np.ndarray,
+        plunger_qpos: np.ndarray,
+    ) -> None:
+        self.time[k] = data.time
+        self.q_ref[k] = q_ref
+        self.qd_ref[k] = qd_ref
+        self.qdd_ref[k] = qdd_ref
+        self.q[k] = data.qpos[:N_JOINTS]
+        self.qd[k] = data.qvel[:N_JOINTS]
+        self.tau[k] = tau
+        self.travel[k] = -data.qpos[plunger_qpos]
+
+    def finish(
+        self,
+        joint_names: tuple[str, ...],
+        sites: tuple[str, ...],
+        buttons: tuple[int, ...],
+        contacts: list[Contact],
+    ) -> RunLog:
+        return RunLog(
+            joint_names=joint_names,
+            time=self.time,
+            q_ref=self.q_ref,
+            qd_ref=self.qd_ref,
+            qdd_ref=self.qdd_ref,
+            q=self.q,
+            qd=self.qd,
+            tau=self.tau,
+            site_names=sites,
+            site_pos=self.site_pos,
+            site_ref=self.site_ref,
+            buttons=buttons,
+            plunger_travel=self.travel,
+            contacts=tuple(contacts),
+        )
+
+
+# Benchmarks for `leo bench`: each returns per-sample wall times (s).
+
+BENCH_COLORS = ("red", "green", "blue")
+"""The 3-button scene the benchmarks run in."""
+
+SHOWCASE_POSES: dict[str, dict[str, float]] = {
+    "arms_up_head_turned": {
+        "shoulder_pitch_l": 1.6, "shoulder_roll_l": 0.5, "elbow_l": 0.6,
+        "shoulder_pitch_r": 1.3, "shoulder_roll_r": 0.4, "elbow_r": 0.9,
+        "wrist_pitch_l": 0.2, "wrist_pitch_r": 0.2,
+        "neck_yaw": 0.5, "neck_pitch": 0.15, "head_pitch": 0.05, "torso_yaw": 0.15,
+        "eye_pan_l": 0.3, "eye_pan_r": 0.3, "ear_pitch_l": 0.5, "ear_pitch_r": 0.5,
+        "brow_inner_l": 0.2, "brow_inner_r": 0.2, "jaw": 0.2,
+        "index_flex_l": 0.1, "middle_flex_l": 1.0, "ring_flex_l": 1.1,
+    },
+    "lean_and_look": {
+        "torso_pitch": 0.25, "torso_roll": -0.1, "neck_yaw": -0.4, "neck_roll": 0.15,
+        "eye_pan_l": -0.25, "eye_pan_r": -0.25, "eye_tilt_l": -0.1, "eye_tilt_r": -0.1,
+        "shoulder_pitch_l": 0.9, "elbow_l": 1.2, "shoulder_pitch_r": 0.7, "elbow_r": 1.1,
+        "ear_yaw_l": 0.3, "ear_yaw_r": 0.3, "corner_raise_l": 0.25, "corner_raise_r": 0.25,
+    },
+}
+"""Full-body poses as changes from the `ready` keyframe (rad), for benchmarks and tests."""
+
+
+def ready_pose(model: mujoco.MjModel) -> np.ndarray:
+    """Leo's 65 joint positions in the `ready` keyframe."""
+    return model.key("ready").qpos[:N_JOINTS].copy()
+
+
+def pose(model: mujoco.MjModel, changes: dict[str, float]) -> np.ndarray:
+    """The `ready` pose with some joints set to the given positions (rad)."""
+    q = ready_pose(model)
+    for name, value in changes.items():
+        q[model.joint(name).id] = value
+    return q
+
+
+def bench_trajectory_planning(samples: int = 300) -> list[float]:
+    """Plan a full-body move from `ready` through two poses and back (3 waypoints)."""
+    model = build_scene(BENCH_COLORS)
+    limits = joint_limits(model)
+    q0 = ready_pose(model)
+    waypoints = [pose(model, p) for p in SHOWCASE_POSES.values()] + [q0]
+    return _timed(lambda: plan(q0, waypoints, limits), samples)
+
+
+def bench_tracker_tick(samples: int = 3000) -> list[float]:
+    """One tracker tick in the 3-button scene, Leo holding `ready`."""
+    model = build_scene(BENCH_COLORS)
+    data = _ready_data(model)
+    tracker = Tracker(model, Dynamics(model))
+    q_ref = ready_pose(model)
+    zero = np.zeros(N_JOINTS)
+    return _timed(lambda: tracker.tick(data, q_ref, zero, zero), samples)
+
+
+def bench_mj_step(samples: int = 3000) -> list[float]:
+    """One mj_step of the 3-button scene, Leo held in `ready` by the tracker (untimed)."""
+    model = build_scene(BENCH_COLORS)
+    data = _ready_data(model)
+    tracker = Tracker(model, Dynamics(model))
+    q_ref = ready_pose(model)
+    zero = np.zeros(N_JOINTS)
+    times = []
+    for _ in range(samples):
+        tracker.tick(data, q_ref, zero, zero)
+        start = time.perf_counter()
+        mujoco.mj_step(model, data)
+        times.append(time.perf_counter() - start)
+    return times
+
+
+def _ready_data(model: mujoco.MjModel) -> mujoco.MjData:
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)
+    mujoco.mj_forward(model, data)
+    return data
+
+
+def _timed(action: Callable[[], object], samples: int) -> list[float]:
+    action()
+    times = []
+    for _ in range(samples):
+        start = time.perf_counter()
+        action()
+        times.append(time.perf_counter() - start)
+    return times

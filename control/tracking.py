@@ -1,0 +1,140 @@
+"""Computed-torque tracking of a joint reference on Leo's 65 MuJoCo motors.
+
+tau = rnea(q, qd, qdd_ref + Kp e + Kd de) + B (qd + h a): the rigid-body inverse dynamics of the
+commanded acceleration, plus the joint damping B that MuJoCo applies passively. MuJoCo integrates
+damping implicitly (the step solves (M + h B) qacc = f), so the h B a term makes the realised
+acceleration equal the commanded one, and the error dynamics are e'' + Kd e' + Kp e = 0 for every
+joint alike. The gains are therefore accelerations per unit error (1/s^2, 1/s), not torques.
+"""
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from control.dynamics import Dynamics
+from control.errors import TrackingError
+from control.limits import N_JOINTS, leo_joint_names
+
+NATURAL_FREQUENCY = 150.0
+"""Default bandwidth of the error dynamics (rad/s), ~24 Hz: stiff enough that a fingertip pressing
+a button deflects the finger by a fraction of a degree; h * kd = 0.6 keeps the discrete loop
+well damped at the 2 ms step."""
+DAMPING_RATIO = 1.0
+"""Default damping ratio of the error dynamics (critically damped)."""
+
+
+@dataclass(frozen=True)
+class Gains:
+    """PD gains of the error dynamics per joint, MuJoCo order (1/s^2 and 1/s)."""
+
+    kp: np.ndarray
+    kd: np.ndarray
+
+    @classmethod
+    def critical(cls, omega: float = NATURAL_FREQUENCY, zeta: float = DAMPING_RATIO) -> "Gains":
+        """Equal gains for all joints with natural frequency omega and damping ratio zeta."""
+        return cls(np.full(N_JOINTS, omega**2), np.full(N_JOINTS, 2.0 * zeta * omega))
+
+
+class Tracker:
+    """Writes Leo's motor commands that track a joint reference, one physics step at a time.
+
+    Args:
+        mj_model: The model the tracker drives (Leo alone or a scene holding Leo).
+        dynamics: Leo's Pinocchio dynamics (armature and damping from an equal Leo model).
+        kp, kd: Position and velocity gains of the error dynamics (scalars or 65 values,
+            1/s^2 and 1/s); critically damped at `NATURAL_FREQUENCY` by default.
+    """
+
+    def __init__(
+        self,
+        mj_model: mujoco.MjModel,
+        dynamics: Dynamics,
+        kp: float | np.ndarray | None = None,
+        kd: float | np.ndarray | None = None,
+    ) -> None:
+        leo_joint_names(mj_model)
+        default = Gains.critical()
+        self.kp = self._gain(default.kp if kp is None else kp, "kp")
+        self.kd = self._gain(default.kd if kd is None else kd, "kd")
+        self.dynamics = dynamics
+        self._actuators, gear = _motors(mj_model)
+        self._inv_gear = 1.0 / gear
+        self.lower, self.upper = _torque_bounds(mj_model, self._actuators, gear)
+        self._damping = mj_model.dof_damping[:N_JOINTS].copy()
+        self._implicit_step = _implicit_damping_step(mj_model)
+        self.tau = np.zeros(N_JOINTS)
+        """The torques written by the last tick (Nm), MuJoCo joint order."""
+
+    def torques(
+        self, q: np.ndarray, qd: np.ndarray, q_ref: np.ndarray, qd_ref: np.ndarray,
+        qdd_ref: np.ndarray,
+    ) -> np.ndarray:
+        """Clipped joint torques for state (q, qd) and the reference (q_ref, qd_ref, qdd_ref)."""
+        a = qdd_ref + self.kp * (q_ref - q) + self.kd * (qd_ref - qd)
+        tau = self.dynamics.inverse_dynamics(q, qd, a)
+        tau += self._damping * (qd + self._implicit_step * a)
+        return np.clip(tau, self.lower, self.upper, out=tau)
+
+    def tick(
+        self, data: mujoco.MjData, q_ref: np.ndarray, qd_ref: np.ndarray, qdd_ref: np.ndarray
+    ) -> np.ndarray:
+        """Write data.ctrl of Leo's motors for the reference at the current state; the torques."""
+        self.tau = self.torques(
+            data.qpos[:N_JOINTS], data.qvel[:N_JOINTS], q_ref, qd_ref, qdd_ref
+        )
+        data.ctrl[self._actuators] = self.tau * self._inv_gear
+        return self.tau
+
+    @staticmethod
+    def _gain(value: float | np.ndarray, what: str) -> np.ndarray:
+        gain = np.broadcast_to(np.asarray(value, dtype=float), (N_JOINTS,)).copy()
+        if not np.all(np.isfinite(gain)) or np.any(gain < 0.0):
+            raise TrackingError(f"{what} must be finite and non-negative, got {value}")
+        return gain
+
+
+def _motors(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
+    """For each of Leo's joints, the actuator driving it and its gear."""
+    actuator = np.full(N_JOINTS, -1)
+    for i in range(model.nu):
+        joint = model.actuator_trnid[i, 0]
+        if model.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_JOINT and joint < N_JOINTS:
+            if actuator[joint] >= 0:
+                raise TrackingError(f"joint {model.joint(joint).name} has two actuators")
+            actuator[joint] = i
+    missing = [model.joint(j).name for j in np.flatnonzero(actuator < 0)]
+    if missing:
+        raise TrackingError(f"joints without an actuator: {missing}")
+    gear = model.actuator_gear[actuator, 0].copy()
+    if np.any(gear == 0.0):
+        raise TrackingError("an actuator of Leo has zero gear")
+    return actuator, gear
+
+
+def _torque_bounds(
+    model: mujoco.MjModel, actuators: np.ndarray, gear: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Joint torque bounds: the force range, and the control range times the gear."""
+    lower = np.full(N_JOINTS, -np.inf)
+    upper = np.full(N_JOINTS, np.inf)
+    force = model.actuator_forcelimited[actuators].astype(bool)
+    lower[force] = model.actuator_forcerange[actuators[force], 0]
+    upper[force] = model.actuator_forcerange[actuators[force], 1]
+    ctrl = model.actuator_ctrllimited[actuators].astype(bool)
+    ends = model.actuator_ctrlrange[actuators[ctrl]] * gear[ctrl, None]
+    lower[ctrl] = np.maximum(lower[ctrl], ends.min(axis=1))
+    upper[ctrl] = np.minimum(upper[ctrl], ends.max(axis=1))
+    return lower, upper
+
+
+def _implicit_damping_step(model: mujoco.MjModel) -> float:
+    """The timestep if the integrator treats joint damping implicitly, else 0."""
+    integrator = model.opt.integrator
+    if integrator in (mujoco.mjtIntegrator.mjINT_IMPLICIT, mujoco.mjtIntegrator.mjINT_IMPLICITFAST):
+        return model.opt.timestep
+    eulerdamp_off = model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+    if integrator == mujoco.mjtIntegrator.mjINT_EULER and not eulerdamp_off:
+        return model.opt.timestep
+    return 0.0

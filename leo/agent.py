@@ -1,0 +1,375 @@
+"""Leo the agent: turn-taking, the social cues of Table I, and the learner in the loop.
+
+Each utterance the teacher makes is heard (or not: then the hand-to-ear cue and the teacher
+repeats), turned into a dialog act and answered with the cue Table I gives it, executed as a
+gesture in physics and logged with its sim time:
+
+=============================  ==================================  =============================
+context                        Leo's expression                    intention
+=============================  ==================================  =============================
+human points to object         looks at object                     shows object of attention
+executing an action            looks at object                     shows object of attention
+"Let's learn task X"           subtle nod                          confirms start of task X
+"Task X is done"               subtle nod                          confirms end of task X
+any speech                     perks ears                          conveys that Leo is listening
+unconfident task execution     glances to teacher                  conveys uncertainty
+completion of demonstration    perks ears, leans forward           solicits feedback
+"Can you ...?"                 performs, or nods / shakes head     communicates task knowledge
+"Do task X"                    performs X                          demonstrates hypothesis for X
+task done; "Not quite"         subtle nod                          confirms, expects refinement
+task done; "Good!"             nods                                confirms task hypothesis
+turn-taking                    makes / breaks eye contact          frames turns
+=============================  ==================================  =============================
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from control import gestures as g
+from control.errors import ControlError
+from learning import Action, TaskLearner
+from leo.body import Body
+from leo.dialog import (
+    BeginTask,
+    CanYou,
+    DialogAct,
+    DoTask,
+    EndTask,
+    Good,
+    Label,
+    LookAt,
+    NotQuite,
+    PointAt,
+    Press,
+    Recognizer,
+    Referent,
+    UtteranceError,
+)
+from leo.perception import Perception, button_of, object_id
+from leo.scenario import Utterance
+from leo.teacher import TeacherBody
+
+SPEECH_BASE = 0.35
+"""Sim time a teacher's utterance takes, plus ``SPEECH_PER_WORD`` per word (s)."""
+SPEECH_PER_WORD = 0.12
+MAX_REPEATS = 5
+"""How often the teacher repeats an utterance Leo did not understand before moving on."""
+PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
+
+CUES = (
+    "looks at object",
+    "subtle nod",
+    "perks ears",
+    "glances to teacher",
+    "perks ears, leans forward",
+    "nods",
+    "shakes head",
+    "performs",
+    "makes eye contact",
+    "breaks eye contact",
+    "hand to ear",
+)
+"""Leo's cue vocabulary in the transcript, one per kind of expression of Table I."""
+
+
+@dataclass(frozen=True)
+class Event:
+    """One line of the transcript: who did what, when (sim time)."""
+
+    time: float
+    who: str
+    kind: str
+    text: str
+
+    def __str__(self) -> str:
+        shown = f"[{self.text}]" if self.kind == "cue" else self.text
+        return f"{self.time:7.2f} s  {self.who:<7}  {shown}"
+
+
+@dataclass(frozen=True)
+class PressRecord:
+    """One press Leo made: which slot, and whether the LED toggled."""
+
+    button: int
+    color: str
+    lit: bool
+
+
+class Agent:
+    """Leo: hears the teacher, answers with Table I's cues, acts, and learns.
+
+    Args:
+        learner: The task learner (kept across trials).
+        recognizer: The speech recogniser in front of the parser.
+        log: Called with every transcript event as it happens.
+    """
+
+    def __init__(
+        self, learner: TaskLearner, recognizer: Recognizer, log: Callable[[Event], None]
+    ) -> None:
+        self.learner = learner
+        self.recognizer = recognizer
+        self._log = log
+        self.body: Body | None = None
+        self.perception: Perception | None = None
+        self.teacher: TeacherBody | None = None
+        self.presses: list[PressRecord] = []
+        self.feedback_pending = False
+
+    # -- the trial's world --------------------------------------------------------------
+
+    def enter(self, body: Body) -> None:
+        """Start a trial in a new world (new buttons, same Leo, same learner)."""
+        self.body = body
+        self.perception = Perception(body.world)
+        self.teacher = TeacherBody(body.world)
+        self.presses = []
+
+    def beliefs(self) -> dict[str, dict[str, str]]:
+        return self._perception.beliefs()
+
+    # -- the teacher's turn -------------------------------------------------------------
+
+    def hear(self, utterance: Utterance) -> None:
+        """The teacher says one thing (pointing, maybe); Leo answers it, repeats included."""
+        heard = utterance.heard
+        for _ in range(MAX_REPEATS):
+            self._teacher_speaks(utterance)
+            try:
+                act = self.recognizer.hear(heard if heard is not None else utterance.text)
+            except UtteranceError as error:
+                self.cue("hand to ear", g.hand_to_ear(self._model, self._qpos),
+                         g.lean_forward(self._model, self._qpos))
+                self.note(f"did not understand: {error.reason}")
+                self._relax()
+                heard = None
+                continue
+            self._answer(act, utterance.point)
+            break
+        self._teacher.rest()
+
+    def say(self, text: str) -> None:
+        """Leo speaks (a short report, e.g. that it gave up on a button)."""
+        self._log(Event(self._body.time, "leo", "speech", text))
+
+    def note(self, text: str) -> None:
+        self._log(Event(self._body.time, "leo", "note", text))
+
+    def cue(self, name: str, *gestures: g.Gesture) -> None:
+        """Log a Table I cue at the current sim time and perform its gestures."""
+        assert name in CUES, name
+        self._log(Event(self._body.time, "leo", "cue", name))
+        if gestures:
+            self._body.perform(gestures)
+
+    def _teacher_speaks(self, utterance: Utterance) -> None:
+        self._log(Event(self._body.time, "teacher", "speech", utterance.text))
+        if utterance.point is not None:
+            self._teacher.point_at(utterance.point)
+        words = len(utterance.text.split())
+        speech = SPEECH_BASE + SPEECH_PER_WORD * words
+        start = self._body.time
+        self.cue("perks ears", g.perk_ears(self._model, self._qpos))
+        pointed = self._perception.pointed_button()
+        if pointed is not None:
+            self.cue("looks at object", self._look(pointed))
+        remaining = speech - (self._body.time - start)
+        if remaining > 0:
+            self._body.wait(remaining)
+
+    # -- answering ----------------------------------------------------------------------
+
+    def _answer(self, act: DialogAct, point: int | None) -> None:
+        if isinstance(act, BeginTask):
+            self.learner.begin(act.task, self.beliefs())
+            self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+        elif isinstance(act, EndTask):
+            self.learner.end(self.beliefs(), act.task)
+            self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+        elif isinstance(act, DoTask):
+            self._do_task(act.task)
+        elif isinstance(act, CanYou):
+            self._can_you(act)
+        elif isinstance(act, Label):
+            self._label(act)
+        elif isinstance(act, NotQuite):
+            self._not_quite()
+        elif isinstance(act, Good):
+            self._good()
+        else:
+            self._command(act)
+
+    def _command(self, act: Press | LookAt | PointAt) -> None:
+        button = self._resolve(act.referent)
+        if button is None:
+            self.cue("shakes head", g.shake(self._model, self._qpos))
+            self.say(f"I don't see {act.referent.describe()}.")
+            return
+        before = self.beliefs()
+        self._act(PRIMITIVES[type(act)], button)
+        if self.learner.teaching is not None:
+            action = Action(PRIMITIVES[type(act)], object_id(button))
+            self.learner.record_action(action, before, self.beliefs())
+        self.make_eye_contact()
+
+    def _label(self, act: Label) -> None:
+        button = self._resolve(act.referent)
+        if button is None:
+            self.cue("shakes head", g.shake(self._model, self._qpos))
+            return
+        self._perception.label(button, act.name)
+        self.cue("nods", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+
+    def _can_you(self, act: CanYou) -> None:
+        inner = act.act
+        if isinstance(inner, DoTask):
+            if not self.learner.knows(inner.task):
+                self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+                self.say(f"I don't know {inner.task} yet.")
+                return
+            self.cue("nods", g.nod(self._model, self._qpos, "subtle"))
+            self._do_task(inner.task)
+            return
+        if self._resolve(inner.referent) is None:
+            self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+            return
+        self.cue("nods", g.nod(self._model, self._qpos, "subtle"))
+        self._command(inner)
+
+    def _do_task(self, task: str) -> None:
+        if not self.learner.knows(task):
+            self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+            self.say(f"I don't know {task} yet.")
+            return
+        teaching = self.learner.teaching
+        execution = self.learner.execute(task, self.beliefs())
+        self.note(f"{task}: {_describe(execution.hypothesis.describe())}, "
+                  f"confidence {execution.confidence:.2f}")
+        self.cue("performs", self._ears_back())
+        while (action := execution.next(self.beliefs())) is not None:
+            button = button_of(action.target) if action.target else None
+            if execution.tentative and button is not None:
+                self.cue("glances to teacher", self._glance(button))
+            if button is not None:
+                self._act(action.name, button)
+        for give_up in execution.gave_up:
+            self.say(f"I could not do it: {give_up.message}.")
+        if teaching is not None:
+            self.learner.record_subtask(task)
+            self.make_eye_contact()
+            return
+        self.feedback_pending = True
+        self.make_eye_contact()
+        self.cue("perks ears, leans forward", g.perk_ears(self._model, self._qpos),
+                 g.lean_forward(self._model, self._qpos))
+
+    def _not_quite(self) -> None:
+        if self.learner.awaiting_feedback:
+            self.learner.not_quite(self.beliefs())
+        self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._upright())
+        self.note("expecting to be led through the rest")
+
+    def _good(self) -> None:
+        if self.learner.refining or self.learner.awaiting_feedback:
+            self.learner.good(self.beliefs())
+        self.feedback_pending = False
+        self.cue("nods", g.nod(self._model, self._qpos, "full"), self._upright())
+
+    # -- acting -------------------------------------------------------------------------
+
+    def _act(self, action: str, button: int) -> None:
+        """Perform a primitive on a button, looking at it (breaking eye contact)."""
+        self.cue("breaks eye contact")
+        self.cue("looks at object", self._look(button))
+        target = self._perception.cap_top(button)
+        if action == "press":
+            gesture = g.press(self._model, self._qpos, button)
+        elif action == "point":
+            gesture = g.point(self._model, self._qpos, target)
+        else:
+            gesture = g.look_at(self._model, self._qpos, target, hold=0.6)
+        before = len(self._body.world.presses)
+        try:
+            self._body.perform([gesture])
+        except ControlError as error:
+            self.say(f"I cannot {action} button {button}: {error}")
+            return
+        self._log(Event(self._body.time, "leo", "action", f"{action} button {button} "
+                        f"({self._body.world.buttons[button].color})"))
+        if action == "press":
+            self._record_press(button, before)
+
+    def _record_press(self, button: int, before: int) -> None:
+        events = self._body.world.presses[before:]
+        lit = any(e.button == button and not e.failed for e in events)
+        color = self._body.world.buttons[button].color
+        self.presses.append(PressRecord(button, color, lit))
+        state = "ON" if self._body.world.is_on(button) else "OFF"
+        self.note(f"button {button} is {state}" + ("" if lit else " (the press did not light)"))
+
+    def _resolve(self, referent: Referent) -> int | None:
+        if referent.deictic:
+            return self._perception.pointed_button()
+        matches = [button_of(i) for i, b in self.beliefs().items() if referent.matches(b)]
+        pointed = self._perception.pointed_button()
+        if pointed in matches:
+            return pointed
+        return matches[0] if matches else None
+
+    def _look(self, button: int) -> g.Gesture:
+        return g.look_at(self._model, self._qpos, self._perception.cap_top(button))
+
+    def _glance(self, button: int) -> g.Gesture:
+        targets = [self._perception.teacher_face(), self._perception.cap_top(button)]
+        return g.glance(self._model, self._qpos, targets, times=2, hold=0.2)
+
+    def make_eye_contact(self) -> None:
+        """Look at the teacher's face: Leo hands the turn over (or takes it)."""
+        self.cue("makes eye contact", g.look_at(self._model, self._qpos,
+                                                self._perception.teacher_face()))
+
+    def _ears_back(self) -> g.Gesture:
+        return g.joint_gesture("ears back", self._model, self._qpos, [_READY_EARS])
+
+    def _upright(self) -> g.Gesture:
+        return g.joint_gesture("upright", self._model, self._qpos,
+                               [{**_READY_EARS, "torso_pitch": 0.0}])
+
+    def _relax(self) -> None:
+        self._body.perform([self._upright()])
+
+    # -- shorthands ---------------------------------------------------------------------
+
+    @property
+    def _body(self) -> Body:
+        assert self.body is not None, "enter() a world first"
+        return self.body
+
+    @property
+    def _perception(self) -> Perception:
+        assert self.perception is not None, "enter() a world first"
+        return self.perception
+
+    @property
+    def _teacher(self) -> TeacherBody:
+        assert self.teacher is not None, "enter() a world first"
+        return self.teacher
+
+    @property
+    def _model(self):
+        return self._body.world.model
+
+    @property
+    def _qpos(self) -> np.ndarray:
+        return self._body.world.data.qpos
+
+
+_READY_EARS = {"ear_yaw_l": 0.0, "ear_pitch_l": 0.1, "ear_yaw_r": 0.0, "ear_pitch_r": 0.1}
+
+
+def _describe(hypothesis: dict) -> str:
+    goal = hypothesis.get("goal", {})
+    shown = ", ".join(f"{k}={v}" for k, v in sorted(goal.items())) or "just do it"
+    return f"[{hypothesis.get('executable')}] until {{{shown}}}"

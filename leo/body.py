@@ -1,0 +1,50 @@
+"""Leo's body in one trial's world: gestures performed in physics through control.
+
+Every gesture is planned from Leo's joint state as it is now, timed by ruckig and tracked by
+the Pinocchio controller while MuJoCo steps; the world's latches (and the video, if one is
+recorded) see every physics step.
+"""
+
+from collections.abc import Callable, Sequence
+
+import mujoco
+
+from control.dynamics import Dynamics
+from control.gestures import Gesture, motion
+from control.runner import RunLog, Runner
+from leo.world import World
+
+StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
+
+SETTLE = 0.05
+"""Time the end of each gesture is held before the next begins (s)."""
+
+
+class Body:
+    """Performs gestures and waits, in one world, with every step seen by the callbacks."""
+
+    def __init__(
+        self, world: World, dynamics: Dynamics, callbacks: Sequence[StepCallback] = ()
+    ) -> None:
+        self.world = world
+        self.runner = Runner(world.model, dynamics=dynamics)
+        self._callbacks = (world.on_step, *callbacks)
+
+    @property
+    def time(self) -> float:
+        """Sim time now (s)."""
+        return float(self.world.data.time)
+
+    def perform(self, gestures: Sequence[Gesture], settle: float = SETTLE) -> RunLog:
+        """Run gestures in parallel (each from its own start time) until all have ended."""
+        data = self.world.data
+        reference = motion(self.world.model, data.qpos, gestures)
+        return self.runner.run(data, reference, settle=settle, on_step=self._on_step)
+
+    def wait(self, seconds: float) -> RunLog:
+        """Hold the current posture for a while (listening, thinking)."""
+        return self.runner.hold(self.world.data, seconds, on_step=self._on_step)
+
+    def _on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        for callback in self._callbacks:
+            callback(model, data)

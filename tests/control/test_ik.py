@@ -1,0 +1,115 @@
+"""The IK on its own, kinematically: reduced model, press/point/gaze solves, errors, speed."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from control import ik
+from control.errors import InvalidTargetError, UnreachableTargetError
+from description.joints import JOINT_NAMES, arm_joints
+from description.scene import PLUNGER_TRAVEL
+
+
+def _random_pose(model: mujoco.MjModel, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    q = np.zeros(model.nq)
+    q[:65] = rng.uniform(*model.jnt_range[:65].T)
+    return q
+
+
+def _press_ik(model: mujoco.MjModel, qpos: np.ndarray, button: int, **kw) -> tuple:
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    mujoco.mj_kinematics(model, data)
+    top = data.site(f"button{button}_cap_top").xpos.copy()
+    side = "l" if top[1] > 0 else "r"
+    joints = (*arm_joints(side), f"index_flex_{side}", f"index_curl_{side}")
+    solver = ik.IK(model, qpos, joints, **kw)
+    tip = f"index_tip_{side}"
+    return solver, tip, top
+
+
+def test_reduced_model_matches_full_kinematics(scene3: mujoco.MjModel) -> None:
+    q = _random_pose(scene3, 0)
+    reduced = ik.ReducedModel(scene3, q, arm_joints("l"))
+    assert reduced.model.nq == 7
+    full = mujoco.MjData(scene3)
+    full.qpos[:] = q
+    mujoco.mj_kinematics(scene3, full)
+    small = mujoco.MjData(reduced.model)
+    small.qpos[:] = reduced.reduce(q)
+    mujoco.mj_kinematics(reduced.model, small)
+    for site in ("index_tip_l", "index_tip_r", "gaze_l", "gaze_r", "head_gaze", "palm_r"):
+        np.testing.assert_allclose(small.site(site).xpos, full.site(site).xpos, atol=1e-9)
+        np.testing.assert_allclose(small.site(site).xmat, full.site(site).xmat, atol=1e-9)
+    np.testing.assert_allclose(small.geom("table_top").xpos, full.geom("table_top").xpos)
+    np.testing.assert_array_equal(reduced.expand(small.qpos, q), q)
+
+
+@pytest.mark.parametrize("solver", ik.SOLVERS)
+def test_press_keyframe_with_each_solver(
+    scene3: mujoco.MjModel, ready_data: mujoco.MjData, solver: str
+) -> None:
+    ik_, tip, top = _press_ik(scene3, ready_data.qpos, 0, options=ik.IKOptions(solver=solver))
+    goal = top - (0.0, 0.0, PLUNGER_TRAVEL)
+    q = ik_.solve([ik.reach(tip, goal), ik.align(tip, (0, 0, -1))])
+    data = mujoco.MjData(scene3)
+    data.qpos[:] = q
+    mujoco.mj_kinematics(scene3, data)
+    assert np.linalg.norm(data.site(tip).xpos - goal) < 1e-3
+    moved = np.flatnonzero(np.abs(q - ready_data.qpos) > 1e-12)
+    assert {scene3.joint(i).name for i in moved} <= set(ik_.joints)
+
+
+def test_gaze_keyframe_aims_both_eyes(scene3: mujoco.MjModel, ready_data: mujoco.MjData) -> None:
+    joints = ("neck_yaw", "neck_pitch", "neck_roll", "head_pitch", *(
+        j for j in JOINT_NAMES if j.startswith("eye_")))
+    solver = ik.IK(scene3, ready_data.qpos, joints)
+    goal = ready_data.site("button2_cap_top").xpos.copy()
+    q = solver.solve([ik.look_at("gaze_l", goal), ik.look_at("gaze_r", goal)])
+    data = mujoco.MjData(scene3)
+    data.qpos[:] = q
+    mujoco.mj_kinematics(scene3, data)
+    for eye in ("gaze_l", "gaze_r"):
+        sight = data.site(eye).xmat.reshape(3, 3)[:, 0]
+        assert ik.angle_deg(sight, goal - data.site(eye).xpos) < 0.5
+
+
+def test_unreachable_target_reports_residual_and_rolls_back(
+    scene3: mujoco.MjModel, ready_data: mujoco.MjData
+) -> None:
+    solver, tip, top = _press_ik(scene3, ready_data.qpos, 0)
+    before = solver.configuration.q
+    with pytest.raises(UnreachableTargetError, match=r"index_tip_l position off by \d+\.\d+ mm"):
+        solver.solve([ik.reach(tip, top + (0.6, 0.0, 0.0))], "far press")
+    np.testing.assert_array_equal(solver.configuration.q, before)
+
+
+def test_nan_targets_and_states_are_refused(scene3: mujoco.MjModel) -> None:
+    with pytest.raises(InvalidTargetError, match="not finite"):
+        ik.reach("index_tip_l", (0.2, np.nan, 0.7))
+    with pytest.raises(InvalidTargetError, match="not finite"):
+        ik.look_at("gaze_l", (np.inf, 0.0, 1.0))
+    bad = np.full(scene3.nq, np.nan)
+    with pytest.raises(InvalidTargetError, match="finite"):
+        ik.IK(scene3, bad, arm_joints("l"))
+
+
+def test_collision_avoidance_keeps_the_hand_off_the_table(
+    scene3: mujoco.MjModel, ready_data: mujoco.MjData
+) -> None:
+    hand = ik.hand_geoms(scene3, "l")
+    solver, tip, top = _press_ik(scene3, ready_data.qpos, 0, avoid=[(hand, ("table_top",))])
+    goal = top * (1.0, 1.0, 0.0) + (0.05, 0.0, 0.62)  # below the table surface
+    with pytest.raises(UnreachableTargetError):
+        solver.solve([ik.reach(tip, goal)], "through the table")
+    small = mujoco.MjData(solver.reduced.model)
+    small.qpos[:] = solver.configuration.q
+    mujoco.mj_kinematics(solver.reduced.model, small)
+    assert small.site(tip).xpos[2] > 0.66
+
+
+def test_reduced_ik_tick_is_twice_as_fast_as_stock_mink() -> None:
+    reduced = np.median(ik.bench_ik(samples=200))
+    stock = min(np.median(ik.bench_ik_stock(s, samples=200)) for s in ("daqp", "quadprog"))
+    assert 2.0 * reduced <= stock, f"reduced {reduced * 1e6:.0f} us vs stock {stock * 1e6:.0f} us"
