@@ -13,6 +13,7 @@ and never writes. Bad targets raise before anything moves.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -22,10 +23,13 @@ import numpy as np
 from control import ik
 from control.errors import InvalidTargetError, UnknownButtonError
 from control.limits import N_JOINTS, joint_limits
+from control.runner import Runner
 from control.trajectory import Motion, Part, plan
 from description.joints import GROUP_OF, JOINT_GROUPS, arm_joints, hand_joints
-from description.scene import PLUNGER_TRAVEL
+from description.scene import PLUNGER_TRAVEL, build_scene
 
+UP = np.array([0.0, 0.0, 1.0])
+"""The world's vertical."""
 PRESS_OVERTRAVEL = 0.002
 """How far below the fully pressed cap top the fingertip aims (m), so the press bottoms out."""
 APPROACH_HEIGHT = 0.04
@@ -267,13 +271,13 @@ def press(
     start = _fist(side, q0, model)
     spare = None if button is None else f"button{button}_"
     solver = ik.IK(model, start, joints, _hand_avoidance(model, side, spare), options)
-    down = (0.0, 0.0, -1.0)
+    down = -UP
 
     def at(height: float, tol_mm: float = 1.0) -> list[ik.Target]:
-        return [ik.reach(tip, top + (0.0, 0.0, height), tol_mm=tol_mm), ik.align(tip, down)]
+        return [ik.reach(tip, top + height * UP, tol_mm=tol_mm), ik.align(tip, down)]
 
     tip_start = _site_pos(model, start, tip)
-    lift = solver.solve([ik.reach(tip, tip_start + (0, 0, APPROACH_HEIGHT), tol_mm=10.0)], "lift")
+    lift = solver.solve([ik.reach(tip, tip_start + APPROACH_HEIGHT * UP, tol_mm=10.0)], "lift")
     label = f"button {button}" if button is not None else f"the cap at {np.round(top, 3).tolist()}"
     hover = solver.solve(at(APPROACH_HEIGHT), f"hover over {label}")
     contact = solver.solve(at(CONTACT_HEIGHT), f"reach {label}")
@@ -367,14 +371,14 @@ def glance(
     return _ik_gesture(name, model, solver, [(q, hold) for _ in range(times) for q in solved])
 
 
-def teacher_face(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+def teacher_face(data: mujoco.MjData) -> np.ndarray:
     """World position of the teacher's face (the `teacher_face` site)."""
     return data.site("teacher_face").xpos.copy()
 
 
 def eye_contact(model: mujoco.MjModel, data: mujoco.MjData, hold: float = 0.0) -> Gesture:
     """Look the teacher in the face."""
-    return look_at(model, data.qpos, teacher_face(model, data), hold)
+    return look_at(model, data.qpos, teacher_face(data), hold)
 
 
 # Expressions and body language.
@@ -461,11 +465,6 @@ def _current(model: mujoco.MjModel, qpos: np.ndarray, joints: Sequence[str]) -> 
 
 def bench_press(colors: Sequence[str] = ("red", "green", "blue"), button: int = 0) -> dict:
     """Plan and run one press from `ready` in physics: sim time, wall times and their ratio."""
-    import time  # noqa: PLC0415
-
-    from control.runner import Runner  # noqa: PLC0415
-    from description.scene import build_scene  # noqa: PLC0415
-
     model = build_scene(colors)
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)

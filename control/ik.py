@@ -9,6 +9,7 @@ model until every target is met, and maps the answer back to the full joint vect
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -18,7 +19,8 @@ import numpy as np
 
 from control.errors import InvalidTargetError, UnreachableTargetError
 from description import LEO_XML
-from description.joints import GROUP_OF, JOINT_NAMES
+from description.joints import GROUP_OF, JOINT_NAMES, arm_joints
+from description.scene import PLUNGER_TRAVEL, build_scene
 
 SOLVERS = ("daqp", "osqp", "quadprog")
 """QP back ends the IK accepts."""
@@ -371,10 +373,6 @@ class IK:
         self.qpos = self.reduced.expand(q, self.qpos)
         return self.qpos.copy()
 
-    def residuals(self, targets: Sequence[Target]) -> dict[str, float]:
-        """Each target's residual at the IK's current configuration."""
-        return {t.label: t.residual(self.configuration) for t in targets}
-
     def _met(self, targets: Sequence[Target]) -> bool:
         return all(t.residual(self.configuration) <= t.tolerance for t in targets if t.required)
 
@@ -403,17 +401,13 @@ def bench_ik_frozen(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[fl
 
 
 def _bench_press_ticks(mode: str, solver: str, samples: int) -> list[float]:
-    import time  # noqa: PLC0415
-
-    from description.scene import PLUNGER_TRAVEL, build_scene  # noqa: PLC0415
-
     scene = build_scene(BENCH_COLORS)
     data = mujoco.MjData(scene)
     mujoco.mj_resetDataKeyframe(scene, data, scene.key("ready").id)
     mujoco.mj_kinematics(scene, data)
     top = data.site(f"button{BENCH_BUTTON}_cap_top").xpos.copy()
     side = "l" if top[1] > 0 else "r"
-    arm = (*_arm(side), f"index_flex_{side}", f"index_curl_{side}")
+    arm = (*arm_joints(side), f"index_flex_{side}", f"index_curl_{side}")
     hand = hand_geoms(scene, side)
     others = tuple(g for g in obstacle_geoms(scene) if not g.startswith(f"button{BENCH_BUTTON}_"))
     avoid = [(hand, others), (hand, body_geoms(scene))]
@@ -425,7 +419,7 @@ def _bench_press_ticks(mode: str, solver: str, samples: int) -> list[float]:
         frozen = [model.joint(j).dofadr[0] for j in JOINT_NAMES if j not in arm]
         constraints = [mink.DofFreezingTask(model, frozen)]
     tip = f"index_tip_{side}"
-    press = top + (0.0, 0.0, -PLUNGER_TRAVEL - 0.002)
+    press = top - np.array([0.0, 0.0, PLUNGER_TRAVEL + 0.002])
     tasks = [reach(tip, press).task, align(tip, (0.0, 0.0, -1.0)).task, solver_ik.posture]
     config = solver_ik.configuration
     q_start = config.q
@@ -442,6 +436,3 @@ def _bench_press_ticks(mode: str, solver: str, samples: int) -> list[float]:
         times.append(time.perf_counter() - start)
     return times[1:]
 
-
-def _arm(side: str) -> tuple[str, ...]:
-    return tuple(j for j in JOINT_NAMES if GROUP_OF[j] == "arms" and j.endswith(f"_{side}"))

@@ -46,7 +46,8 @@ def primitive_step(action: Action, before: World, after: World) -> PrimitiveStep
     if action.target is None:
         return PrimitiveStep(action.name, None, infer_goal(before, after))
     if action.target not in before:
-        raise KeyError(f"{action.name} target {action.target!r} is not in the world {sorted(before)}")
+        known = sorted(before)
+        raise KeyError(f"{action.name} target {action.target!r} is not in the world {known}")
     target = features(before[action.target])
     return PrimitiveStep(action.name, target, infer_goal(before, after, target))
 

@@ -45,12 +45,13 @@ class Expansion:
         """Every hypothesis of the expansion, built (the most specific first)."""
         if self.literal is not None:
             return [self.literal]
-        return [generalized(self.action, GoalBelief(c, e)) for c, e in combinations(self.cgb)]
+        executables = (AbstractAction(self.action),)
+        return [generalized(executables, GoalBelief(c, e)) for c, e in combinations(self.cgb)]
 
 
-def generalized(action: str, belief: GoalBelief) -> Hypothesis:
-    """The hypothesis "apply ``action`` until ``belief`` holds"."""
-    return Hypothesis((AbstractAction(action),), Goal.state_change((belief,)))
+def generalized(executables: tuple[AbstractAction], belief: GoalBelief) -> Hypothesis:
+    """The hypothesis "apply the abstract action until ``belief`` holds"."""
+    return Hypothesis(executables, Goal(GoalKind.STATE_CHANGE, frozenset((belief,))))
 
 
 def generalized_action(steps: Sequence[PrimitiveStep | SubtaskStep]) -> str | None:

@@ -102,7 +102,7 @@ class Goal:
         return cls(GoalKind.JUST_DO_IT, frozenset({GoalBelief(attention)}))
 
     def holds(self, world: World) -> bool:
-        """Whether the whole goal is achieved in ``world``; a just-do-it goal never is in advance."""
+        """Whether the whole goal is achieved in ``world`` (a just-do-it goal never is, ahead)."""
         return self.kind is GoalKind.STATE_CHANGE and all(b.holds(world) for b in self.beliefs)
 
     def holds_for_referents(self, world: World) -> bool:

@@ -97,9 +97,11 @@ class TaskLearner:
         if name is not None and name != lesson.name:
             raise TeachingError(f"{name!r} is done, but the task being taught is {lesson.name!r}")
         self._lessons.pop()
-        summary = self._learn(lesson.name, Example(lesson.start, snapshot(world), tuple(lesson.steps)))
+        example = Example(lesson.start, snapshot(world), tuple(lesson.steps))
+        summary = self._learn(lesson.name, example)
         if self._lessons:
             self._lessons[-1].steps.append(SubtaskStep(lesson.name))
+            self._lessons[-1].world = example.end
         return summary
 
     # -- knowledge ------------------------------------------------------------------------
@@ -195,7 +197,7 @@ class TaskLearner:
 
     def _open_lesson(self, what: str) -> _Lesson:
         if not self._lessons:
-            raise TeachingError(f"cannot {what}: no task is being taught (begin with 'Let's learn')")
+            raise TeachingError(f"cannot {what}: no task is being taught (start: 'Let's learn')")
         return self._lessons[-1]
 
     def _learn(self, name: str, example: Example) -> dict:

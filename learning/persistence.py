@@ -90,7 +90,8 @@ def _task_out(task: Task) -> dict:
 def _task_in(data: dict) -> Task:
     coverage = {}
     for h in data["hypotheses"]:
-        hypothesis = Hypothesis(tuple(_executable_in(e) for e in h["executables"]), _goal_in(h["goal"]))
+        executables = tuple(_executable_in(e) for e in h["executables"])
+        hypothesis = Hypothesis(executables, _goal_in(h["goal"]))
         coverage[hypothesis] = int(h["coverage"])
     return Task(str(data["name"]), int(data["examples"]), coverage)
 
@@ -99,18 +100,17 @@ def save_tasks(tasks: Iterable[Task], path: Path | str) -> None:
     """Write ``tasks`` to ``path`` atomically (temporary file, fsync, rename)."""
     path = Path(path)
     document = {"format": FORMAT, "version": VERSION, "tasks": [_task_out(t) for t in tasks]}
-    handle = tempfile.NamedTemporaryFile(
-        "w", encoding="utf-8", dir=path.parent, prefix=f".{path.name}.", suffix=".tmp",
-        delete=False,
+    descriptor, temporary = tempfile.mkstemp(
+        dir=path.parent, prefix=f".{path.name}.", suffix=".tmp"
     )
     try:
-        with handle:
+        with os.fdopen(descriptor, "w", encoding="utf-8") as handle:
             json.dump(document, handle, indent=1)
             handle.flush()
             os.fsync(handle.fileno())
-        os.replace(handle.name, path)
+        os.replace(temporary, path)
     except BaseException:
-        Path(handle.name).unlink(missing_ok=True)
+        Path(temporary).unlink(missing_ok=True)
         raise
 
 

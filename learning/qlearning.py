@@ -192,14 +192,14 @@ def format_table(result: dict) -> str:
 def format_sweep(results: list[dict]) -> str:
     """The sweep as text: mean trials and actions per configuration for each (alpha, gamma)."""
     names = [f"{b}{' seeded' if s else ''}" for b, s in CONFIGURATIONS]
-    header = "".join(f"{name + ' trials/acts':>18}" for name in names)
+    header = "".join(f"{name + ' trials/acts':>22}" for name in names)
     lines = [f"{'alpha':>6}{'gamma':>7}{header}"]
     for result in results:
         if result["configurations"] is None:
             lines.append(f"{result['alpha']:>6}{result['gamma']:>7}   {result['error']}")
             continue
         cells = "".join(
-            f"{c['trials']['mean']:>9.1f}{c['actions']['mean']:>9.1f}"
+            f"{c['trials']['mean']:>11.1f}{c['actions']['mean']:>11.1f}"
             for c in result["configurations"]
         )
         lines.append(f"{result['alpha']:>6}{result['gamma']:>7}{cells}")

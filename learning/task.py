@@ -6,6 +6,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 
 from learning.choice import TENTATIVE_BELOW, choose, posterior
+from learning.executable import AbstractAction
 from learning.expansion import Expansion, generalized
 from learning.goal import GoalBelief, combinations
 from learning.hypothesis import Hypothesis
@@ -45,9 +46,10 @@ class Task:
         pairs = combinations(expansion.cgb)
         found = list(map(index.get, pairs))
         if None in found:
+            executables = (AbstractAction(expansion.action),)
             for position, pair in enumerate(pairs):
                 if found[position] is None:
-                    found[position] = index[pair] = generalized(expansion.action, GoalBelief(*pair))
+                    found[position] = index[pair] = generalized(executables, GoalBelief(*pair))
         self.coverage.update(found)
 
     def best(self) -> tuple[Hypothesis, float]:

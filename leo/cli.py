@@ -16,6 +16,7 @@ from description.joints import JOINT_GROUPS
 from description.scene import COLORS, MAX_BUTTONS, MIN_BUTTONS
 from description.urdf import check_urdf
 from learning import qlearning
+from leo import bench
 from leo.errors import LeoError
 from leo.render import CAMERAS, FrameRenderer, RenderError, check_camera, parse_size, save_png
 from leo.scenario import (
@@ -161,6 +162,15 @@ def _qlearning(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bench(args: argparse.Namespace) -> int:
+    rows = bench.run()
+    print(bench.format_table(rows))
+    if args.json:
+        write_json(Path(args.json), bench.to_json(rows))
+        print(f"wrote {args.json}")
+    return 0
+
+
 def _describe(args: argparse.Namespace) -> int:
     print(describe())
     return 0
@@ -192,6 +202,9 @@ def build_parser() -> argparse.ArgumentParser:
     ql.add_argument("--seed", type=int, default=0)
     ql.add_argument("--json", help="write the table here")
     ql.set_defaults(run=_qlearning)
+    perf = sub.add_parser("bench", help="the performance table")
+    perf.add_argument("--json", help="write the table here")
+    perf.set_defaults(run=_bench)
     sub.add_parser("describe", help="the joint table, actuators and URDF check").set_defaults(
         run=_describe
     )

@@ -7,7 +7,7 @@ hypothesis with its confidence as a bar; the first seconds carry a title card ov
 scene. Encoding is H.264 through imageio-ffmpeg, with a tqdm progress bar on stderr.
 """
 
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass
 from pathlib import Path
 
 import imageio.v2 as imageio
@@ -74,10 +74,13 @@ class VideoRecorder:
         self._writer = imageio.get_writer(
             path, fps=fps, codec="libx264", quality=7, macro_block_size=16,
             pixelformat="yuv420p", ffmpeg_log_level="error",
+            output_params=["-preset", "veryfast", "-tune", "animation"],
         )
         self._progress = tqdm(desc="rendering", unit="frame", leave=False)
         self._font = ImageFont.load_default(size=max(12, size[1] // 30))
         self._big = ImageFont.load_default(size=max(18, size[1] // 14))
+        self._overlay_key: tuple | None = None
+        self._overlay: list[tuple[slice, np.ndarray, np.ndarray]] = []
 
     def use(self, model: mujoco.MjModel) -> None:
         """Film a new trial's scene from here on."""
@@ -105,10 +108,24 @@ class VideoRecorder:
         self._progress.update()
 
     def _caption(self, frame: np.ndarray, time: float) -> np.ndarray:
-        image = Image.fromarray(frame).convert("RGBA")
-        overlay = Image.new("RGBA", image.size, (0, 0, 0, 0))
-        draw = ImageDraw.Draw(overlay)
-        width, height = image.size
+        """Blend the caption overlay into the frame, redrawing it only when it changes."""
+        title = time < TITLE_SECONDS
+        key = (astuple(self.captions), title, round(time, 1))
+        if key != self._overlay_key:
+            self._overlay_key = key
+            self._overlay = self._draw_overlay(frame.shape[1], frame.shape[0], time, title)
+        out = frame.copy()
+        for rows, rgb, alpha in self._overlay:
+            band = out[rows].astype(np.float32)
+            out[rows] = (band + (rgb - band) * alpha).astype(np.uint8)
+        return out
+
+    def _draw_overlay(
+        self, width: int, height: int, time: float, title: bool
+    ) -> list[tuple[slice, np.ndarray, np.ndarray]]:
+        """The overlay as bands of rows: (rows, RGB, alpha) each."""
+        image = Image.new("RGBA", (width, height), (0, 0, 0, 0))
+        draw = ImageDraw.Draw(image)
         line = self._font.size + 6
         c = self.captions
         draw.rectangle((0, 0, width, line + 4), fill=(0, 0, 0, 150))
@@ -121,13 +138,16 @@ class VideoRecorder:
                   fill=(255, 230, 150, 255))
         draw.text((8, bottom + 4 + line), f"Leo: {c.leo}", font=self._font,
                   fill=(170, 220, 255, 255))
-        if time < TITLE_SECONDS:
-            draw.rectangle((0, 0, width, height), fill=(10, 15, 25, 215))
+        if title:
+            draw.rectangle((0, line + 5, width, bottom - 1), fill=(10, 15, 25, 215))
             draw.text((width // 2, height // 2 - line), c.title, font=self._big, fill="white",
                       anchor="mm")
             draw.text((width // 2, height // 2 + line), c.subtitle, font=self._font,
                       fill=(220, 220, 220, 255), anchor="mm")
-        return np.asarray(Image.alpha_composite(image, overlay).convert("RGB"))
+        pixels = np.asarray(image, dtype=np.float32)
+        rgb, alpha = pixels[..., :3], pixels[..., 3:] / 255.0
+        bands = [slice(0, height)] if title else [slice(0, line + 5), slice(bottom, height)]
+        return [(rows, rgb[rows], alpha[rows]) for rows in bands]
 
     def _confidence_bar(self, draw: ImageDraw.ImageDraw, width: int, line: int,
                         c: Captions) -> None:

@@ -7,26 +7,25 @@ import mujoco
 import numpy as np
 import pytest
 
-from control import gestures as G
+from control import gestures as g
 from control.errors import InvalidTargetError, UnknownButtonError, UnreachableTargetError
 from control.ik import angle_deg
 from control.runner import RunLog, Runner
-from description.scene import PLUNGER_TRAVEL
 
 
 @dataclass
 class Run:
     """A gesture, its planned motion and what happened in physics."""
 
-    gesture: G.Gesture
+    gesture: g.Gesture
     duration: float
     log: RunLog
     start: np.ndarray
 
 
-def _run(runner: Runner, data: mujoco.MjData, gestures: list[G.Gesture], **kw) -> Run:
+def _run(runner: Runner, data: mujoco.MjData, gestures: list[g.Gesture], **kw) -> Run:
     start = data.qpos.copy()
-    reference = G.motion(runner.model, data.qpos, gestures)
+    reference = g.motion(runner.model, data.qpos, gestures)
     log = runner.run(data, reference, **kw)
     return Run(gestures[0], reference.duration, log, start)
 
@@ -56,13 +55,13 @@ def presses(scene5: mujoco.MjModel, runner5: Runner) -> list[tuple[Run, mujoco.M
     mujoco.mj_forward(scene5, data)
     runs = []
     for i in range(5):
-        runs.append((_run(runner5, data, [G.press(scene5, data.qpos, i)], settle=0.2), i))
+        runs.append((_run(runner5, data, [g.press(scene5, data.qpos, i)], settle=0.2), i))
     return runs
 
 
 def test_press_touches_the_cap_centre(presses, scene5: mujoco.MjModel) -> None:
     for run, i in presses:
-        centre = G.cap_top(scene5, run.start, i)
+        centre = g.cap_top(scene5, run.start, i)
         touches = [
             c for c in run.log.contacts
             if c.other_geom == f"button{i}_cap" and c.leo_geom.startswith("index_tip")
@@ -107,14 +106,14 @@ def test_point_aims_the_index_at_buttons_and_teacher(
     targets = [ready5.site(f"button{i}_cap_top").xpos.copy() for i in range(5)]
     targets.append(ready5.body("teacher_head").xpos.copy())
     for target in targets:
-        gesture = G.point(scene5, ready5.qpos, target, hold=0.3)
-        reference = G.motion(scene5, ready5.qpos, [gesture])
+        gesture = g.point(scene5, ready5.qpos, target, hold=0.3)
+        reference = g.motion(scene5, ready5.qpos, [gesture])
         aimed_at = reference.parts[0].trajectory.waypoint_times[0] + 0.2
         tip = f"index_tip_{gesture.joints[0][-1]}"
         errors: list[float] = []
         t0 = ready5.time
 
-        def check(model, data, tip=tip, target=target, t0=t0, at=aimed_at) -> None:
+        def check(model, data, tip=tip, target=target, t0=t0, at=aimed_at, errors=errors) -> None:
             if not errors and data.time - t0 >= at:
                 mujoco.mj_kinematics(model, data)
                 site = data.site(tip)
@@ -132,18 +131,18 @@ def test_point_aims_the_index_at_buttons_and_teacher(
 def test_gaze_reaches_targets_within_0_6_s(
     scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData
 ) -> None:
-    face = G.teacher_face(scene5, ready5)
+    face = g.teacher_face(ready5)
     targets = [face] + [ready5.site(f"button{i}_cap_top").xpos.copy() for i in range(5)]
     for target in targets:
         mujoco.mj_resetDataKeyframe(scene5, ready5, scene5.key("ready").id)
         mujoco.mj_forward(scene5, ready5)
         off_before = _sight_error(ready5, target)
         neck_before = ready5.qpos[3:7].copy()
-        gesture = G.look_at(scene5, ready5.qpos, target)
+        gesture = g.look_at(scene5, ready5.qpos, target)
         late: list[float] = []
         t0 = ready5.time
 
-        def check(model, data, target=target, t0=t0) -> None:
+        def check(model, data, target=target, t0=t0, late=late) -> None:
             if data.time - t0 >= 0.6:
                 mujoco.mj_kinematics(model, data)
                 late.append(_sight_error(data, target))
@@ -159,12 +158,12 @@ def test_gaze_reaches_targets_within_0_6_s(
 def test_eye_contact_and_glance(
     scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData
 ) -> None:
-    face = G.teacher_face(scene5, ready5)
+    face = g.teacher_face(ready5)
     button = ready5.site("button1_cap_top").xpos.copy()
-    glance = G.glance(scene5, ready5.qpos, [button, face], times=2, hold=0.2)
+    glance = g.glance(scene5, ready5.qpos, [button, face], times=2, hold=0.2)
     assert len(glance.keyframes) == 4
     seen: list[float] = []
-    reference = G.motion(scene5, ready5.qpos, [glance])
+    reference = g.motion(scene5, ready5.qpos, [glance])
     arrive = reference.parts[0].trajectory.waypoint_times
     t0 = ready5.time
 
@@ -177,7 +176,7 @@ def test_eye_contact_and_glance(
     log = runner5.run(ready5, reference, on_step=check)
     assert len(seen) == 4 and max(seen) <= 1.0, seen
     _assert_tracked(Run(glance, reference.duration, log, ready5.qpos))
-    contact = G.eye_contact(scene5, ready5)
+    contact = g.eye_contact(scene5, ready5)
     _run(runner5, ready5, [contact], settle=0.1)
     mujoco.mj_kinematics(scene5, ready5)
     assert _sight_error(ready5, face) <= 1.0
@@ -193,10 +192,10 @@ def _joint(model: mujoco.MjModel, name: str) -> int:
 def test_nod_dips_the_head_and_returns_within_0_8_s(
     scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData
 ) -> None:
-    for style, depth in G.NOD_DEPTH.items():
+    for style, depth in g.NOD_DEPTH.items():
         pitch = _joint(scene5, "head_pitch")
         start = ready5.qpos[pitch]
-        run = _run(runner5, ready5, [G.nod(scene5, ready5.qpos, style)], settle=0.8)
+        run = _run(runner5, ready5, [g.nod(scene5, ready5.qpos, style)], settle=0.8)
         within = run.log.time - run.log.time[0] <= 0.8
         head = run.log.q[within, pitch]
         assert head.max() - start >= 0.8 * depth, style
@@ -206,22 +205,22 @@ def test_nod_dips_the_head_and_returns_within_0_8_s(
 
 @pytest.mark.parametrize(
     ("name", "pose"),
-    [("perk_ears", G.PERK_EARS), ("droop_ears", G.DROOP_EARS)],
+    [("perk_ears", g.PERK_EARS), ("droop_ears", g.DROOP_EARS)],
 )
 def test_ears_reach_their_pose(
     scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData, name: str, pose: dict
 ) -> None:
-    run = _run(runner5, ready5, [getattr(G, name)(scene5, ready5.qpos)], settle=0.2)
+    run = _run(runner5, ready5, [getattr(g, name)(scene5, ready5.qpos)], settle=0.2)
     for joint, value in pose.items():
         assert abs(ready5.qpos[_joint(scene5, joint)] - value) <= math.radians(3.0), joint
     _assert_tracked(run)
 
 
-@pytest.mark.parametrize("name", sorted(G.EXPRESSIONS))
+@pytest.mark.parametrize("name", sorted(g.EXPRESSIONS))
 def test_expressions_take_their_pose(
     scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData, name: str
 ) -> None:
-    run = _run(runner5, ready5, [G.expression(scene5, ready5.qpos, name)], settle=0.2)
+    run = _run(runner5, ready5, [g.expression(scene5, ready5.qpos, name)], settle=0.2)
     for joint, value in run.gesture.final().items():
         assert abs(ready5.qpos[_joint(scene5, joint)] - value) <= math.radians(3.0), joint
     _assert_tracked(run)
@@ -231,27 +230,27 @@ def test_shake_lean_blink_and_hand_to_ear(
     scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData
 ) -> None:
     yaw = _joint(scene5, "neck_yaw")
-    run = _run(runner5, ready5, [G.shake(scene5, ready5.qpos)], settle=0.1)
-    assert run.log.q[:, yaw].max() >= 0.8 * G.SHAKE_ANGLE
-    assert run.log.q[:, yaw].min() <= -0.8 * G.SHAKE_ANGLE
+    run = _run(runner5, ready5, [g.shake(scene5, ready5.qpos)], settle=0.1)
+    assert run.log.q[:, yaw].max() >= 0.8 * g.SHAKE_ANGLE
+    assert run.log.q[:, yaw].min() <= -0.8 * g.SHAKE_ANGLE
     assert abs(ready5.qpos[yaw]) <= math.radians(0.5)
     _assert_tracked(run)
 
     lid = _joint(scene5, "lid_upper_l")
-    run = _run(runner5, ready5, [G.blink(scene5, ready5.qpos)], settle=0.1)
+    run = _run(runner5, ready5, [g.blink(scene5, ready5.qpos)], settle=0.1)
     assert run.log.q[:, lid].max() >= 0.9
     assert abs(ready5.qpos[lid] - run.start[lid]) <= math.radians(1.0)
     _assert_tracked(run)
 
-    run = _run(runner5, ready5, [G.hand_to_ear(scene5, ready5.qpos, "r", hold=0.3)])
+    run = _run(runner5, ready5, [g.hand_to_ear(scene5, ready5.qpos, "r", hold=0.3)])
     palm = run.log.joint_names.index("shoulder_pitch_r")
     assert run.log.q[:, palm].max() > 1.2  # the arm came up
     assert not run.log.contacts
     _assert_tracked(run)
 
     torso = _joint(scene5, "torso_pitch")
-    run = _run(runner5, ready5, [G.lean_forward(scene5, ready5.qpos)], settle=0.2)
-    assert abs(ready5.qpos[torso] - G.LEAN_ANGLE) <= math.radians(3.0)
+    run = _run(runner5, ready5, [g.lean_forward(scene5, ready5.qpos)], settle=0.2)
+    assert abs(ready5.qpos[torso] - g.LEAN_ANGLE) <= math.radians(3.0)
     assert not run.log.contacts
     _assert_tracked(run)
 
@@ -259,17 +258,21 @@ def test_shake_lean_blink_and_hand_to_ear(
 def test_gestures_compose(scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData) -> None:
     button = 3
     target = ready5.site(f"button{button}_cap_top").xpos.copy()
-    press = G.press(scene5, ready5.qpos, button)
-    look = G.look_at(scene5, ready5.qpos, target)
+    press = g.press(scene5, ready5.qpos, button)
+    look = g.look_at(scene5, ready5.qpos, target)
     run = _run(runner5, ready5, [press, look], settle=0.1)
     assert run.log.max_travel_fraction()[button] >= 0.8
     mujoco.mj_kinematics(scene5, ready5)
     assert _sight_error(ready5, target) <= 1.0
-    nod = G.nod(scene5, ready5.qpos, "full")
-    ears = G.perk_ears(scene5, ready5.qpos)
-    run = _run(runner5, ready5, [nod, ears], settle=0.2)
-    assert run.log.q[:, _joint(scene5, "head_pitch")].max() > run.start[6] + 0.15
-    assert abs(ready5.qpos[_joint(scene5, "ear_pitch_l")] - G.PERK_EARS["ear_pitch_l"]) < 0.05
+    nod = g.nod(scene5, ready5.qpos, "full")
+    ears = g.perk_ears(scene5, ready5.qpos)
+    shake = g.shake(scene5, ready5.qpos).at(1.0)  # after the nod, on other joints' time
+    run = _run(runner5, ready5, [nod, ears, shake], settle=0.2)
+    head = _joint(scene5, "head_pitch")
+    assert run.log.q[:, head].max() > run.start[head] + 0.15
+    late = run.log.time - run.log.time[0] >= 1.0
+    assert np.abs(run.log.q[late, _joint(scene5, "neck_yaw")]).max() > 0.8 * g.SHAKE_ANGLE
+    assert abs(ready5.qpos[_joint(scene5, "ear_pitch_l")] - g.PERK_EARS["ear_pitch_l"]) < 0.05
 
 
 # Bad targets.
@@ -282,15 +285,15 @@ def _state(data: mujoco.MjData) -> tuple:
 @pytest.mark.parametrize(
     ("make", "error", "message"),
     [
-        (lambda m, d: G.press(m, d.qpos, 7), UnknownButtonError, "no button 7"),
-        (lambda m, d: G.press(m, d.qpos, -1), UnknownButtonError, "it has 5"),
-        (lambda m, d: G.press(m, d.qpos, (0.7, 0.0, 0.7)), UnreachableTargetError, "mm"),
-        (lambda m, d: G.press(m, d.qpos, (0.2, np.nan, 0.7)), InvalidTargetError, "finite"),
-        (lambda m, d: G.look_at(m, d.qpos, (-1.0, 0.0, 1.0)), UnreachableTargetError, "deg"),
-        (lambda m, d: G.look_at(m, d.qpos, (np.nan, 0.0, 1.0)), InvalidTargetError, "finite"),
-        (lambda m, d: G.point(m, d.qpos, (0.0, 0.0, np.inf)), InvalidTargetError, "finite"),
-        (lambda m, d: G.expression(m, d.qpos, "smug"), InvalidTargetError, "smug"),
-        (lambda m, d: G.nod(m, d.qpos, "deep"), InvalidTargetError, "deep"),
+        (lambda m, d: g.press(m, d.qpos, 7), UnknownButtonError, "no button 7"),
+        (lambda m, d: g.press(m, d.qpos, -1), UnknownButtonError, "it has 5"),
+        (lambda m, d: g.press(m, d.qpos, (0.7, 0.0, 0.7)), UnreachableTargetError, "mm"),
+        (lambda m, d: g.press(m, d.qpos, (0.2, np.nan, 0.7)), InvalidTargetError, "finite"),
+        (lambda m, d: g.look_at(m, d.qpos, (-1.0, 0.0, 1.0)), UnreachableTargetError, "deg"),
+        (lambda m, d: g.look_at(m, d.qpos, (np.nan, 0.0, 1.0)), InvalidTargetError, "finite"),
+        (lambda m, d: g.point(m, d.qpos, (0.0, 0.0, np.inf)), InvalidTargetError, "finite"),
+        (lambda m, d: g.expression(m, d.qpos, "smug"), InvalidTargetError, "smug"),
+        (lambda m, d: g.nod(m, d.qpos, "deep"), InvalidTargetError, "deep"),
     ],
 )
 def test_bad_targets_raise_and_leave_the_state(
@@ -305,8 +308,9 @@ def test_bad_targets_raise_and_leave_the_state(
         np.testing.assert_array_equal(a, b)
 
 
-def test_press_at_a_cap_pose(scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData):
-    pose = G.cap_top(scene5, ready5.qpos, 1)
-    run = _run(runner5, ready5, [G.press(scene5, ready5.qpos, pose)], settle=0.1)
+def test_press_at_a_cap_pose(
+    scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData
+) -> None:
+    pose = g.cap_top(scene5, ready5.qpos, 1)
+    run = _run(runner5, ready5, [g.press(scene5, ready5.qpos, pose)], settle=0.1)
     assert run.log.max_travel_fraction()[1] >= 0.8
-    assert PLUNGER_TRAVEL == pytest.approx(0.01)

@@ -81,7 +81,7 @@ def test_unreachable_target_reports_residual_and_rolls_back(
     solver, tip, top = _press_ik(scene3, ready_data.qpos, 0)
     before = solver.configuration.q
     with pytest.raises(UnreachableTargetError, match=r"index_tip_l position off by \d+\.\d+ mm"):
-        solver.solve([ik.reach(tip, top + (0.6, 0.0, 0.0))], "far press")
+        solver.solve([ik.reach(tip, top + np.array([0.6, 0.0, 0.0]))], "far press")
     np.testing.assert_array_equal(solver.configuration.q, before)
 
 

@@ -1,8 +1,13 @@
 import pytest
 
 from learning.choice import choose, posterior, weights
+from learning.executable import AbstractAction
 from learning.expansion import generalized
 from learning.goal import GoalBelief
+
+
+def press_until(belief: GoalBelief):
+    return generalized((AbstractAction("press"),), belief)
 
 
 def belief(criteria: int, name: str = "f") -> GoalBelief:
@@ -13,13 +18,13 @@ def belief(criteria: int, name: str = "f") -> GoalBelief:
 
 
 def test_equal_coverage_prefers_the_most_specific():
-    general, specific = generalized("press", belief(0)), generalized("press", belief(3))
+    general, specific = press_until(belief(0)), press_until(belief(3))
     best, _ = choose({general: 1, specific: 1}, examples=1)
     assert best == specific
 
 
 def test_one_more_consistent_example_always_beats_specificity():
-    general, specific = generalized("press", belief(0)), generalized("press", belief(40))
+    general, specific = press_until(belief(0)), press_until(belief(40))
     for n in range(2, 40):
         for c in range(1, n):
             best, _ = choose({specific: c, general: c + 1}, examples=n)
@@ -27,7 +32,7 @@ def test_one_more_consistent_example_always_beats_specificity():
 
 
 def test_fig2_trial1_confidence_is_the_most_specific_share():
-    hypotheses = {generalized("press", GoalBelief(frozenset(c), frozenset({("state", "ON")}))): 1
+    hypotheses = {press_until(GoalBelief(frozenset(c), frozenset({("state", "ON")}))): 1
                   for c in ([], [("t", 1)], [("c", 1)], [("l", 1)], [("t", 1), ("c", 1)],
                             [("t", 1), ("l", 1)], [("c", 1), ("l", 1)],
                             [("t", 1), ("c", 1), ("l", 1)])}
@@ -39,7 +44,7 @@ def test_fig2_trial1_confidence_is_the_most_specific_share():
 
 
 def test_weights_are_likelihood_times_prior():
-    a, b = generalized("press", belief(1)), generalized("press", belief(3))
+    a, b = press_until(belief(1)), press_until(belief(3))
     w = weights({a: 2, b: 1}, examples=2)
     assert w[a] == pytest.approx(1.0 * 1.5 ** (2 / 4))
     assert w[b] == pytest.approx(0.5 * 1.5)
@@ -47,7 +52,7 @@ def test_weights_are_likelihood_times_prior():
 
 
 def test_ties_go_to_the_first_seen_and_empty_is_refused():
-    a, b = generalized("press", belief(1, "a")), generalized("press", belief(1, "b"))
+    a, b = press_until(belief(1, "a")), press_until(belief(1, "b"))
     assert choose({a: 1, b: 1}, 1)[0] == a
     assert choose({b: 1, a: 1}, 1)[0] == b
     with pytest.raises(ValueError, match="no hypotheses"):

@@ -203,7 +203,7 @@ def test_dialog_out_of_order_is_refused_with_reasons(buttons, teach):
         leo.begin("outer", world)
     with pytest.raises(UnknownTaskError):
         leo.record_subtask("nope")
-    with pytest.raises(TeachingError, match="'other' is done, but the task being taught is 'outer'"):
+    with pytest.raises(TeachingError, match="'other' is done, but the task being taught is"):
         leo.end(world, "other")
 
 

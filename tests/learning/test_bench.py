@@ -1,0 +1,17 @@
+from learning.bench import benchmark_example, expansion_benchmark
+from learning.expansion import expand
+from learning.task import Task
+
+
+def test_benchmark_example_has_a_cgb_of_k_features():
+    for k, count in ((4, 12), (8, 240), (12, 4032)):
+        expansion = expand(benchmark_example(k))
+        assert expansion.cgb.specificity == k
+        task = Task("bench")
+        task.add_example(expansion)
+        assert len(task.coverage) == count  # 2^(k-e) * (2^e - 1), e = k // 2
+
+
+def test_expansion_and_choice_for_k12_is_fast():
+    # The goal is 50 ms; the bound leaves room for a loaded test machine.
+    assert expansion_benchmark(12) < 0.25
