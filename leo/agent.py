@@ -57,6 +57,8 @@ SPEECH_PER_WORD = 0.12
 MAX_REPEATS = 5
 """How often the teacher repeats an utterance Leo did not understand before moving on."""
 PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
+HAND_TO_EAR_LEAN = 0.12
+"""Forward lean of the torso while the hand is at the ear (rad)."""
 
 CUES = (
     "looks at object",
@@ -140,9 +142,9 @@ class Agent:
             try:
                 act = self.recognizer.hear(heard if heard is not None else utterance.text)
             except UtteranceError as error:
-                self.cue("hand to ear", g.hand_to_ear(self._model, self._qpos),
-                         g.lean_forward(self._model, self._qpos))
-                self.note(f"did not understand: {error.reason}")
+                self.note(f"did not understand {error.utterance!r}: {error.reason}")
+                self.cue("hand to ear", g.hand_to_ear(self._model, self._qpos, "r"),
+                         self._lean_left_arm_clear())
                 self._relax()
                 heard = None
                 continue
@@ -245,7 +247,8 @@ class Agent:
             return
         teaching = self.learner.teaching
         execution = self.learner.execute(task, self.beliefs())
-        self.note(f"{task}: {_describe(execution.hypothesis.describe())}, "
+        self.note(f"{task}: [{execution.hypothesis.executable}] until "
+                  f"{describe_goal(execution.hypothesis.describe())}, "
                   f"confidence {execution.confidence:.2f}")
         self.cue("performs", self._ears_back())
         while (action := execution.next(self.beliefs())) is not None:
@@ -334,8 +337,14 @@ class Agent:
         return g.joint_gesture("ears back", self._model, self._qpos, [_READY_EARS])
 
     def _upright(self) -> g.Gesture:
-        return g.joint_gesture("upright", self._model, self._qpos,
-                               [{**_READY_EARS, "torso_pitch": 0.0}])
+        return g.joint_gesture("upright", self._model, self._qpos, [_READY_POSTURE])
+
+    def _lean_left_arm_clear(self) -> g.Gesture:
+        """Lean forward with the left arm turning back (the right one is busy at the ear)."""
+        q = {j: float(self._qpos[self._model.joint(j).qposadr[0]])
+             for j in ("torso_pitch", "shoulder_pitch_l")}
+        lean = {j: v + HAND_TO_EAR_LEAN for j, v in q.items()}
+        return g.joint_gesture("lean forward", self._model, self._qpos, [lean])
 
     def _relax(self) -> None:
         self._body.perform([self._upright()])
@@ -367,9 +376,15 @@ class Agent:
 
 
 _READY_EARS = {"ear_yaw_l": 0.0, "ear_pitch_l": 0.1, "ear_yaw_r": 0.0, "ear_pitch_r": 0.1}
+_READY_POSTURE = {
+    **_READY_EARS, "torso_pitch": 0.0, "shoulder_pitch_l": 0.2, "shoulder_pitch_r": 0.2,
+}
+"""The ready keyframe's ears, torso and shoulders, to come back to after a lean."""
 
 
-def _describe(hypothesis: dict) -> str:
-    goal = hypothesis.get("goal", {})
-    shown = ", ".join(f"{k}={v}" for k, v in sorted(goal.items())) or "just do it"
-    return f"[{hypothesis.get('executable')}] until {{{shown}}}"
+def describe_goal(hypothesis: dict) -> str:
+    """A hypothesis's goal in words: its goal beliefs' features, or "just do it"."""
+    goal = hypothesis.get("goal") or {}
+    beliefs = goal if isinstance(goal, list) else [goal]
+    shown = ["{" + ", ".join(f"{k}={v}" for k, v in sorted(b.items())) + "}" for b in beliefs if b]
+    return " and ".join(shown) or "{just do it}"

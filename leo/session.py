@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from control.dynamics import Dynamics
 from description.scene import build_scene
 from learning import TaskLearner
-from leo.agent import Agent, Event
+from leo.agent import Agent, Event, describe_goal
 from leo.body import Body
 from leo.dialog import Recognizer
 from leo.scenario import Scenario, Trial
@@ -150,11 +150,10 @@ class Session:
         if trial.task is None or not self.learner.knows(trial.task):
             return f"trial {trial.index} done"
         hypothesis, confidence = self.learner.best(trial.task)
-        goal = hypothesis.describe().get("goal", {})
-        shown = ", ".join(f"{k}={v}" for k, v in sorted(goal.items())) or "just do it"
+        shown = describe_goal(hypothesis.describe())
         tentative = " (tentative)" if confidence < 0.5 else ""
         return (f"trial {trial.index} done; best hypothesis for {trial.task}: "
-                f"[{hypothesis.executable}] {{{shown}}}, confidence {confidence:.2f}{tentative}")
+                f"[{hypothesis.executable}] {shown}, confidence {confidence:.2f}{tentative}")
 
     def _event(self, event: Event) -> None:
         self.events.append(event)
@@ -171,7 +170,6 @@ class Session:
         task = self._task
         if task is not None and self.learner.knows(task):
             hypothesis, confidence = self.learner.best(task)
-            goal = hypothesis.describe().get("goal", {})
-            shown = " ".join(f"{v}" for _, v in sorted(goal.items())) or "just do it"
+            shown = describe_goal(hypothesis.describe())
             captions.hypothesis = f"{task}: [{hypothesis.executable}] {shown}"
             captions.confidence = confidence
