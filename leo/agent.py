@@ -91,12 +91,17 @@ class Event:
 
 
 @dataclass(frozen=True)
-class PressRecord:
-    """One press Leo made: which slot, and whether the LED toggled."""
+class ActionRecord:
+    """One primitive Leo performed on a button; for a press, whether the LED toggled."""
 
+    action: str
     button: int
     color: str
-    lit: bool
+    lit: bool | None = None
+
+    def to_json(self) -> dict:
+        record = {"action": self.action, "button": self.button, "color": self.color}
+        return record if self.lit is None else {**record, "lit": self.lit}
 
 
 class Agent:
@@ -117,7 +122,7 @@ class Agent:
         self.body: Body | None = None
         self.perception: Perception | None = None
         self.teacher: TeacherBody | None = None
-        self.presses: list[PressRecord] = []
+        self.actions: list[ActionRecord] = []
         self.feedback_pending = False
 
     # -- the trial's world --------------------------------------------------------------
@@ -127,7 +132,7 @@ class Agent:
         self.body = body
         self.perception = Perception(body.world)
         self.teacher = TeacherBody(body.world)
-        self.presses = []
+        self.actions = []
 
     def beliefs(self) -> dict[str, dict[str, str]]:
         return self._perception.beliefs()
@@ -286,31 +291,30 @@ class Agent:
         """Perform a primitive on a button, looking at it (breaking eye contact)."""
         self.cue("breaks eye contact")
         self.cue("looks at object", self._look(button))
-        target = self._perception.cap_top(button)
-        if action == "press":
-            gesture = g.press(self._model, self._qpos, button)
-        elif action == "point":
-            gesture = g.point(self._model, self._qpos, target)
-        else:
-            gesture = g.look_at(self._model, self._qpos, target, hold=0.6)
-        before = len(self._body.world.presses)
+        color = self._body.world.buttons[button].color
+        presses = len(self._body.world.presses)
+        self._log(Event(self._body.time, "leo", "action", f"{action} button {button} ({color})"))
         try:
-            self._body.perform([gesture])
+            self._body.perform([self._gesture(action, button)])
         except ControlError as error:
             self.say(f"I cannot {action} button {button}: {error}")
             return
-        self._log(Event(self._body.time, "leo", "action", f"{action} button {button} "
-                        f"({self._body.world.buttons[button].color})"))
-        if action == "press":
-            self._record_press(button, before)
-
-    def _record_press(self, button: int, before: int) -> None:
-        events = self._body.world.presses[before:]
+        if action != "press":
+            self.actions.append(ActionRecord(action, button, color))
+            return
+        events = self._body.world.presses[presses:]
         lit = any(e.button == button and not e.failed for e in events)
-        color = self._body.world.buttons[button].color
-        self.presses.append(PressRecord(button, color, lit))
+        self.actions.append(ActionRecord(action, button, color, lit))
         state = "ON" if self._body.world.is_on(button) else "OFF"
         self.note(f"button {button} is {state}" + ("" if lit else " (the press did not light)"))
+
+    def _gesture(self, action: str, button: int) -> g.Gesture:
+        target = self._perception.cap_top(button)
+        if action == "press":
+            return g.press(self._model, self._qpos, button)
+        if action == "point":
+            return g.point(self._model, self._qpos, target)
+        return g.look_at(self._model, self._qpos, target, hold=0.6)
 
     def _resolve(self, referent: Referent) -> int | None:
         if referent.deictic:

@@ -122,10 +122,7 @@ class Session:
             "task": trial.task,
             "buttons_before": before,
             "buttons_after": self._buttons(world),
-            "leo_actions": [
-                {"action": "press", "button": p.button, "color": p.color, "lit": p.lit}
-                for p in self.agent.presses
-            ],
+            "leo_actions": [action.to_json() for action in self.agent.actions],
             "goal_achieved": None if goal is None else goal.achieved(beliefs),
             "best_hypothesis": None,
             "confidence": None,

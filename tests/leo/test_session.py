@@ -1,0 +1,201 @@
+"""Learner in the loop, in physics: every built-in scenario, its report and its transcript."""
+
+import pytest
+
+from leo.agent import CUES
+from leo.scenario import builtin_names, load_scenario
+from leo.session import Session
+
+_REPORTS: dict[str, dict] = {}
+
+
+def report(name: str) -> dict:
+    """The report of a built-in scenario, run once per test session."""
+    if name not in _REPORTS:
+        _REPORTS[name] = Session(load_scenario(name)).run()
+    return _REPORTS[name]
+
+
+def presses(trial: dict) -> list[tuple[int, bool]]:
+    return [(a["button"], a["lit"]) for a in trial["leo_actions"] if a["action"] == "press"]
+
+
+def states(buttons: list[dict]) -> list[str]:
+    return [b["state"] for b in buttons]
+
+
+def spoken(name: str, who: str) -> list[str]:
+    return [e["text"] for e in report(name)["transcript"] if e["who"] == who]
+
+
+def cues(name: str) -> list[dict]:
+    return [e for e in report(name)["transcript"] if e["kind"] == "cue"]
+
+
+# -- Fig. 2 ------------------------------------------------------------------------------
+
+
+def test_fig2_trial_1_chooses_the_most_specific_hypothesis() -> None:
+    trial = report("fig2-buttons-on")["trials"][0]
+    assert presses(trial) == [(0, True)]
+    assert trial["best_hypothesis"]["executable"] == "press"
+    assert trial["best_hypothesis"]["goal"] == {
+        "type": "button", "color": "red", "location": "left", "state": "ON"}
+    assert trial["confidence"] < 0.5
+
+
+def test_fig2_trial_2_resolves_the_ambiguity() -> None:
+    trial = report("fig2-buttons-on")["trials"][1]
+    assert trial["best_hypothesis"]["goal"] == {"type": "button", "state": "ON"}
+
+
+def test_fig2_trial_3_turns_a_new_third_button_on() -> None:
+    trial = report("fig2-buttons-on")["trials"][2]
+    assert states(trial["buttons_before"]) == ["OFF", "OFF", "OFF"]
+    assert sorted(presses(trial)) == [(0, True), (1, True), (2, True)]
+    assert states(trial["buttons_after"]) == ["ON", "ON", "ON"]
+    assert trial["goal_achieved"] is True
+
+
+def test_fig2_trial_4_completes_a_partly_done_state_and_retries_the_failed_press() -> None:
+    trial = report("fig2-buttons-on")["trials"][3]
+    before = states(trial["buttons_before"])
+    off = {i for i, s in enumerate(before) if s == "OFF"}
+    done = presses(trial)
+    assert {b for b, _ in done} == off  # the lit button is left alone
+    first = done[0]
+    assert first[1] is False  # fault: the first press does not light ...
+    assert done[1] == (first[0], True)  # ... and the same button is pressed again
+    assert states(trial["buttons_after"]) == ["ON", "ON", "ON"]
+    assert trial["goal_achieved"] is True
+
+
+def test_fig2_confidence_rises_with_each_example() -> None:
+    trials = report("fig2-buttons-on")["trials"]
+    confidence = [t["confidence"] for t in trials]
+    assert confidence == sorted(confidence)
+    assert report("fig2-buttons-on")["tasks"]["buttons-on"]["examples"] == 4
+
+
+def test_fig2_transcript_holds_every_table_1_cue_at_a_sim_time() -> None:
+    shown = {c["text"]: c["time"] for c in cues("fig2-buttons-on")}
+    expected = {
+        "looks at object", "subtle nod", "perks ears", "glances to teacher",
+        "perks ears, leans forward", "nods", "performs", "makes eye contact",
+        "breaks eye contact",
+    }
+    assert expected <= set(shown)
+    assert all(name in CUES for name in shown)
+    times = [e["time"] for e in report("fig2-buttons-on")["transcript"]]
+    assert times == sorted(times)
+    assert report("fig2-buttons-on")["sim_time_s"] == pytest.approx(times[-1], abs=2.0)
+
+
+def test_fig2_nods_after_good_and_solicits_feedback_after_each_demonstration() -> None:
+    transcript = report("fig2-buttons-on")["transcript"]
+    for i, event in enumerate(transcript):
+        if event["who"] == "teacher" and event["text"] == "Good!":
+            following = [e["text"] for e in transcript[i + 1:i + 4] if e["kind"] == "cue"]
+            assert "nods" in following
+    solicit = [c for c in cues("fig2-buttons-on") if c["text"] == "perks ears, leans forward"]
+    assert len(solicit) == 2  # after the demonstrations of trials 3 and 4
+
+
+# -- every built-in scenario ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", builtin_names())
+def test_every_builtin_scenario_runs_green(name: str) -> None:
+    result = report(name)
+    assert result["scenario"] == name
+    assert result["trials"]
+    assert all(t["goal_achieved"] in (True, None) for t in result["trials"])
+    assert result["sim_time_s"] > 0
+    assert not [e for e in result["transcript"] if e["text"].startswith("I cannot")]
+
+
+def test_on_then_off_learns_a_hierarchy_of_two_subtasks() -> None:
+    result = report("on-then-off")
+    best = result["tasks"]["on-then-off"]["best_hypothesis"]
+    subtasks = {s["name"]: s["goal"] for s in best["subtasks"]}
+    assert subtasks == {
+        "buttons-on": {"type": "button", "state": "ON"},
+        "buttons-off": {"type": "button", "state": "OFF"},
+    }
+    last = result["trials"][-1]
+    assert sorted(b for b, _ in presses(last)) == [0, 0, 1, 1]
+    assert states(last["buttons_after"]) == ["OFF", "OFF"]
+
+
+def test_button_on_as_a_subtask_is_only_completed() -> None:
+    result = report("button-on-subtask")
+    best = result["tasks"]["red-and-blue"]["best_hypothesis"]
+    assert [s["name"] for s in best["subtasks"]] == ["red-on"]
+    assert best["subtasks"][0]["goal"]["color"] == "red"
+    last = result["trials"][-1]
+    assert states(last["buttons_before"])[0] == "ON"
+    assert presses(last) == [(2, True)]  # red already ON: only blue is pressed
+
+
+def test_just_do_it_points_and_looks_without_changing_the_world() -> None:
+    for trial in report("just-do-it")["trials"]:
+        actions = [(a["action"], a["color"]) for a in trial["leo_actions"]]
+        assert actions == [("point", "blue"), ("look", "blue")]
+        assert trial["buttons_before"] == trial["buttons_after"]
+    best = report("just-do-it")["tasks"]["show-blue"]["best_hypothesis"]
+    assert best["kind"] == "just-do-it"
+
+
+def test_labelling_uses_the_label_as_criterion() -> None:
+    result = report("labelling")
+    assert result["tasks"]["a-on"]["best_hypothesis"]["goal"] == {
+        "type": "button", "label": "A", "state": "ON"}
+    for trial in result["trials"][1:]:
+        assert len(presses(trial)) == 1  # only button A, wherever it stands
+
+
+def test_parse_failure_gets_hand_to_ear_and_the_teacher_repeats() -> None:
+    transcript = report("parse-failure")["transcript"]
+    for i, event in enumerate(transcript):
+        if event["kind"] == "cue" and event["text"] == "hand to ear":
+            before = [e["text"] for e in transcript[:i] if e["who"] == "teacher"]
+            after = [e["text"] for e in transcript[i:] if e["who"] == "teacher"]
+            assert after[0] == before[-1]
+    assert len([c for c in cues("parse-failure") if c["text"] == "hand to ear"]) >= 2
+
+
+def test_narrow_goal_keeps_colour_and_leaves_the_distractor_alone() -> None:
+    result = report("narrow-goal")
+    assert result["tasks"]["reds-on"]["best_hypothesis"]["goal"] == {
+        "type": "button", "color": "red", "state": "ON"}
+    for trial in result["trials"]:
+        pressed = {trial["buttons_before"][b]["color"] for b, _ in presses(trial)}
+        assert pressed == {"red"}
+        greens = [b for b in trial["buttons_after"] if b["color"] == "green"]
+        assert states(greens) == ["OFF"]
+
+
+def test_can_you_shakes_for_an_unknown_task_then_performs() -> None:
+    texts = [c["text"] for c in cues("can-you")]
+    assert texts.index("shakes head") < texts.index("performs")
+    assert "I don't know buttons-on yet." in spoken("can-you", "leo")
+
+
+def test_refinement_after_not_quite_generalises() -> None:
+    result = report("refinement")
+    teacher = spoken("refinement", "teacher")
+    assert "Not quite" in teacher
+    led = teacher[teacher.index("Not quite") + 1:]
+    assert led[0] == "Press this"
+    assert result["tasks"]["buttons-on"]["best_hypothesis"]["goal"] == {
+        "type": "button", "state": "ON"}
+    assert states(result["trials"][-1]["buttons_after"]) == ["ON", "ON"]
+
+
+def test_the_same_seed_gives_the_same_report() -> None:
+    first = Session(load_scenario("just-do-it"), seed=3).run()
+    second = Session(load_scenario("just-do-it"), seed=3).run()
+    for key in ("wall_time_s", "real_time_factor"):
+        first.pop(key)
+        second.pop(key)
+    assert first == second
