@@ -13,7 +13,7 @@
       <joint type="slide" axis="0 0 1" range="-0.01 0" stiffness="250" springref="0.004"
         damping="1.5" armature="0.001" solreflimit="0.004 1"/>
       <default class="led">
-        <geom type="sphere" size="0.008" contype="0" conaffinity="0" group="2"
+        <geom type="sphere" size="0.0095" contype="0" conaffinity="0" group="2"
           material="led_off"/>
       </default>
     </default>
@@ -21,7 +21,7 @@
 
   <asset>
     <material name="housing" rgba="0.16 0.16 0.18 1" specular="0.4" shininess="0.5"/>
-    <material name="led_off" rgba="0.25 0.25 0.25 1" specular="0.8" shininess="0.9"/>
+    <material name="led_off" rgba="0.12 0.12 0.12 1" specular="0.8" shininess="0.9"/>
   </asset>
 
   <worldbody>

@@ -103,8 +103,8 @@ def _attach_button(spec: mujoco.MjSpec, slot: ButtonSlot) -> None:
     button = mujoco.MjSpec.from_file(str(BUTTON_XML))
     rgb = COLORS[slot.color]
     button.geom("cap").rgba = [*rgb, 1.0]
-    lit = [min(1.0, 0.35 + 0.75 * c) for c in rgb]
-    button.add_material(name="led_on", rgba=[*lit, 1.0], emission=1.0, specular=0.9)
+    lit = [min(1.0, 0.15 + 1.1 * c) for c in rgb]
+    button.add_material(name="led_on", rgba=[*lit, 1.0], emission=0.7, specular=0.5)
     frame = spec.worldbody.add_frame(pos=list(slot.position))
     frame.attach_body(button.body("button"), slot.prefix, "")
 

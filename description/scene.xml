@@ -6,15 +6,13 @@
   <statistic center="0.35 0 0.85" extent="0.9"/>
 
   <visual>
-    <headlight diffuse="0.55 0.55 0.55" ambient="0.35 0.35 0.35" specular="0 0 0"/>
+    <headlight diffuse="0.6 0.6 0.6" ambient="0.4 0.4 0.4" specular="0 0 0"/>
     <rgba haze="0.15 0.25 0.35 1"/>
     <global azimuth="150" elevation="-20" offwidth="1280" offheight="720"/>
-    <quality shadowsize="0" offsamples="0" numslices="16" numstacks="12"/>
+    <quality shadowsize="0" offsamples="0" numslices="12" numstacks="8"/>
   </visual>
 
   <asset>
-    <texture type="skybox" builtin="gradient" rgb1="0.55 0.65 0.75" rgb2="0.1 0.12 0.15"
-      width="512" height="3072"/>
     <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.32 0.3 0.28"
       rgb2="0.26 0.24 0.22" markrgb="0.5 0.5 0.5" width="300" height="300"/>
     <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5"/>
@@ -22,6 +20,7 @@
       markrgb="0.48 0.36 0.25" width="256" height="256"/>
     <material name="wood" texture="wood" texrepeat="4 4" specular="0.2"/>
     <material name="stool" rgba="0.22 0.22 0.25 1" specular="0.3"/>
+    <material name="wall" rgba="0.62 0.68 0.74 1" specular="0"/>
     <material name="shirt" rgba="0.2 0.35 0.6 1" specular="0.1"/>
     <material name="teacher_skin" rgba="0.87 0.7 0.58 1" specular="0.15"/>
     <material name="hair" rgba="0.2 0.14 0.1 1"/>
@@ -39,9 +38,12 @@
   <worldbody>
     <light name="key" pos="0.6 -0.6 2.2" dir="-0.2 0.3 -1" diffuse="0.6 0.6 0.6"
       castshadow="false"/>
-    <light name="fill" pos="-0.5 0.8 2.0" dir="0.3 -0.3 -1" diffuse="0.3 0.3 0.3"
-      castshadow="false"/>
-    <geom name="floor" class="scenery" type="plane" size="0 0 0.05" material="groundplane"/>
+    <!-- A finite room: a coarse render grid and no skybox keep CPU rendering fast. -->
+    <geom name="floor" class="scenery" type="plane" size="2.5 2.5 0.5" material="groundplane"/>
+    <geom name="back_wall" class="scenery" type="plane" size="2.5 1.2 0.5" pos="-0.9 0 1.2"
+      zaxis="1 0 0" material="wall"/>
+    <geom name="side_wall" class="scenery" type="plane" size="2.5 1.2 0.5" pos="0 1.6 1.2"
+      zaxis="0 -1 0" material="wall"/>
     <geom name="stool" class="scenery" type="cylinder" size="0.1 0.27" pos="-0.03 0 0.27"
       material="stool"/>
 
@@ -81,7 +83,7 @@
       <site name="teacher_fingertip" pos="0.58 0 0" size="0.005" group="4"/>
     </body>
 
-    <camera name="front" pos="0.95 -0.85 1.3" xyaxes="0.8540 0.5203 0 -0.1983 0.3255 0.9245"
-      fovy="55"/>
+    <camera name="front" pos="0.9 -0.62 1.2" xyaxes="0.7071 0.7071 0 -0.2453 0.2453 0.9379"
+      fovy="50"/>
   </worldbody>
 </mujoco>

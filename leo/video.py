@@ -74,7 +74,7 @@ class VideoRecorder:
         self._writer = imageio.get_writer(
             path, fps=fps, codec="libx264", quality=7, macro_block_size=16,
             pixelformat="yuv420p", ffmpeg_log_level="error",
-            output_params=["-preset", "veryfast", "-tune", "animation"],
+            output_params=["-preset", "ultrafast", "-crf", "23"],
         )
         self._progress = tqdm(desc="rendering", unit="frame", leave=False)
         self._font = ImageFont.load_default(size=max(12, size[1] // 30))
@@ -108,31 +108,33 @@ class VideoRecorder:
         self._progress.update()
 
     def _caption(self, frame: np.ndarray, time: float) -> np.ndarray:
-        """Blend the caption overlay into the frame, redrawing it only when it changes."""
+        """Blend the caption bands into the frame, redrawing them only when they change."""
         title = time < TITLE_SECONDS
-        key = (astuple(self.captions), title, round(time, 1))
+        key = (astuple(self.captions), title, round(time * 2) / 2)
         if key != self._overlay_key:
             self._overlay_key = key
             self._overlay = self._draw_overlay(frame.shape[1], frame.shape[0], time, title)
-        out = frame.copy()
-        for rows, rgb, alpha in self._overlay:
-            band = out[rows].astype(np.float32)
-            out[rows] = (band + (rgb - band) * alpha).astype(np.uint8)
-        return out
+        for rows, premultiplied, keep in self._overlay:
+            band = frame[rows].astype(np.uint16)
+            frame[rows] = ((band * keep + premultiplied) >> 8).astype(np.uint8)
+        return frame
 
     def _draw_overlay(
         self, width: int, height: int, time: float, title: bool
     ) -> list[tuple[slice, np.ndarray, np.ndarray]]:
-        """The overlay as bands of rows: (rows, RGB, alpha) each."""
+        """The overlay as bands of rows: (rows, premultiplied RGB, 256 - alpha), 8-bit fixed
+        point, so blending a frame is two integer operations per pixel."""
+        line = self._font.size + 6
+        bottom = height - 2 * line - 8
+        bands = [slice(0, height)] if title else [slice(0, line + 5), slice(bottom, height)]
         image = Image.new("RGBA", (width, height), (0, 0, 0, 0))
         draw = ImageDraw.Draw(image)
-        line = self._font.size + 6
         c = self.captions
         draw.rectangle((0, 0, width, line + 4), fill=(0, 0, 0, 150))
-        draw.text((8, 4), f"{c.trial}   t = {time:5.1f} s", font=self._font, fill="white")
+        clock = round(time * 2) / 2
+        draw.text((8, 4), f"{c.trial}   t = {clock:5.1f} s", font=self._font, fill="white")
         if c.hypothesis:
             self._confidence_bar(draw, width, line, c)
-        bottom = height - 2 * line - 8
         draw.rectangle((0, bottom, width, height), fill=(0, 0, 0, 150))
         draw.text((8, bottom + 4), f"Teacher: {c.teacher}", font=self._font,
                   fill=(255, 230, 150, 255))
@@ -144,10 +146,12 @@ class VideoRecorder:
                       anchor="mm")
             draw.text((width // 2, height // 2 + line), c.subtitle, font=self._font,
                       fill=(220, 220, 220, 255), anchor="mm")
-        pixels = np.asarray(image, dtype=np.float32)
-        rgb, alpha = pixels[..., :3], pixels[..., 3:] / 255.0
-        bands = [slice(0, height)] if title else [slice(0, line + 5), slice(bottom, height)]
-        return [(rows, rgb[rows], alpha[rows]) for rows in bands]
+        overlay = []
+        for rows in bands:
+            pixels = np.asarray(image.crop((0, rows.start, width, rows.stop)), dtype=np.uint16)
+            alpha = pixels[..., 3:] + (pixels[..., 3:] > 0)  # 0..256
+            overlay.append((rows, pixels[..., :3] * alpha, 256 - alpha))
+        return overlay
 
     def _confidence_bar(self, draw: ImageDraw.ImageDraw, width: int, line: int,
                         c: Captions) -> None:
