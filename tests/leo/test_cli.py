@@ -1,0 +1,133 @@
+"""The `leo` command: its outputs, its stable report keys, and its refusals of bad input."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from leo.cli import main
+
+BAD_SCENARIO = """\
+name = "bad"
+description = "one button only"
+seed = 0
+
+[[trials]]
+buttons = ["red:OFF"]
+say = ["Do buttons-on"]
+"""
+
+SHORT_SCENARIO = """\
+name = "short"
+description = "one press"
+seed = 0
+
+[[trials]]
+buttons = ["red:OFF", "green:ON"]
+say = ["Press the red button"]
+"""
+
+
+def test_describe_reads_the_joint_table_off_the_model(capsys: pytest.CaptureFixture) -> None:
+    assert main(["describe"]) == 0
+    out = capsys.readouterr().out
+    assert "65 joints, 65 actuators" in out
+    assert "mouth     12" in out and "hands     16" in out and "total     65" in out
+    assert "URDF check (leo.urdf): ok" in out
+
+
+def test_scenarios_lists_every_builtin(capsys: pytest.CaptureFixture) -> None:
+    assert main(["scenarios"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].startswith("fig2-buttons-on")
+    assert len(lines) == 9
+
+
+def test_snapshot_writes_a_frame_of_the_asked_size(tmp_path: Path) -> None:
+    out = tmp_path / "leo.png"
+    assert main(["snapshot", "--out", str(out), "--camera", "leo_eye", "--size", "320x240",
+                 "--buttons", "red:ON,blue:OFF,green:OFF"]) == 0
+    image = Image.open(out)
+    assert image.size == (320, 240)
+    assert len(np.unique(np.asarray(image).reshape(-1, 3), axis=0)) > 100  # not a blank
+
+
+@pytest.mark.parametrize(("args", "reason"), [
+    (["snapshot", "--out", "x.png", "--camera", "top"], "--camera 'top': unknown camera"),
+    (["snapshot", "--out", "x.png", "--buttons", "red"], "1 buttons, a scene holds 2 to 5"),
+    (["snapshot", "--out", "x.png", "--buttons", "red,mauve"], "unknown colour 'mauve'"),
+    (["snapshot", "--out", "x.png", "--buttons", "red:DIM,blue"], "state must be ON or OFF"),
+    (["snapshot", "--out", "x.png", "--buttons", ",".join(["red"] * 6)], "6 buttons"),
+    (["snapshot", "--out", "x.png", "--size", "big"], "--size 'big': expected WIDTHxHEIGHT"),
+    (["teach", "--video", "out.avi"], "must end in .mp4"),
+    (["teach", "--video", "x.mp4", "--size", "0x0"], "--size '0x0'"),
+    (["teach", "--video", "x.mp4", "--camera", "top"], "--camera 'top'"),
+    (["teach", "no-such-scenario"], "no such file or built-in scenario"),
+])
+def test_bad_arguments_exit_2_naming_the_argument(
+    args: list[str], reason: str, capsys: pytest.CaptureFixture, tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    assert main(args) == 2
+    assert reason in capsys.readouterr().err
+    assert not list(tmp_path.glob("*.png"))
+
+
+def test_a_bad_scenario_file_is_refused_before_anything_runs(
+    tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    path = tmp_path / "bad.toml"
+    path.write_text(BAD_SCENARIO)
+    report = tmp_path / "report.json"
+    assert main(["teach", str(path), "--report", str(report)]) == 2
+    err = capsys.readouterr().err
+    assert "bad.toml:6" in err and "trials[0].buttons" in err and "2 to 5" in err
+    assert not report.exists()
+
+
+def test_an_unwritable_output_fails_before_the_simulation(
+    tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    assert main(["teach", "--video", str(blocker / "v.mp4")]) == 2
+    assert main(["teach", "--report", str(blocker / "r.json")]) == 2
+    captured = capsys.readouterr()
+    assert "cannot write there" in captured.err
+    assert "teacher" not in captured.out  # nothing ran
+
+
+def test_teach_writes_the_report_with_the_stable_keys(
+    tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    scenario = tmp_path / "short.toml"
+    scenario.write_text(SHORT_SCENARIO)
+    report_path = tmp_path / "out" / "report.json"
+    assert main(["teach", str(scenario), "--seed", "4", "--report", str(report_path)]) == 0
+    out = capsys.readouterr().out
+    assert "teacher  Press the red button" in out and "[perks ears]" in out
+    report = json.loads(report_path.read_text())
+    assert {"scenario", "seed", "sim_time_s", "wall_time_s", "trials", "tasks"} <= set(report)
+    assert report["seed"] == 4
+    trial = report["trials"][0]
+    assert {"index", "task", "buttons_before", "buttons_after", "leo_actions", "goal_achieved",
+            "best_hypothesis", "confidence"} <= set(trial)
+    assert trial["buttons_after"] == [{"color": "red", "state": "ON"},
+                                      {"color": "green", "state": "ON"}]
+    assert trial["leo_actions"] == [{"action": "press", "button": 0, "color": "red", "lit": True}]
+    assert trial["goal_achieved"] is None
+
+
+def test_qlearning_json_has_the_stable_keys(tmp_path: Path) -> None:
+    path = tmp_path / "q.json"
+    assert main(["qlearning", "--runs", "5", "--json", str(path)]) == 0
+    table = json.loads(path.read_text())
+    assert {"alpha", "gamma", "runs", "configurations"} <= set(table)
+    assert table["runs"] == 5
+    configs = {(c["buttons"], c["seeded"]): c for c in table["configurations"]}
+    assert set(configs) == {(2, False), (3, False), (3, True)}
+    assert configs[(3, False)]["paper"]["trials"]["mean"] == 12
+    assert set(configs[(2, False)]["trials"]) == {"mean", "min", "max"}
