@@ -123,8 +123,6 @@ def _teach(args: argparse.Namespace) -> int:
         size = parse_size(args.size)
         check_writable(Path(args.video))
         video = VideoRecorder(Path(args.video), args.camera, size, args.fps)
-        video.captions.title = scenario.name
-        video.captions.subtitle = scenario.description
     log = (lambda line: None) if args.quiet else print
     session = Session(scenario, seed=args.seed, video=video, log=log)
     try:

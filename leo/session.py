@@ -52,6 +52,9 @@ class Session:
         self._wall = 0.0
         self._sim = 0.0
         self._task: str | None = None
+        if self.video is not None:
+            self.video.captions.title = self.scenario.name
+            self.video.captions.subtitle = self.scenario.description
 
     def run(self) -> dict:
         """Run every trial; returns the report."""
