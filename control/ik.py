@@ -24,7 +24,7 @@ from description.scene import PLUNGER_TRAVEL, build_scene
 
 SOLVERS = ("daqp", "osqp", "quadprog")
 """QP back ends the IK accepts."""
-DEFAULT_SOLVER = "quadprog"
+DEFAULT_SOLVER = "daqp"
 """The fastest solver on the press task set (`bench_ik`)."""
 
 IK_SPEED: dict[str, float] = {

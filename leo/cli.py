@@ -27,7 +27,7 @@ from leo.scenario import (
     load_scenario,
 )
 from leo.session import Session
-from leo.video import VideoError, VideoRecorder, check_writable
+from leo.video import VideoError, VideoRecorder, check_writable, contact_sheet
 from leo.world import World
 
 
@@ -121,6 +121,8 @@ def _teach(args: argparse.Namespace) -> int:
     if args.video:
         check_camera(args.camera)
         size = parse_size(args.size)
+        if not 1 <= args.fps <= 120:
+            raise UsageError(f"--fps {args.fps}: frames per second must be 1 to 120")
         check_writable(Path(args.video))
         video = VideoRecorder(Path(args.video), args.camera, size, args.fps)
     log = (lambda line: None) if args.quiet else print
@@ -139,6 +141,17 @@ def _teach(args: argparse.Namespace) -> int:
         print(f"video: {args.video} ({video.frames} frames)")
     if report_path is not None:
         print(f"report: {report_path}")
+    return 0
+
+
+def _strip(args: argparse.Namespace) -> int:
+    try:
+        times = [float(t) for t in args.times.split(",")]
+    except ValueError:
+        raise UsageError(f"--times {args.times!r}: expected seconds like 5,20,40") from None
+    if not Path(args.video).is_file():
+        raise UsageError(f"{args.video}: no such video")
+    print(f"wrote {contact_sheet(Path(args.video), times, Path(args.out), args.width)}")
     return 0
 
 
@@ -200,6 +213,12 @@ def build_parser() -> argparse.ArgumentParser:
     ql.add_argument("--seed", type=int, default=0)
     ql.add_argument("--json", help="write the table here")
     ql.set_defaults(run=_qlearning)
+    strip = sub.add_parser("strip", help="a strip of frames from a video, for the README")
+    strip.add_argument("video", help="an .mp4 made by leo teach --video")
+    strip.add_argument("--out", required=True, help="image file to write")
+    strip.add_argument("--times", default="3,8,30,45,58,72", help="seconds of sim time")
+    strip.add_argument("--width", type=int, default=320, help="width of each frame")
+    strip.set_defaults(run=_strip)
     perf = sub.add_parser("bench", help="the performance table")
     perf.add_argument("--json", help="write the table here")
     perf.set_defaults(run=_bench)

@@ -7,6 +7,7 @@ hypothesis with its confidence as a bar; the first seconds carry a title card ov
 scene. Encoding is H.264 through imageio-ffmpeg, with a tqdm progress bar on stderr.
 """
 
+from collections.abc import Sequence
 from dataclasses import astuple, dataclass
 from pathlib import Path
 
@@ -60,9 +61,12 @@ class VideoRecorder:
         camera: The scene camera to film from.
         size: Width and height in pixels (multiples of 16 encode without resizing).
         fps: Frames per second of sim time.
+        progress: Show a progress bar on stderr.
     """
 
-    def __init__(self, path: Path, camera: str, size: tuple[int, int], fps: int) -> None:
+    def __init__(
+        self, path: Path, camera: str, size: tuple[int, int], fps: int, progress: bool = True
+    ) -> None:
         check_writable(path)
         self.path = path
         self.camera = camera
@@ -76,7 +80,7 @@ class VideoRecorder:
             pixelformat="yuv420p", ffmpeg_log_level="error",
             output_params=["-preset", "ultrafast", "-crf", "23"],
         )
-        self._progress = tqdm(desc="rendering", unit="frame", leave=False)
+        self._progress = tqdm(desc="rendering", unit="frame", leave=False, disable=not progress)
         self._font = ImageFont.load_default(size=max(12, size[1] // 30))
         self._big = ImageFont.load_default(size=max(18, size[1] // 14))
         self._overlay_key: tuple | None = None
@@ -163,3 +167,24 @@ class VideoRecorder:
         if c.confidence is not None:
             fill = (90, 200, 90, 255) if c.confidence >= 0.5 else (230, 170, 60, 255)
             draw.rectangle((x1, 6, x1 + int(bar_w * c.confidence), line - 2), fill=fill)
+
+
+def contact_sheet(video: Path, times: Sequence[float], out: Path, width: int = 320) -> Path:
+    """A strip of frames of a video at the given times (s), side by side, as one image."""
+    reader = imageio.get_reader(video)
+    fps = reader.get_meta_data()["fps"]
+    tiles = []
+    for t in times:
+        try:
+            frame = reader.get_data(round(t * fps))
+        except IndexError:
+            raise VideoError(f"{video}: no frame at {t} s") from None
+        image = Image.fromarray(frame)
+        tiles.append(image.resize((width, width * image.height // image.width)))
+    reader.close()
+    sheet = Image.new("RGB", (sum(t.width for t in tiles), tiles[0].height))
+    for i, tile in enumerate(tiles):
+        sheet.paste(tile, (i * tile.width, 0))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    sheet.save(out)
+    return out

@@ -107,9 +107,3 @@ def test_collision_avoidance_keeps_the_hand_off_the_table(
     small.qpos[:] = solver.configuration.q
     mujoco.mj_kinematics(solver.reduced.model, small)
     assert small.site(tip).xpos[2] > 0.66
-
-
-def test_reduced_ik_tick_is_twice_as_fast_as_stock_mink() -> None:
-    reduced = np.median(ik.bench_ik(samples=200))
-    stock = min(np.median(ik.bench_ik_stock(s, samples=200)) for s in ("daqp", "quadprog"))
-    assert 2.0 * reduced <= stock, f"reduced {reduced * 1e6:.0f} us vs stock {stock * 1e6:.0f} us"

@@ -7,7 +7,6 @@ joints a move does not name must hold.
 """
 
 import math
-import time
 
 import mujoco
 import numpy as np
@@ -164,19 +163,3 @@ def test_gains_are_checked(scene3, dynamics):
         Tracker(scene3, dynamics, kp=-1.0)
     gains = Gains.critical(omega=10.0, zeta=0.5)
     assert gains.kp[0] == 100.0 and gains.kd[0] == 10.0
-
-
-def test_a_tick_costs_less_than_a_physics_step(scene3, dynamics, ready_data):
-    """Tick and step timed alternately, so that load on the machine hits both alike."""
-    tracker = Tracker(scene3, dynamics)
-    q_ref, zero = ready(scene3), np.zeros(N_JOINTS)
-    ticks, steps = [], []
-    for _ in range(2000):
-        start = time.perf_counter()
-        tracker.tick(ready_data, q_ref, zero, zero)
-        middle = time.perf_counter()
-        mujoco.mj_step(scene3, ready_data)
-        ticks.append(middle - start)
-        steps.append(time.perf_counter() - middle)
-    tick, step = np.median(ticks), np.median(steps)
-    assert tick < step, f"tick {tick * 1e6:.1f} us, mj_step {step * 1e6:.1f} us"

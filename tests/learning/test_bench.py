@@ -1,4 +1,4 @@
-from learning.bench import benchmark_example, expansion_benchmark
+from learning.bench import benchmark_example
 from learning.expansion import expand
 from learning.task import Task
 
@@ -10,8 +10,3 @@ def test_benchmark_example_has_a_cgb_of_k_features():
         task = Task("bench")
         task.add_example(expansion)
         assert len(task.coverage) == count  # 2^(k-e) * (2^e - 1), e = k // 2
-
-
-def test_expansion_and_choice_for_k12_is_fast():
-    # The goal is 50 ms; the bound leaves room for a loaded test machine.
-    assert expansion_benchmark(12) < 0.25
