@@ -13,12 +13,10 @@
   </visual>
 
   <asset>
-    <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.32 0.3 0.28"
-      rgb2="0.26 0.24 0.22" markrgb="0.5 0.5 0.5" width="300" height="300"/>
-    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5"/>
-    <texture type="2d" name="wood" builtin="flat" mark="random" random="0.2" rgb1="0.55 0.42 0.3"
-      markrgb="0.48 0.36 0.25" width="256" height="256"/>
-    <material name="wood" texture="wood" texrepeat="4 4" specular="0.2"/>
+    <!-- Plain colours for the large surfaces: texture sampling over most of the frame is what
+         costs most in CPU rendering; Leo keeps its fur. -->
+    <material name="groundplane" rgba="0.3 0.28 0.26 1" specular="0"/>
+    <material name="wood" rgba="0.55 0.41 0.28 1" specular="0.2"/>
     <material name="stool" rgba="0.22 0.22 0.25 1" specular="0.3"/>
     <material name="wall" rgba="0.62 0.68 0.74 1" specular="0"/>
     <material name="shirt" rgba="0.2 0.35 0.6 1" specular="0.1"/>

@@ -136,7 +136,7 @@ def run() -> list[Row]:
 
 def format_table(rows: list[Row]) -> str:
     """The table as text, one row per line."""
-    lines = [f"{'what':<52} {'median':>10} {'p95':>10}  {'unit':<4}  goal"]
+    lines = [f"{'what':<52} {'median':>10} {'p95':>10}  {'unit':<4}  goal (p95: the slowest 5 %)"]
     for row in rows:
         mark = "" if row.met is None else (" ok" if row.met else " MISSED")
         lines.append(f"{row.name:<52} {row.median:>10.2f} {row.p95:>10.2f}  {row.unit:<4}  "

@@ -170,6 +170,8 @@ class Session:
         task = self._task
         if task is not None and self.learner.knows(task):
             hypothesis, confidence = self.learner.best(task)
-            shown = describe_goal(hypothesis.describe())
-            captions.hypothesis = f"{task}: [{hypothesis.executable}] {shown}"
+            goal = hypothesis.describe().get("goal") or {}
+            beliefs = goal if isinstance(goal, list) else [goal]
+            shown = " & ".join(" ".join(b.values()) for b in beliefs if b) or "just do it"
+            captions.hypothesis = f"{task}: {hypothesis.executable} until {shown}"
             captions.confidence = confidence

@@ -159,14 +159,20 @@ class VideoRecorder:
 
     def _confidence_bar(self, draw: ImageDraw.ImageDraw, width: int, line: int,
                         c: Captions) -> None:
+        """The best hypothesis, cut to the room left of its confidence bar, and the bar."""
         bar_w = width // 6
         x1 = width - bar_w - 8
-        text = f"{c.hypothesis}"
+        room = x1 - 16 - self._font.getlength(f"{c.trial}   t = 000.0 s") - 16
+        text = c.hypothesis
+        while text and self._font.getlength(text) > room:
+            text = text[:-2] + "…"
         draw.text((x1 - 8, 4), text, font=self._font, fill="white", anchor="ra")
         draw.rectangle((x1, 6, x1 + bar_w, line - 2), outline="white")
         if c.confidence is not None:
             fill = (90, 200, 90, 255) if c.confidence >= 0.5 else (230, 170, 60, 255)
             draw.rectangle((x1, 6, x1 + int(bar_w * c.confidence), line - 2), fill=fill)
+            draw.text((x1 + bar_w // 2, line // 2 + 2), f"{c.confidence:.2f}", font=self._font,
+                      fill="white", anchor="mm")
 
 
 def contact_sheet(video: Path, times: Sequence[float], out: Path, width: int = 320) -> Path:
