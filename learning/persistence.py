@@ -98,14 +98,21 @@ def _task_in(data: dict) -> Task:
 
 def save_tasks(tasks: Iterable[Task], path: Path | str) -> None:
     """Write ``tasks`` to ``path`` atomically (temporary file, fsync, rename)."""
-    path = Path(path)
     document = {"format": FORMAT, "version": VERSION, "tasks": [_task_out(t) for t in tasks]}
+    write_json_atomic(document, path)
+
+
+def write_json_atomic(document: object, path: Path | str) -> None:
+    """Write a JSON document so that a crash mid-write leaves any old file whole: a temporary
+    file in the same folder, flushed to disk, then renamed over the old one."""
+    path = Path(path)
     descriptor, temporary = tempfile.mkstemp(
         dir=path.parent, prefix=f".{path.name}.", suffix=".tmp"
     )
     try:
         with os.fdopen(descriptor, "w", encoding="utf-8") as handle:
             json.dump(document, handle, indent=1)
+            handle.write("\n")
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(temporary, path)

@@ -1,8 +1,6 @@
 """The `leo` command: teach Leo in physics, list scenarios, compare Q-learning, bench, describe."""
 
 import argparse
-import json
-import os
 import sys
 import tempfile
 from collections.abc import Callable, Sequence
@@ -15,7 +13,9 @@ from description import LEO_URDF, LEO_XML
 from description.joints import JOINT_GROUPS
 from description.scene import COLORS, MAX_BUTTONS, MIN_BUTTONS
 from description.urdf import check_urdf
-from learning import qlearning
+from learning import TaskLearner, qlearning
+from learning.errors import TaskFileError
+from learning.persistence import write_json_atomic
 from leo import bench
 from leo.errors import LeoError
 from leo.render import CAMERAS, FrameRenderer, RenderError, check_camera, parse_size, save_png
@@ -88,19 +88,9 @@ def snapshot(out: Path, camera: str, buttons: Sequence[ButtonSpec], size: str) -
 
 
 def write_json(path: Path, document: dict) -> None:
-    """Write a JSON file atomically: a crash mid-write leaves any old file whole."""
+    """Write a JSON file atomically, creating its folder."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(document, f, indent=2)
-            f.write("\n")
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_json_atomic(document, path)
 
 
 def _check_report_path(path: Path) -> None:
@@ -125,8 +115,10 @@ def _teach(args: argparse.Namespace) -> int:
             raise UsageError(f"--fps {args.fps}: frames per second must be 1 to 120")
         check_writable(Path(args.video))
         video = VideoRecorder(Path(args.video), args.camera, size, args.fps)
+    tasks = Path(args.tasks) if args.tasks else None
+    learner = TaskLearner.load(tasks) if tasks is not None and tasks.exists() else TaskLearner()
     log = (lambda line: None) if args.quiet else print
-    session = Session(scenario, seed=args.seed, video=video, log=log)
+    session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
     try:
         report = session.run()
     finally:
@@ -134,6 +126,9 @@ def _teach(args: argparse.Namespace) -> int:
             video.close()
     if report_path is not None:
         write_json(report_path, report)
+    if tasks is not None:
+        learner.save(tasks)
+        print(f"learned tasks: {tasks}")
     if not args.quiet:
         print(f"sim {report['sim_time_s']:.1f} s in {report['wall_time_s']:.1f} s wall "
               f"({report['real_time_factor']}x real time)")
@@ -205,6 +200,8 @@ def build_parser() -> argparse.ArgumentParser:
     teach.add_argument("--size", default="640x480", help="video WIDTHxHEIGHT")
     teach.add_argument("--fps", type=int, default=30, help="video frames per second of sim time")
     teach.add_argument("--report", help="write the JSON report here")
+    teach.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
+                       "saved back (atomically) at the end")
     teach.add_argument("--quiet", action="store_true", help="no transcript on stdout")
     teach.set_defaults(run=_teach)
     sub.add_parser("scenarios", help="the built-in scenarios").set_defaults(run=_scenarios)
@@ -241,7 +238,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     run: Callable[[argparse.Namespace], int] = args.run
     try:
         return run(args)
-    except (UsageError, RenderError, VideoError, ScenarioError) as error:
+    except (UsageError, RenderError, VideoError, ScenarioError, TaskFileError) as error:
         print(f"leo {args.command}: {error}", file=sys.stderr)
         return 2
     except LeoError as error:

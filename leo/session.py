@@ -34,19 +34,20 @@ class Session:
         seed: Seeds faults and speech recognition (default: the scenario's).
         video: A recorder to film the session with, if any.
         log: Called with each transcript line as it happens.
+        learner: The learner to teach (default: one that knows nothing yet).
     """
 
     scenario: Scenario
     seed: int | None = None
     video: VideoRecorder | None = None
     log: Callable[[str], None] = lambda line: None
+    learner: TaskLearner = field(default_factory=TaskLearner)
     events: list[Event] = field(default_factory=list)
     trials: list[dict] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         if self.seed is None:
             self.seed = self.scenario.seed
-        self.learner = TaskLearner()
         self.agent = Agent(self.learner, Recognizer(0.0, self.seed), self._event)
         self._dynamics = Dynamics(build_scene([b.color for b in self.scenario.trials[0].buttons]))
         self._wall = 0.0

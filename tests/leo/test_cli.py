@@ -131,3 +131,45 @@ def test_qlearning_json_has_the_stable_keys(tmp_path: Path) -> None:
     assert set(configs) == {(2, False), (3, False), (3, True)}
     assert configs[(3, False)]["paper"]["trials"]["mean"] == 12
     assert set(configs[(2, False)]["trials"]) == {"mean", "min", "max"}
+
+
+TEACH = """\
+name = "teach-red"
+description = "learn red-on"
+seed = 0
+
+[[trials]]
+buttons = ["red:OFF", "green:OFF"]
+say = ["Let's learn red-on", "Press the red button", "red-on is done"]
+"""
+
+DO = """\
+name = "do-red"
+description = "do red-on, learned in another session"
+seed = 0
+
+[[trials]]
+buttons = ["red:OFF", "blue:OFF"]
+say = ["Do red-on"]
+"""
+
+
+def test_learned_tasks_carry_over_between_sessions(tmp_path: Path) -> None:
+    tasks = tmp_path / "tasks.json"
+    (tmp_path / "teach.toml").write_text(TEACH)
+    (tmp_path / "do.toml").write_text(DO)
+    assert main(["teach", str(tmp_path / "teach.toml"), "--tasks", str(tasks), "--quiet"]) == 0
+    assert "red-on" in tasks.read_text()
+    report = tmp_path / "do.json"
+    assert main(["teach", str(tmp_path / "do.toml"), "--tasks", str(tasks), "--quiet",
+                 "--report", str(report)]) == 0
+    trial = json.loads(report.read_text())["trials"][0]
+    assert trial["leo_actions"] == [{"action": "press", "button": 0, "color": "red", "lit": True}]
+
+
+def test_a_corrupt_task_file_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    tasks = tmp_path / "tasks.json"
+    tasks.write_text("{not json")
+    assert main(["teach", "just-do-it", "--tasks", str(tasks), "--quiet"]) == 2
+    assert "tasks.json: corrupt, not valid JSON" in capsys.readouterr().err
+    assert tasks.read_text() == "{not json"
