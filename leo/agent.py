@@ -47,7 +47,7 @@ from leo.dialog import (
     Referent,
     UtteranceError,
 )
-from leo.perception import Perception, button_of, object_id
+from leo.perception import Perception, button_of, object_id, pressed_by_fingertip
 from leo.scenario import Utterance
 from leo.teacher import TeacherBody
 
@@ -98,10 +98,14 @@ class ActionRecord:
     button: int
     color: str
     lit: bool | None = None
+    touched: tuple[int, ...] = ()
+    """For a press: the buttons whose cap the fingertip's contact pushed."""
 
     def to_json(self) -> dict:
         record = {"action": self.action, "button": self.button, "color": self.color}
-        return record if self.lit is None else {**record, "lit": self.lit}
+        if self.lit is None:
+            return record
+        return {**record, "lit": self.lit, "touched": list(self.touched)}
 
 
 class Agent:
@@ -295,16 +299,19 @@ class Agent:
         presses = len(self._body.world.presses)
         self._log(Event(self._body.time, "leo", "action", f"{action} button {button} ({color})"))
         try:
-            self._body.perform([self._gesture(action, button)])
+            log = self._body.perform([self._gesture(action, button)])
         except ControlError as error:
             self.say(f"I cannot {action} button {button}: {error}")
             return
         if action != "press":
             self.actions.append(ActionRecord(action, button, color))
             return
+        touched = pressed_by_fingertip(log)
+        if touched != [button]:
+            self.note(f"the fingertip touched buttons {touched}, not only button {button}")
         events = self._body.world.presses[presses:]
         lit = any(e.button == button and not e.failed for e in events)
-        self.actions.append(ActionRecord(action, button, color, lit))
+        self.actions.append(ActionRecord(action, button, color, lit, tuple(touched)))
         state = "ON" if self._body.world.is_on(button) else "OFF"
         self.note(f"button {button} is {state}" + ("" if lit else " (the press did not light)"))
 

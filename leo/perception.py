@@ -5,16 +5,20 @@ taught, ``label``); the metric pose is kept apart for control. The teacher's poi
 resolved from the arm's ray in the physics state, never from a slot number.
 """
 
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from control.runner import RunLog
 from leo.world import World
 
 POINTING_CONE = np.radians(12.0)
 """Half-angle of the cone around the teacher's pointing ray that a referent must lie in."""
 _MIDDLE = 0.02
 _FAR = 0.1
+_CAP = re.compile(r"button(\d+)_cap")
+_FINGERTIP = re.compile(r"index_tip_[lr]_collision")
 
 
 def location_word(y: float) -> str:
@@ -82,3 +86,13 @@ class Perception:
             if angle < best_angle:
                 best, best_angle = i, angle
         return best
+
+
+def pressed_by_fingertip(log: RunLog) -> list[int]:
+    """The buttons whose cap an index fingertip touched during a run, in order of contact."""
+    buttons: list[int] = []
+    for contact in log.contacts:
+        cap = _CAP.fullmatch(contact.other_geom)
+        if cap and _FINGERTIP.fullmatch(contact.leo_geom) and int(cap[1]) not in buttons:
+            buttons.append(int(cap[1]))
+    return buttons

@@ -117,7 +117,8 @@ def test_teach_writes_the_report_with_the_stable_keys(
             "best_hypothesis", "confidence"} <= set(trial)
     assert trial["buttons_after"] == [{"color": "red", "state": "ON"},
                                       {"color": "green", "state": "ON"}]
-    assert trial["leo_actions"] == [{"action": "press", "button": 0, "color": "red", "lit": True}]
+    assert trial["leo_actions"] == [
+        {"action": "press", "button": 0, "color": "red", "lit": True, "touched": [0]}]
     assert trial["goal_achieved"] is None
 
 
@@ -164,7 +165,8 @@ def test_learned_tasks_carry_over_between_sessions(tmp_path: Path) -> None:
     assert main(["teach", str(tmp_path / "do.toml"), "--tasks", str(tasks), "--quiet",
                  "--report", str(report)]) == 0
     trial = json.loads(report.read_text())["trials"][0]
-    assert trial["leo_actions"] == [{"action": "press", "button": 0, "color": "red", "lit": True}]
+    assert trial["leo_actions"] == [
+        {"action": "press", "button": 0, "color": "red", "lit": True, "touched": [0]}]
 
 
 def test_a_corrupt_task_file_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:

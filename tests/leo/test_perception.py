@@ -1,8 +1,12 @@
 """Perception: beliefs read off the world, location words, labels, and pointing by ray."""
 
+from dataclasses import fields
+
+import numpy as np
 import pytest
 
-from leo.perception import Perception, location_word
+from control.runner import Contact, RunLog
+from leo.perception import Perception, location_word, pressed_by_fingertip
 from leo.scenario import ButtonSpec
 from leo.teacher import TeacherBody
 from leo.world import World
@@ -56,3 +60,14 @@ def test_pointing_is_resolved_from_the_arm_ray(world: World, slot: int) -> None:
     assert Perception(world).pointed_button() == slot
     teacher.rest()
     assert Perception(world).pointed_button() is None
+
+
+def test_the_fingertips_contact_names_the_pressed_button() -> None:
+    contacts = (
+        Contact(1.0, "index_tip_r_collision", "button2_cap", np.zeros(3), 3.0),
+        Contact(1.1, "palm_r_collision", "button1_cap", np.zeros(3), 1.0),
+        Contact(1.2, "index_tip_r_collision", "button2_cap", np.zeros(3), 3.5),
+        Contact(1.3, "index_tip_l_collision", "table_top", np.zeros(3), 1.0),
+    )
+    log = RunLog(**{f.name: None for f in fields(RunLog)} | {"contacts": contacts})
+    assert pressed_by_fingertip(log) == [2]

@@ -199,3 +199,11 @@ def test_the_same_seed_gives_the_same_report() -> None:
         first.pop(key)
         second.pop(key)
     assert first == second
+
+
+def test_every_press_touched_only_the_button_it_meant() -> None:
+    for name in ("fig2-buttons-on", "narrow-goal", "on-then-off"):
+        for trial in report(name)["trials"]:
+            for action in trial["leo_actions"]:
+                if action["action"] == "press":
+                    assert action["touched"] == [action["button"]], (name, trial["index"])
