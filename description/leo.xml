@@ -133,7 +133,7 @@
                     <geom class="visual" name="muzzle" size="0.04 0.042 0.026" pos="0.075 0 0.028" material="cream"/>
                     <geom class="collision" name="head_collision" type="sphere" size="0.08" pos="0.01 0 0.06"/>
                     <site name="head_gaze" pos="0.07 0 0.07"/>
-                    <camera name="leo_eye" pos="0.095 0 0.07" xyaxes="0 -1 0 0 0 1" fovy="70"/>
+                    <camera name="leo_eye" pos="0.1 0 0.095" xyaxes="0 -1 0 0.1494 0 0.9888" fovy="65"/>
                     <!-- Eyes: pan then tilt; the gaze site's x axis is the line of sight. -->
                     <body name="eye_pan_l_link" pos="0.07 0.033 0.07">
                       <inertial pos="0 0 0" mass="0.004" diaginertia="4e-7 4e-7 4e-7"/>

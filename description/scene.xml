@@ -22,6 +22,7 @@
     <material name="shirt" rgba="0.2 0.35 0.6 1" specular="0.1"/>
     <material name="teacher_skin" rgba="0.87 0.7 0.58 1" specular="0.15"/>
     <material name="hair" rgba="0.2 0.14 0.1 1"/>
+    <material name="trousers" rgba="0.2 0.2 0.24 1"/>
   </asset>
 
   <default>
@@ -39,9 +40,13 @@
     <!-- A finite room: a coarse render grid and no skybox keep CPU rendering fast. -->
     <geom name="floor" class="scenery" type="plane" size="2.5 2.5 0.5" material="groundplane"/>
     <geom name="back_wall" class="scenery" type="plane" size="2.5 1.2 0.5" pos="-0.9 0 1.2"
-      zaxis="1 0 0" material="wall"/>
-    <geom name="side_wall" class="scenery" type="plane" size="2.5 1.2 0.5" pos="0 1.6 1.2"
-      zaxis="0 -1 0" material="wall"/>
+      xyaxes="0 1 0 0 0 1" material="wall"/>
+    <geom name="side_wall_l" class="scenery" type="plane" size="2.5 1.2 0.5" pos="0 1.6 1.2"
+      xyaxes="1 0 0 0 0 1" material="wall"/>
+    <geom name="side_wall_r" class="scenery" type="plane" size="2.5 1.2 0.5" pos="0 -1.6 1.2"
+      xyaxes="-1 0 0 0 0 1" material="wall"/>
+    <geom name="front_wall" class="scenery" type="plane" size="2.5 1.2 0.5" pos="2.2 0 1.2"
+      xyaxes="0 -1 0 0 0 1" material="wall"/>
     <geom name="stool" class="scenery" type="cylinder" size="0.1 0.27" pos="-0.03 0 0.27"
       material="stool"/>
 
@@ -59,6 +64,10 @@
     <!-- The teacher: torso fixed, head and pointing arm as mocap bodies. -->
     <geom name="teacher_torso" class="scenery" type="capsule" size="0.12 0.22" pos="1.08 0.02 0.88"
       material="shirt"/>
+    <geom name="teacher_leg_l" class="scenery" type="capsule" size="0.055"
+      fromto="1.1 -0.06 0.62 1.1 -0.07 0.05" material="trousers"/>
+    <geom name="teacher_leg_r" class="scenery" type="capsule" size="0.055"
+      fromto="1.1 0.1 0.62 1.1 0.11 0.05" material="trousers"/>
     <body name="teacher_head" mocap="true" pos="1.06 0.02 1.32">
       <geom name="teacher_face" class="scenery" type="ellipsoid" size="0.09 0.08 0.11"
         material="teacher_skin"/>

@@ -117,7 +117,7 @@ def _teach(args: argparse.Namespace) -> int:
         video = VideoRecorder(Path(args.video), args.camera, size, args.fps)
     tasks = Path(args.tasks) if args.tasks else None
     learner = TaskLearner.load(tasks) if tasks is not None and tasks.exists() else TaskLearner()
-    log = (lambda line: None) if args.quiet else print
+    log = (lambda line: None) if args.quiet else (video.print if video else print)
     session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
     try:
         report = session.run()

@@ -7,6 +7,7 @@ hypothesis with its confidence as a bar; the first seconds carry a title card ov
 scene. Encoding is H.264 through imageio-ffmpeg, with a tqdm progress bar on stderr.
 """
 
+import sys
 from collections.abc import Sequence
 from dataclasses import astuple, dataclass
 from pathlib import Path
@@ -96,6 +97,10 @@ class VideoRecorder:
         """Take every frame whose time has come; call after each physics step."""
         while self.frames / self.fps <= data.time + 1e-9:
             self._capture(data)
+
+    def print(self, line: str) -> None:
+        """Print a line to stdout above the progress bar, which stays whole."""
+        self._progress.write(line, file=sys.stdout)
 
     def close(self) -> None:
         """Finish the file."""
