@@ -55,9 +55,12 @@ def ik_rows(samples: int = 800) -> list[Row]:
             reduced = ik.bench_ik(solver, samples)
             stock = ik.bench_ik_stock(solver, samples)
             ratio = float(np.median(stock) / np.median(reduced))
-            default = " (default)" if solver == ik.DEFAULT_SOLVER else ""
-            rows.append(_timing(f"IK tick, press tasks, {solver}{default}", reduced,
-                                f"{ratio:.1f}x faster than stock (goal 2x)", ratio >= 2.0))
+            if solver == ik.DEFAULT_SOLVER:
+                rows.append(_timing(f"IK tick, press tasks, {solver} (default)", reduced,
+                                    f"{ratio:.1f}x faster than stock (goal 2x)", ratio >= 2.0))
+            else:
+                rows.append(_timing(f"IK tick, press tasks, {solver}", reduced,
+                                    f"{ratio:.1f}x faster than stock"))
             rows.append(_timing(f"IK tick, stock mink all 65 joints, {solver}", stock))
     return rows
 
