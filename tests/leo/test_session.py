@@ -3,7 +3,7 @@
 import pytest
 
 from leo.agent import CUES
-from leo.scenario import builtin_names, load_scenario
+from leo.scenario import builtin_names, load_scenario, parse_scenario
 from leo.session import Session
 
 _REPORTS: dict[str, dict] = {}
@@ -207,3 +207,38 @@ def test_every_press_touched_only_the_button_it_meant() -> None:
             for action in trial["leo_actions"]:
                 if action["action"] == "press":
                     assert action["touched"] == [action["button"]], (name, trial["index"])
+
+
+GIVE_UP = """\
+name = "stuck-button"
+description = "the green button fails three presses in a row"
+seed = 0
+
+[goals.buttons-on]
+where = { type = "button" }
+state = "ON"
+
+[[trials]]
+buttons = ["red:OFF", "green:OFF"]
+say = ["Let's learn buttons-on", "Press the red button", "Press the green button",
+       "buttons-on is done"]
+
+[[trials]]
+buttons = ["red:ON", "green:OFF"]
+say = ["Do buttons-on"]
+feedback = "auto"
+faults = { fail_presses = [1, 2, 3] }
+"""
+
+
+def test_commitment_is_bounded_and_leo_says_when_it_gives_up() -> None:
+    session = Session(parse_scenario(GIVE_UP, "stuck.toml"))
+    result = session.run()
+    trial = result["trials"][1]
+    assert presses(trial)[:3] == [(1, False)] * 3  # three attempts on the stuck button
+    said = [e.text for e in session.events if e.who == "leo" and e.kind == "speech"]
+    assert any("gave up on button1" in s and "3 attempts" in s for s in said)
+    teacher = [e.text for e in session.events if e.who == "teacher"]
+    assert teacher[-3:] == ["Not quite", "Press this", "Good!"]  # the teacher helps out
+    assert presses(trial)[3] == (1, True)
+    assert states(trial["buttons_after"]) == ["ON", "ON"]
