@@ -142,3 +142,24 @@ def test_scene_is_stable_under_zero_and_random_torques(n: int) -> None:
     assert all(w.number == 0 for w in data.warning)
     assert np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))
     assert np.all(np.linalg.norm(data.xpos, axis=1) < 2.0)
+
+
+def test_ready_pose_has_the_eyes_on_the_teacher_and_the_hands_over_the_table() -> None:
+    model = build_scene(COLORS_5)
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)
+    mujoco.mj_forward(model, data)
+    face = data.site("teacher_face").xpos
+    for eye in ("gaze_l", "gaze_r"):
+        sight = data.site(eye).xmat.reshape(3, 3)[:, 0]
+        to_face = (face - data.site(eye).xpos) / np.linalg.norm(face - data.site(eye).xpos)
+        assert np.degrees(np.arccos(sight @ to_face)) < 0.5
+    for tip in ("index_tip_l", "index_tip_r"):
+        height = data.site(tip).xpos[2] - 0.66  # above the table top
+        assert 0.03 < height < 0.1
+    leo = model.body("base").id
+    touching = [
+        c for c in data.contact[: data.ncon]
+        if leo in model.body_rootid[model.geom_bodyid[[c.geom1, c.geom2]]]
+    ]
+    assert touching == []  # Leo touches nothing at rest
