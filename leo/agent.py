@@ -30,6 +30,7 @@ import numpy as np
 from control import gestures as g
 from control.errors import ControlError
 from learning import Action, TaskLearner
+from learning.errors import LearningError
 from leo.body import Body
 from leo.dialog import (
     BeginTask,
@@ -137,6 +138,7 @@ class Agent:
         self.perception = Perception(body.world)
         self.teacher = TeacherBody(body.world)
         self.actions = []
+        self.feedback_pending = False
 
     def beliefs(self) -> dict[str, dict[str, str]]:
         return self._perception.beliefs()
@@ -157,7 +159,11 @@ class Agent:
                 self._relax()
                 heard = None
                 continue
-            self._answer(act, utterance.point)
+            try:
+                self._answer(act)
+            except LearningError as error:
+                self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+                self.say(f"I can't: {error}")
             break
         self._teacher.rest()
 
@@ -192,8 +198,9 @@ class Agent:
 
     # -- answering ----------------------------------------------------------------------
 
-    def _answer(self, act: DialogAct, point: int | None) -> None:
+    def _answer(self, act: DialogAct) -> None:
         if isinstance(act, BeginTask):
+            self.feedback_pending = False
             self.learner.begin(act.task, self.beliefs())
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
         elif isinstance(act, EndTask):
@@ -234,20 +241,20 @@ class Agent:
         self.cue("nods", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
 
     def _can_you(self, act: CanYou) -> None:
+        """Answer "Can you ...?" by doing it after a nod, or with a shake if Leo cannot."""
         inner = act.act
         if isinstance(inner, DoTask):
-            if not self.learner.knows(inner.task):
-                self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
-                self.say(f"I don't know {inner.task} yet.")
-                return
-            self.cue("nods", g.nod(self._model, self._qpos, "subtle"))
-            self._do_task(inner.task)
-            return
-        if self._resolve(inner.referent) is None:
+            able = self.learner.knows(inner.task)
+            reason = f"I don't know {inner.task} yet."
+        else:
+            able = self._resolve(inner.referent) is not None
+            reason = f"I don't see {inner.referent.describe()}."
+        if not able:
             self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+            self.say(reason)
             return
         self.cue("nods", g.nod(self._model, self._qpos, "subtle"))
-        self._command(inner)
+        self._answer(inner)
 
     def _do_task(self, task: str) -> None:
         if not self.learner.knows(task):

@@ -71,3 +71,10 @@ def test_an_unknown_task_gets_a_shake(leo) -> None:
     agent.hear(Utterance("Do buttons-on"))
     assert "shakes head" in _cues(events) and agent.actions == []
     assert any(e.text == "I don't know buttons-on yet." for e in events)
+
+
+def test_a_dialog_step_out_of_order_gets_a_shake_not_a_crash(leo) -> None:
+    agent, events = leo
+    agent.hear(Utterance("buttons-on is done"))  # nothing is being taught
+    assert "shakes head" in _cues(events)
+    assert any(e.kind == "speech" and e.text.startswith("I can't: ") for e in events)
