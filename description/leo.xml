@@ -133,7 +133,6 @@
                     <geom class="visual" name="muzzle" size="0.04 0.042 0.026" pos="0.075 0 0.028" material="cream"/>
                     <geom class="collision" name="head_collision" type="sphere" size="0.08" pos="0.01 0 0.06"/>
                     <site name="head_gaze" pos="0.07 0 0.07"/>
-                    <camera name="leo_eye" pos="0.1 0 0.095" xyaxes="0 -1 0 0.1494 0 0.9888" fovy="65"/>
                     <!-- Eyes: pan then tilt; the gaze site's x axis is the line of sight. -->
                     <body name="eye_pan_l_link" pos="0.07 0.033 0.07">
                       <inertial pos="0 0 0" mass="0.004" diaginertia="4e-7 4e-7 4e-7"/>
@@ -144,6 +143,8 @@
                         <geom class="visual" name="iris_l" size="0.003 0.0105 0.0105" pos="0.0158 0 0" material="iris"/>
                         <geom class="visual" name="pupil_l" size="0.0015 0.005 0.005" pos="0.0186 0 0" material="pupil"/>
                         <site name="gaze_l" pos="0 0 0"/>
+                        <!-- What Leo sees: along the left eye's line of sight, clear of the snout. -->
+                        <camera name="leo_eye" pos="0.06 0 0" xyaxes="0 -1 0 0 0 1" fovy="60"/>
                       </body>
                     </body>
                     <body name="eye_pan_r_link" pos="0.07 -0.033 0.07">

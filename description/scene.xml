@@ -47,6 +47,8 @@
       xyaxes="-1 0 0 0 0 1" material="wall"/>
     <geom name="front_wall" class="scenery" type="plane" size="2.5 1.2 0.5" pos="2.2 0 1.2"
       xyaxes="0 -1 0 0 0 1" material="wall"/>
+    <geom name="ceiling" class="scenery" type="plane" size="2.5 2.5 0.5" pos="0 0 2.4"
+      zaxis="0 0 -1" material="wall"/>
     <geom name="stool" class="scenery" type="cylinder" size="0.1 0.27" pos="-0.03 0 0.27"
       material="stool"/>
 

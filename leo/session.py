@@ -10,13 +10,15 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import mujoco
+
 from control.dynamics import Dynamics
-from description.scene import build_scene
+from description import LEO_XML
 from learning import TaskLearner
 from leo.agent import Agent, Event, describe_goal
 from leo.body import Body
 from leo.dialog import Recognizer
-from leo.scenario import Scenario, Trial
+from leo.scenario import GoalSpec, Scenario, Trial
 from leo.teacher import AutoTeacher
 from leo.video import VideoRecorder
 from leo.world import FaultModel, LeoState, World
@@ -49,7 +51,7 @@ class Session:
         if self.seed is None:
             self.seed = self.scenario.seed
         self.agent = Agent(self.learner, Recognizer(0.0, self.seed), self._event)
-        self._dynamics = Dynamics(build_scene([b.color for b in self.scenario.trials[0].buttons]))
+        self._dynamics = Dynamics(mujoco.MjModel.from_xml_path(str(LEO_XML)))
         self._wall = 0.0
         self._sim = 0.0
         self._task: str | None = None
@@ -119,7 +121,9 @@ class Session:
         self._event(Event(body.time, "system", "result", self._hypothesis_line(trial)))
         return world.leo()
 
-    def _trial_report(self, trial: Trial, world: World, before: list, goal) -> dict:
+    def _trial_report(
+        self, trial: Trial, world: World, before: list[dict], goal: GoalSpec | None
+    ) -> dict:
         beliefs = list(self.agent.beliefs().values())
         report = {
             "index": trial.index,

@@ -60,7 +60,7 @@ class VideoRecorder:
     Args:
         path: The .mp4 file to write.
         camera: The scene camera to film from.
-        size: Width and height in pixels (multiples of 16 encode without resizing).
+        size: Width and height in pixels, both even (H.264 with 4:2:0 chroma).
         fps: Frames per second of sim time.
         progress: Show a progress bar on stderr.
     """
@@ -68,6 +68,8 @@ class VideoRecorder:
     def __init__(
         self, path: Path, camera: str, size: tuple[int, int], fps: int, progress: bool = True
     ) -> None:
+        if size[0] % 2 or size[1] % 2:
+            raise VideoError(f"--size {size[0]}x{size[1]}: H.264 needs an even width and height")
         check_writable(path)
         self.path = path
         self.camera = camera
@@ -77,7 +79,7 @@ class VideoRecorder:
         self.frames = 0
         self._renderer: FrameRenderer | None = None
         self._writer = imageio.get_writer(
-            path, fps=fps, codec="libx264", quality=7, macro_block_size=16,
+            path, fps=fps, codec="libx264", quality=7, macro_block_size=2,
             pixelformat="yuv420p", ffmpeg_log_level="error",
             output_params=["-preset", "ultrafast", "-crf", "23"],
         )

@@ -64,6 +64,8 @@ def test_snapshot_writes_a_frame_of_the_asked_size(tmp_path: Path) -> None:
     (["teach", "--video", "out.avi"], "must end in .mp4"),
     (["teach", "--video", "x.mp4", "--size", "0x0"], "--size '0x0'"),
     (["teach", "--video", "x.mp4", "--camera", "top"], "--camera 'top'"),
+    (["teach", "--video", "x.mp4", "--size", "321x240"], "needs an even width and height"),
+    (["teach", "--video", "x.mp4", "--fps", "0"], "--fps 0: frames per second must be 1 to 120"),
     (["teach", "no-such-scenario"], "no such file or built-in scenario"),
 ])
 def test_bad_arguments_exit_2_naming_the_argument(
