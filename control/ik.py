@@ -9,6 +9,7 @@ model until every target is met, and maps the answer back to the full joint vect
 
 from __future__ import annotations
 
+import abc
 import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -88,7 +89,7 @@ def _finite_vector(value: Sequence[float] | np.ndarray, size: int, what: str) ->
 
 
 @dataclass(frozen=True)
-class Target:
+class Target(abc.ABC):
     """One task-space goal: its mink task, the residual it leaves and the tolerance on it.
 
     `required` targets must end within tolerance or the solve fails; the others only shape the
@@ -101,9 +102,9 @@ class Target:
     unit: str
     required: bool = True
 
+    @abc.abstractmethod
     def residual(self, configuration: mink.Configuration) -> float:
         """How far the target is from being met, in `unit` (mm or degrees)."""
-        raise NotImplementedError
 
 
 @dataclass(frozen=True)
