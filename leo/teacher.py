@@ -18,23 +18,33 @@ _REST_QUAT = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])  # arm h
 
 
 class TeacherBody:
-    """The teacher's mocap head and pointing arm in one trial's world."""
+    """The teacher's mocap head and pointing arm in one trial's world.
+
+    The head's face looks along its body's -x axis; the arm's pointing ray is its x axis.
+    """
 
     def __init__(self, world: World) -> None:
         self._data = world.data
         self._world = world
         self._arm = world.model.body("teacher_arm").mocapid[0]
+        self._head = world.model.body("teacher_head").mocapid[0]
+        self.rest()
 
     def point_at(self, button: int) -> None:
-        """Aim the arm's ray (its x axis) at a button's cap."""
-        origin = self._data.mocap_pos[self._arm]
-        target = self._data.site(f"button{button}_cap_top").xpos
-        self._data.mocap_quat[self._arm] = _quat_x_towards(target - origin)
-        mujoco.mj_kinematics(self._world.model, self._data)
+        """Aim the arm's ray at a button's cap, and look at it."""
+        target = self._data.site(f"button{button}_cap_top").xpos.copy()
+        ray = target - self._data.mocap_pos[self._arm]
+        self._data.mocap_quat[self._arm] = _quat_x_towards(ray)
+        self._look_at(target)
 
     def rest(self) -> None:
-        """Let the arm hang by the teacher's side."""
+        """Let the arm hang by the teacher's side and look at Leo's face."""
         self._data.mocap_quat[self._arm] = _REST_QUAT
+        self._look_at(self._data.site("head_gaze").xpos.copy())
+
+    def _look_at(self, target: np.ndarray) -> None:
+        away = self._data.mocap_pos[self._head] - target
+        self._data.mocap_quat[self._head] = _quat_x_towards(away)
         mujoco.mj_kinematics(self._world.model, self._data)
 
 

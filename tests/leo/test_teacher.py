@@ -1,7 +1,10 @@
 """The automatic teacher judges by the ground-truth goal and leads Leo through the rest."""
 
-from leo.scenario import GoalSpec
-from leo.teacher import AutoTeacher
+import numpy as np
+
+from leo.scenario import ButtonSpec, GoalSpec
+from leo.teacher import AutoTeacher, TeacherBody
+from leo.world import World
 
 GOAL = GoalSpec(where={"type": "button"}, state="ON")
 
@@ -32,3 +35,20 @@ def test_a_button_that_never_lights_is_given_up_after_three_asks() -> None:
     lines = [teacher.next_line(stuck) for _ in range(6)]
     assert [line.text if line else None for line in lines] == [
         "Not quite", "Press this", "Press this", "Press this", "Good!", None]
+
+
+def test_the_teacher_looks_at_what_it_points_to_and_back_at_leo() -> None:
+    world = World((ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF"), ButtonSpec("blue", "OFF")))
+    teacher = TeacherBody(world)
+    data = world.data
+
+    def facing(target: np.ndarray) -> float:
+        face = data.body("teacher_head").xmat.reshape(3, 3)[:, 0] * -1.0
+        to = target - data.body("teacher_head").xpos
+        return float(np.degrees(np.arccos(face @ to / np.linalg.norm(to))))
+
+    assert facing(data.site("head_gaze").xpos) < 1.0
+    teacher.point_at(2)
+    assert facing(data.site("button2_cap_top").xpos) < 1.0
+    teacher.rest()
+    assert facing(data.site("head_gaze").xpos) < 1.0
