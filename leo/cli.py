@@ -7,7 +7,6 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import mujoco
-import numpy as np
 
 from description import LEO_URDF, LEO_XML
 from description.joints import JOINT_GROUPS
@@ -83,7 +82,10 @@ def snapshot(out: Path, camera: str, buttons: Sequence[ButtonSpec], size: str) -
     renderer = FrameRenderer(world.model, check_camera(camera), parse_size(size))
     frame = renderer.render(world.data)
     renderer.close()
-    save_png(frame, out)
+    try:
+        save_png(frame, out)
+    except OSError as error:
+        raise UsageError(f"--out {out}: cannot write there ({error.strerror})") from None
     return out
 
 
@@ -247,5 +249,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    np.set_printoptions(precision=4)
     sys.exit(main())
