@@ -188,7 +188,8 @@ class Agent:
         words = len(utterance.text.split())
         speech = SPEECH_BASE + SPEECH_PER_WORD * words
         start = self._body.time
-        self.cue("perks ears", g.perk_ears(self._model, self._qpos))
+        self.cue("perks ears", g.perk_ears(self._model, self._qpos),
+                 g.blink(self._model, self._qpos))  # a blink as attention turns to the speaker
         pointed = self._perception.pointed_button()
         if pointed is not None:
             self.cue("looks at object", self._look(pointed))
