@@ -411,10 +411,14 @@ def droop_ears(model: mujoco.MjModel, qpos: np.ndarray) -> Gesture:
     return joint_gesture("droop ears", model, qpos, [DROOP_EARS])
 
 
-def lean_forward(model: mujoco.MjModel, qpos: np.ndarray, angle: float = LEAN_ANGLE) -> Gesture:
-    """Lean the torso forward by `angle`, the shoulders turning back so the hands stay clear."""
-    arms = _current(model, qpos, ("torso_pitch", "shoulder_pitch_l", "shoulder_pitch_r"))
-    lean = {j: v + angle for j, v in arms.items()}
+def lean_forward(
+    model: mujoco.MjModel, qpos: np.ndarray, angle: float = LEAN_ANGLE,
+    sides: Sequence[str] = ("l", "r"),
+) -> Gesture:
+    """Lean the torso forward by `angle`, the shoulders of `sides` turning back so those hands
+    stay clear (leave out a side whose arm another gesture is moving)."""
+    joints = ("torso_pitch", *(f"shoulder_pitch_{side}" for side in sides))
+    lean = {j: v + angle for j, v in _current(model, qpos, joints).items()}
     return joint_gesture("lean forward", model, qpos, [lean])
 
 

@@ -357,28 +357,28 @@ def bench_trajectory_planning(samples: int = 300) -> list[float]:
 
 def bench_tracker_tick(samples: int = 3000) -> list[float]:
     """One tracker tick in the 3-button scene, Leo holding `ready`."""
-    model = build_scene(BENCH_COLORS)
-    data = _ready_data(model)
-    tracker = Tracker(model, Dynamics(model))
-    q_ref = ready_pose(model)
-    zero = np.zeros(N_JOINTS)
-    return _timed(lambda: tracker.tick(data, q_ref, zero, zero), samples)
+    _, data, hold = _holding_ready()
+    return _timed(lambda: hold(data), samples)
 
 
 def bench_mj_step(samples: int = 3000) -> list[float]:
     """One mj_step of the 3-button scene, Leo held in `ready` by the tracker (untimed)."""
-    model = build_scene(BENCH_COLORS)
-    data = _ready_data(model)
-    tracker = Tracker(model, Dynamics(model))
-    q_ref = ready_pose(model)
-    zero = np.zeros(N_JOINTS)
+    model, data, hold = _holding_ready()
     times = []
     for _ in range(samples):
-        tracker.tick(data, q_ref, zero, zero)
+        hold(data)
         start = time.perf_counter()
         mujoco.mj_step(model, data)
         times.append(time.perf_counter() - start)
     return times
+
+
+def _holding_ready() -> tuple[mujoco.MjModel, mujoco.MjData, Callable[[mujoco.MjData], object]]:
+    """The 3-button scene at `ready`, and one tracker tick holding Leo there."""
+    model = build_scene(BENCH_COLORS)
+    tracker = Tracker(model, Dynamics(model))
+    q_ref, zero = ready_pose(model), np.zeros(N_JOINTS)
+    return model, _ready_data(model), lambda data: tracker.tick(data, q_ref, zero, zero)
 
 
 def _ready_data(model: mujoco.MjModel) -> mujoco.MjData:

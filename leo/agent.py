@@ -155,7 +155,7 @@ class Agent:
             except UtteranceError as error:
                 self.note(f"did not understand {error.utterance!r}: {error.reason}")
                 self.cue("hand to ear", g.hand_to_ear(self._model, self._qpos, "r"),
-                         self._lean_left_arm_clear())
+                         g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN, sides=("l",)))
                 self._relax()
                 heard = None
                 continue
@@ -353,17 +353,17 @@ class Agent:
                                                 self._perception.teacher_face()))
 
     def _ears_back(self) -> g.Gesture:
-        return g.joint_gesture("ears back", self._model, self._qpos, [_READY_EARS])
+        return g.joint_gesture("ears back", self._model, self._qpos, [self._ready(_EARS)])
 
     def _upright(self) -> g.Gesture:
-        return g.joint_gesture("upright", self._model, self._qpos, [_READY_POSTURE])
+        """Ears, torso and shoulders back to the ready keyframe, after a lean."""
+        pose = self._ready((*_EARS, "torso_pitch", "shoulder_pitch_l", "shoulder_pitch_r"))
+        return g.joint_gesture("upright", self._model, self._qpos, [pose])
 
-    def _lean_left_arm_clear(self) -> g.Gesture:
-        """Lean forward with the left arm turning back (the right one is busy at the ear)."""
-        q = {j: float(self._qpos[self._model.joint(j).qposadr[0]])
-             for j in ("torso_pitch", "shoulder_pitch_l")}
-        lean = {j: v + HAND_TO_EAR_LEAN for j, v in q.items()}
-        return g.joint_gesture("lean forward", self._model, self._qpos, [lean])
+    def _ready(self, joints: tuple[str, ...]) -> dict[str, float]:
+        """The ready keyframe's values of some joints."""
+        ready = self._model.key("ready").qpos
+        return {j: float(ready[self._model.joint(j).qposadr[0]]) for j in joints}
 
     def _relax(self) -> None:
         self._body.perform([self._upright()])
@@ -394,11 +394,7 @@ class Agent:
         return self._body.world.data.qpos
 
 
-_READY_EARS = {"ear_yaw_l": 0.0, "ear_pitch_l": 0.1, "ear_yaw_r": 0.0, "ear_pitch_r": 0.1}
-_READY_POSTURE = {
-    **_READY_EARS, "torso_pitch": 0.0, "shoulder_pitch_l": 0.2, "shoulder_pitch_r": 0.2,
-}
-"""The ready keyframe's ears, torso and shoulders, to come back to after a lean."""
+_EARS = ("ear_yaw_l", "ear_pitch_l", "ear_yaw_r", "ear_pitch_r")
 
 
 def describe_goal(hypothesis: dict) -> str:

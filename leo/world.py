@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from description.joints import JOINT_NAMES
 from description.scene import PLUNGER_TRAVEL, build_scene, led_on_material
 from leo.scenario import ButtonSpec
 
@@ -19,7 +20,7 @@ PRESS_DEPTH = 0.7
 """Share of the travel past which a press toggles the LED."""
 RELEASE_DEPTH = 0.3
 """Share of the travel above which the latch re-arms."""
-LEO_DOFS = 65
+LEO_DOFS = len(JOINT_NAMES)
 
 
 @dataclass(frozen=True)
