@@ -17,11 +17,11 @@ import numpy as np
 
 from control import gestures, ik, runner
 from learning.bench import expansion_benchmark
-from leo.render import FrameRenderer
-from leo.scenario import ButtonSpec, load_scenario
-from leo.session import Session
-from leo.video import VideoRecorder
-from leo.world import World
+from leo.interaction.session import Session
+from leo.scenarios.format import ButtonSpec, load_scenario
+from leo.sim.render import FrameRenderer
+from leo.sim.video import VideoRecorder
+from leo.sim.world import World
 
 
 @dataclass(frozen=True)

@@ -17,17 +17,17 @@ from learning.errors import TaskFileError
 from learning.persistence import write_json_atomic
 from leo import bench
 from leo.errors import LeoError
-from leo.render import CAMERAS, FrameRenderer, RenderError, check_camera, parse_size, save_png
-from leo.scenario import (
+from leo.interaction.session import Session
+from leo.scenarios.format import (
     DEFAULT_SCENARIO,
     ButtonSpec,
     ScenarioError,
     builtin_scenarios,
     load_scenario,
 )
-from leo.session import Session
-from leo.video import VideoError, VideoRecorder, check_writable, contact_sheet
-from leo.world import World
+from leo.sim.render import CAMERAS, FrameRenderer, RenderError, check_camera, parse_size, save_png
+from leo.sim.video import VideoError, VideoRecorder, check_writable, contact_sheet
+from leo.sim.world import World
 
 
 class UsageError(LeoError):

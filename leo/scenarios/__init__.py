@@ -1,1 +1,1 @@
-"""leo/scenarios."""
+"""Teaching scenarios: the TOML format and the built-in lessons in ``builtin/``."""

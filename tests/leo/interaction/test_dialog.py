@@ -2,7 +2,8 @@
 
 import pytest
 
-from leo.dialog import (
+from leo.errors import LeoError
+from leo.interaction.dialog import (
     COLORS,
     LOCATIONS,
     BeginTask,
@@ -23,7 +24,6 @@ from leo.dialog import (
     parse,
     phrase,
 )
-from leo.errors import LeoError
 
 RED = Referent(color="red")
 THIS = Referent(deictic=True)

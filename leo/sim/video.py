@@ -19,7 +19,7 @@ from PIL import Image, ImageDraw, ImageFont
 from tqdm import tqdm
 
 from leo.errors import LeoError
-from leo.render import FrameRenderer
+from leo.sim.render import FrameRenderer
 
 TITLE_SECONDS = 2.5
 """How long the title card stays over the opening frames (s of sim time)."""

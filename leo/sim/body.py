@@ -12,7 +12,7 @@ import mujoco
 from control.dynamics import Dynamics
 from control.gestures import Gesture, motion
 from control.runner import RunLog, Runner
-from leo.world import World
+from leo.sim.world import World
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
 

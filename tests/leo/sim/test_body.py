@@ -5,9 +5,9 @@ import pytest
 
 from control import gestures as g
 from control.dynamics import Dynamics
-from leo.body import SETTLE, Body
-from leo.scenario import ButtonSpec
-from leo.world import World
+from leo.scenarios.format import ButtonSpec
+from leo.sim.body import SETTLE, Body
+from leo.sim.world import World
 
 
 @pytest.fixture

@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from leo.scenario import ButtonSpec, GoalSpec
-from leo.teacher import AutoTeacher, TeacherBody
-from leo.world import World
+from leo.interaction.teacher import AutoTeacher, TeacherBody
+from leo.scenarios.format import ButtonSpec, GoalSpec
+from leo.sim.world import World
 
 GOAL = GoalSpec(where={"type": "button"}, state="ON")
 

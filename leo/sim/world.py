@@ -14,7 +14,7 @@ import numpy as np
 
 from description.joints import JOINT_NAMES
 from description.scene import PLUNGER_TRAVEL, build_scene, led_on_material
-from leo.scenario import ButtonSpec
+from leo.scenarios.format import ButtonSpec
 
 PRESS_DEPTH = 0.7
 """Share of the travel past which a press toggles the LED."""

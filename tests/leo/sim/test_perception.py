@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from control.runner import Contact, RunLog
-from leo.perception import Perception, location_word, pressed_by_fingertip
-from leo.scenario import ButtonSpec
-from leo.teacher import TeacherBody
-from leo.world import World
+from leo.interaction.teacher import TeacherBody
+from leo.scenarios.format import ButtonSpec
+from leo.sim.perception import Perception, location_word, pressed_by_fingertip
+from leo.sim.world import World
 
 FIVE = tuple(ButtonSpec(c, s) for c, s in [("red", "OFF"), ("green", "ON"), ("blue", "OFF"),
                                            ("red", "ON"), ("yellow", "OFF")])

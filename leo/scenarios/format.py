@@ -2,9 +2,9 @@
 
 A scenario names its trials (the buttons on the table, what the teacher says, whether the automatic
 teacher gives feedback, which of Leo's presses fail) and the teacher's ground-truth goal of each
-task. :func:`load_scenario` takes a built-in name (the files in ``leo/scenarios/``) or a path, and
-refuses a bad file with a :class:`ScenarioError` naming the file, the line, the field and the
-reason.
+task. :func:`load_scenario` takes a built-in name (the files in ``leo/scenarios/builtin/``) or a
+path, and refuses a bad file with a :class:`ScenarioError` naming the file, the line, the field
+and the reason.
 
 Extensions to the stable format: top-level or per-trial ``fault_rate`` (seeded probability that a
 full press fails to light) and ``speech_failure_rate`` (seeded rate of recognition failures), and
@@ -26,7 +26,8 @@ from os import PathLike
 from pathlib import Path
 from typing import Any, NoReturn
 
-from leo.dialog import (
+from leo.errors import LeoError
+from leo.interaction.dialog import (
     COLORS,
     LOCATIONS,
     TASK_NAME,
@@ -37,10 +38,11 @@ from leo.dialog import (
     ParseError,
     parse,
 )
-from leo.errors import LeoError
 
 DEFAULT_SCENARIO = "fig2-buttons-on"
 """The scenario ``leo teach`` runs without an argument: the paper's Fig. 2."""
+_BUILTIN = resources.files("leo.scenarios").joinpath("builtin")
+"""The folder of the built-in scenarios."""
 
 STATES: tuple[str, ...] = ("ON", "OFF")
 FEEDBACK: tuple[str, ...] = ("auto",)
@@ -190,18 +192,19 @@ def load_scenario(name_or_path: str | PathLike[str]) -> Scenario:
         except (OSError, UnicodeDecodeError) as error:
             raise ScenarioError(str(path), f"cannot read the file: {error}") from None
         return parse_scenario(text, str(path))
-    resource = resources.files("leo.scenarios").joinpath(f"{name_or_path}.toml")
+    resource = _BUILTIN.joinpath(f"{name_or_path}.toml")
     if not resource.is_file():
         known = ", ".join(builtin_names())
         raise ScenarioError(
             str(name_or_path), f"no such file or built-in scenario (built-ins: {known})"
         )
-    return parse_scenario(resource.read_text(encoding="utf-8"), f"leo/scenarios/{resource.name}")
+    source = f"leo/scenarios/builtin/{resource.name}"
+    return parse_scenario(resource.read_text(encoding="utf-8"), source)
 
 
 def builtin_names() -> list[str]:
     """The names of the built-in scenarios, sorted, the default first."""
-    files = resources.files("leo.scenarios").iterdir()
+    files = _BUILTIN.iterdir()
     names = sorted(item.name.removesuffix(".toml") for item in files if item.name.endswith(".toml"))
     return sorted(names, key=lambda name: name != DEFAULT_SCENARIO)
 

@@ -31,8 +31,7 @@ from control import gestures as g
 from control.errors import ControlError
 from learning import Action, TaskLearner
 from learning.errors import LearningError
-from leo.body import Body
-from leo.dialog import (
+from leo.interaction.dialog import (
     BeginTask,
     CanYou,
     DialogAct,
@@ -48,9 +47,10 @@ from leo.dialog import (
     Referent,
     UtteranceError,
 )
-from leo.perception import Perception, button_of, object_id, pressed_by_fingertip
-from leo.scenario import Utterance
-from leo.teacher import TeacherBody
+from leo.interaction.teacher import TeacherBody
+from leo.scenarios.format import Utterance
+from leo.sim.body import Body
+from leo.sim.perception import Perception, button_of, object_id, pressed_by_fingertip
 
 SPEECH_BASE = 0.35
 """Sim time a teacher's utterance takes, plus ``SPEECH_PER_WORD`` per word (s)."""

@@ -4,9 +4,9 @@ from pathlib import Path
 
 import pytest
 
-from leo.dialog import BeginTask, ParseError, parse
 from leo.errors import LeoError
-from leo.scenario import (
+from leo.interaction.dialog import BeginTask, ParseError, parse
+from leo.scenarios.format import (
     DEFAULT_SCENARIO,
     ButtonSpec,
     GoalSpec,
@@ -67,7 +67,7 @@ def test_every_builtin_scenario_loads():
     assert scenarios[0].name == DEFAULT_SCENARIO == builtin_names()[0]
     for scenario in scenarios:
         assert scenario.description
-        assert scenario.source == f"leo/scenarios/{scenario.name}.toml"
+        assert scenario.source == f"leo/scenarios/builtin/{scenario.name}.toml"
         assert all(2 <= len(trial.buttons) <= 5 for trial in scenario.trials)
         assert [trial.index for trial in scenario.trials] == list(
             range(1, len(scenario.trials) + 1)

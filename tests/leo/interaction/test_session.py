@@ -2,9 +2,9 @@
 
 import pytest
 
-from leo.agent import CUES
-from leo.scenario import builtin_names, load_scenario, parse_scenario
-from leo.session import Session
+from leo.interaction.agent import CUES
+from leo.interaction.session import Session
+from leo.scenarios.format import builtin_names, load_scenario, parse_scenario
 
 _REPORTS: dict[str, dict] = {}
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from control.runner import RunLog
-from leo.world import World
+from leo.sim.world import World
 
 POINTING_CONE = np.radians(12.0)
 """Half-angle of the cone around the teacher's pointing ray that a referent must lie in."""

@@ -15,13 +15,13 @@ import mujoco
 from control.dynamics import Dynamics
 from description import LEO_XML
 from learning import TaskLearner
-from leo.agent import Agent, Event, describe_goal
-from leo.body import Body
-from leo.dialog import Recognizer
-from leo.scenario import GoalSpec, Scenario, Trial
-from leo.teacher import AutoTeacher
-from leo.video import VideoRecorder
-from leo.world import FaultModel, LeoState, World
+from leo.interaction.agent import Agent, Event, describe_goal
+from leo.interaction.dialog import Recognizer
+from leo.interaction.teacher import AutoTeacher
+from leo.scenarios.format import GoalSpec, Scenario, Trial
+from leo.sim.body import Body
+from leo.sim.video import VideoRecorder
+from leo.sim.world import FaultModel, LeoState, World
 
 SETTLE = 0.3
 """Quiet time at the start of every trial, while the new scene settles (s)."""

@@ -7,9 +7,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from leo.scenario import parse_scenario
-from leo.session import Session
-from leo.video import TITLE_SECONDS, VideoRecorder
+from leo.interaction.session import Session
+from leo.scenarios.format import parse_scenario
+from leo.sim.video import TITLE_SECONDS, VideoRecorder
 
 FPS = 15
 SIZE = (320, 240)

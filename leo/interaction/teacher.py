@@ -11,8 +11,8 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
-from leo.scenario import GoalSpec, Utterance
-from leo.world import World
+from leo.scenarios.format import GoalSpec, Utterance
+from leo.sim.world import World
 
 _REST_QUAT = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])  # arm hangs down
 

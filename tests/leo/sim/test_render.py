@@ -2,9 +2,9 @@
 
 import pytest
 
-from leo.render import FrameRenderer, RenderError, check_camera, parse_size
-from leo.scenario import ButtonSpec
-from leo.world import World
+from leo.scenarios.format import ButtonSpec
+from leo.sim.render import FrameRenderer, RenderError, check_camera, parse_size
+from leo.sim.world import World
 
 
 @pytest.mark.parametrize(("text", "size"), [("640x480", (640, 480)), ("320X240", (320, 240))])

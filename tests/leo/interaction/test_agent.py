@@ -4,11 +4,11 @@ import pytest
 
 from control.dynamics import Dynamics
 from learning import TaskLearner
-from leo.agent import Agent, Event
-from leo.body import Body
-from leo.dialog import Recognizer
-from leo.scenario import ButtonSpec, Utterance
-from leo.world import World
+from leo.interaction.agent import Agent, Event
+from leo.interaction.dialog import Recognizer
+from leo.scenarios.format import ButtonSpec, Utterance
+from leo.sim.body import Body
+from leo.sim.world import World
 
 BUTTONS = (ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF"), ButtonSpec("blue", "ON"))
 
