@@ -10,12 +10,12 @@ lesson for the teacher to complete (refinement), closed again by "Good!".
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Collection, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
 
-from learning import persistence
+from learning import atomic, persistence
 from learning.action import Action
 from learning.errors import TeachingError, UnknownTaskError
 from learning.executable import PrimitiveStep, SubtaskStep, primitive_step
@@ -45,6 +45,8 @@ class TaskLearner:
         self._lessons: list[_Lesson] = []
         self._attempt: Execution | None = None
         self.max_attempts = max_attempts
+        self._base_path: Path | None = None
+        self._base: dict[str, Task] = {}
 
     @property
     def tasks(self) -> Mapping[str, Task]:
@@ -184,14 +186,43 @@ class TaskLearner:
 
     # -- persistence ----------------------------------------------------------------------
 
-    def save(self, path: Path | str) -> None:
-        """Write the learned tasks to a JSON file, atomically."""
-        persistence.save_tasks(self._tasks.values(), path)
+    def save(self, path: Path | str) -> persistence.SaveResult:
+        """Save the learned tasks into the JSON file at ``path``, safely if others share it.
+
+        Locks the file (a ``.NAME.lock`` beside it), re-reads it, merges by task name (tasks
+        another writer saved meanwhile are kept; for a task both changed, the examples this
+        learner added since it loaded or last saved the file are added to the file's) and
+        writes it atomically; this learner then knows the merged tasks. Call it as often as
+        you like (after each lesson, at the end of a session). Returns what was written and
+        merged (``str(result)`` says it in a line); raises ``TaskFileError`` if the file cannot
+        be locked, read back or written.
+        """
+        target = atomic.resolve(path)
+        base = self._base if target == self._base_path else {}
+        merged, result = persistence.save_tasks(self._tasks.values(), target, base)
+        self._tasks = {task.name: task for task in merged}
+        self._remember(target)
+        return result
 
     @classmethod
-    def load(cls, path: Path | str, max_attempts: int = MAX_ATTEMPTS) -> TaskLearner:
-        """A learner knowing the tasks saved in ``path``."""
-        return cls(persistence.load_tasks(path), max_attempts)
+    def load(
+        cls,
+        path: Path | str,
+        max_attempts: int = MAX_ATTEMPTS,
+        primitives: Collection[str] | None = None,
+    ) -> TaskLearner:
+        """A learner knowing the tasks saved in ``path``, validated completely (``primitives``:
+        the robot's action names, if the file must use only those); a later ``save`` to the
+        same file merges with what others saved meanwhile."""
+        target = atomic.resolve(path)
+        learner = cls(persistence.load_tasks(target, primitives), max_attempts)
+        learner._remember(target)
+        return learner
+
+    def _remember(self, path: Path) -> None:
+        """Keep a copy of the tasks as they are in the file at ``path`` now (the merge base)."""
+        self._base_path = path
+        self._base = {name: Task(name, t.examples, t.coverage) for name, t in self._tasks.items()}
 
     # -- helpers --------------------------------------------------------------------------
 

@@ -1,21 +1,37 @@
-"""Saving learned tasks to JSON and loading them back.
+"""Saving learned tasks to JSON and loading them back, safely when several writers share a file.
 
 The file holds a format name and version, then every task with its example count and its
 hypotheses (executables, goal, coverage) in the order they were first seen, which the choice
-relies on to break ties. Writing is atomic: the JSON goes to a temporary file in the same
-directory, is flushed and fsynced, then renamed over the target, so a crash mid-save leaves the
-old file intact. A file that is not valid JSON, of another format or version, or malformed is
-refused with a :class:`~learning.errors.TaskFileError` naming the file and the reason.
+relies on to break ties.
+
+Loading validates the whole file before anything is built from it: JSON (no NaN or infinity),
+the format and version, a JSON Schema (types, required and unknown keys, ranges), then what a
+schema cannot say (coverage at most the example count, unique task names and hypotheses, goals
+shaped as the learner makes them, sub-tasks that name a task of the file, primitives the robot
+has). A bad file is refused with a :class:`~learning.errors.TaskFileError` naming the file, the
+JSON path of the bad value (``$.tasks[2].hypotheses[0].coverage``) and the reason.
+
+Saving (:func:`save_tasks`) takes a file lock beside the file, re-reads it, merges by task name
+and writes atomically (:mod:`learning.atomic`): tasks another writer saved meanwhile are kept,
+and a task both changed gets both writers' examples (the file's counts plus what this writer
+added since it last read the file). Two sessions teaching into one file therefore lose nothing.
 """
 
 from __future__ import annotations
 
 import json
-import os
-import tempfile
-from collections.abc import Iterable
+import math
+import re
+from collections import Counter
+from collections.abc import Collection, Iterable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
+import filelock
+import jsonschema
+
+from learning import atomic
 from learning.errors import TaskFileError
 from learning.executable import AbstractAction, Executable, PrimitiveStep, SubtaskStep
 from learning.goal import Goal, GoalBelief, GoalKind
@@ -25,16 +41,202 @@ from learning.world import Features
 
 FORMAT = "leo-learning-tasks"
 VERSION = 1
+MAX_COUNT = 10**9
+"""The largest example count or coverage a file may hold."""
+LOCK_TIMEOUT = 60.0
+"""How long a save waits for another writer's lock before giving up (s)."""
+
+_FEATURES = {
+    "type": "object",
+    "propertyNames": {"minLength": 1},
+    "additionalProperties": {"type": ["string", "number", "boolean"]},
+}
+_COUNT = {"type": "integer", "minimum": 0, "maximum": MAX_COUNT}
+_NAME = {"type": "string", "minLength": 1, "maxLength": 200}
+_GOAL = {
+    "type": "object",
+    "required": ["kind", "beliefs"],
+    "additionalProperties": False,
+    "properties": {
+        "kind": {"enum": [str(kind) for kind in GoalKind]},
+        "beliefs": {
+            "type": "array",
+            "minItems": 1,
+            "items": {
+                "type": "object",
+                "required": ["criteria", "expectation"],
+                "additionalProperties": False,
+                "properties": {"criteria": _FEATURES, "expectation": _FEATURES},
+            },
+        },
+    },
+}
+
+
+def _one_key(key: str, value: dict) -> dict:
+    return {"type": "object", "required": [key], "additionalProperties": False,
+            "properties": {key: value}}
+
+
+_PRIMITIVE = {
+    "type": "object",
+    "required": ["primitive", "target", "goal"],
+    "additionalProperties": False,
+    "properties": {"primitive": _NAME, "target": {"oneOf": [{"type": "null"}, _FEATURES]},
+                   "goal": _GOAL},
+}
+_EXECUTABLE = {
+    "type": "object",
+    "if": {"required": ["abstract"]},
+    "then": _one_key("abstract", _NAME),
+    "else": {"if": {"required": ["subtask"]}, "then": _one_key("subtask", _NAME),
+             "else": _PRIMITIVE},
+}
+SCHEMA = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "type": "object",
+    "required": ["format", "version", "tasks"],
+    "additionalProperties": False,
+    "properties": {
+        "format": {"const": FORMAT},
+        "version": {"const": VERSION},
+        "tasks": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "required": ["name", "examples", "hypotheses"],
+                "additionalProperties": False,
+                "properties": {
+                    "name": _NAME,
+                    "examples": {**_COUNT, "minimum": 1},
+                    "hypotheses": {
+                        "type": "array",
+                        "minItems": 1,
+                        "items": {
+                            "type": "object",
+                            "required": ["executables", "goal", "coverage"],
+                            "additionalProperties": False,
+                            "properties": {
+                                "executables": {"type": "array", "minItems": 1,
+                                                "items": _EXECUTABLE},
+                                "goal": _GOAL,
+                                "coverage": _COUNT,
+                            },
+                        },
+                    },
+                },
+            },
+        },
+    },
+}
+"""The JSON Schema of a task file (what the schema can say; :func:`validate` checks the rest)."""
+_VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
+
+
+@dataclass(frozen=True)
+class SaveResult:
+    """What a save wrote: the file (a link's target), every task now in it, the tasks another
+    writer had changed meanwhile (merged with this writer's examples) and the tasks only the
+    other writer had (kept)."""
+
+    path: Path
+    tasks: tuple[str, ...]
+    merged: tuple[str, ...] = ()
+    kept: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        notes = [f"{len(self.tasks)} tasks"]
+        if self.merged:
+            notes.append(f"merged with another session's examples: {', '.join(self.merged)}")
+        if self.kept:
+            notes.append(f"kept from another session: {', '.join(self.kept)}")
+        return f"{self.path} ({'; '.join(notes)})"
+
+
+# -- saving ---------------------------------------------------------------------------------
+
+
+def save_tasks(
+    tasks: Iterable[Task],
+    path: Path | str,
+    base: Mapping[str, Task] | None = None,
+    primitives: Collection[str] | None = None,
+) -> tuple[list[Task], SaveResult]:
+    """Merge ``tasks`` into the file at ``path`` under its lock and write it atomically.
+
+    Args:
+        tasks: This writer's tasks.
+        path: The task file; a symbolic link is followed (its target is written, the lock is
+            taken beside the target, so every link to one file shares one lock).
+        base: The tasks as this writer last read them from this file (None or empty: it never
+            did). For a task in the file, what this writer added since ``base`` is added to the
+            file's counts; a task the file lacks is written as this writer has it.
+        primitives: Passed to :func:`validate` when re-reading the file.
+
+    Returns:
+        The merged tasks (what the file now holds) and a :class:`SaveResult`.
+
+    Raises:
+        TaskFileError: the file cannot be locked, read back (refused as by :func:`load_tasks`)
+            or written.
+    """
+    target = atomic.resolve(path)
+    base = base or {}
+    try:
+        with filelock.FileLock(target.parent / f".{target.name}.lock", timeout=LOCK_TIMEOUT):
+            saved = load_tasks(target, primitives) if target.exists() else []
+            merged, result = _merge(list(tasks), saved, base, target)
+            atomic.write_bytes(target, _encode(merged))
+    except filelock.Timeout:
+        raise TaskFileError(
+            target, f"locked by another writer for more than {LOCK_TIMEOUT:g} s") from None
+    except OSError as error:
+        raise TaskFileError(target, f"cannot write: {error.strerror or error}") from error
+    return merged, result
+
+
+def _merge(
+    mine: list[Task], saved: list[Task], base: Mapping[str, Task], target: Path
+) -> tuple[list[Task], SaveResult]:
+    ours = {task.name: task for task in mine}
+    merged, changed_there, kept = [], [], []
+    for task in saved:
+        if task.name not in ours:
+            merged.append(task)
+            if task.name not in base:
+                kept.append(task.name)
+            continue
+        before = base.get(task.name, Task(task.name))
+        if not _same(task, before):
+            changed_there.append(task.name)
+        merged.append(_add_news(task, ours.pop(task.name), before))
+    merged.extend(ours.values())
+    result = SaveResult(target, tuple(t.name for t in merged), tuple(changed_there), tuple(kept))
+    return merged, result
+
+
+def _add_news(saved: Task, mine: Task, base: Task) -> Task:
+    """The file's task plus what this writer learned since it read ``base``."""
+    coverage = Counter(saved.coverage)
+    for hypothesis, count in mine.coverage.items():
+        news = count - base.coverage.get(hypothesis, 0)
+        if news > 0:
+            coverage[hypothesis] += news
+    examples = saved.examples + max(mine.examples - base.examples, 0)
+    return Task(saved.name, examples, coverage)
+
+
+def _same(a: Task, b: Task) -> bool:
+    return a.examples == b.examples and dict(a.coverage) == dict(b.coverage)
+
+
+def _encode(tasks: Iterable[Task]) -> bytes:
+    document = {"format": FORMAT, "version": VERSION, "tasks": [_task_out(t) for t in tasks]}
+    return (json.dumps(document, indent=1) + "\n").encode("utf-8")
 
 
 def _features_out(features: Features) -> dict:
     return dict(sorted(features))
-
-
-def _features_in(data: dict) -> Features:
-    if not isinstance(data, dict):
-        raise TypeError(f"features must be an object, not {data!r}")
-    return frozenset(data.items())
 
 
 def _goal_out(goal: Goal) -> dict:
@@ -46,14 +248,6 @@ def _goal_out(goal: Goal) -> dict:
     return {"kind": str(goal.kind), "beliefs": beliefs}
 
 
-def _goal_in(data: dict) -> Goal:
-    beliefs = frozenset(
-        GoalBelief(_features_in(b["criteria"]), _features_in(b["expectation"]))
-        for b in data["beliefs"]
-    )
-    return Goal(GoalKind(data["kind"]), beliefs)
-
-
 def _executable_out(executable: Executable) -> dict:
     if isinstance(executable, AbstractAction):
         return {"abstract": executable.action}
@@ -61,15 +255,6 @@ def _executable_out(executable: Executable) -> dict:
         return {"subtask": executable.name}
     target = None if executable.target is None else _features_out(executable.target)
     return {"primitive": executable.action, "target": target, "goal": _goal_out(executable.goal)}
-
-
-def _executable_in(data: dict) -> Executable:
-    if "abstract" in data:
-        return AbstractAction(data["abstract"])
-    if "subtask" in data:
-        return SubtaskStep(data["subtask"])
-    target = None if data["target"] is None else _features_in(data["target"])
-    return PrimitiveStep(data["primitive"], target, _goal_in(data["goal"]))
 
 
 def _task_out(task: Task) -> dict:
@@ -87,56 +272,168 @@ def _task_out(task: Task) -> dict:
     }
 
 
-def _task_in(data: dict) -> Task:
-    coverage = {}
-    for h in data["hypotheses"]:
-        executables = tuple(_executable_in(e) for e in h["executables"])
-        hypothesis = Hypothesis(executables, _goal_in(h["goal"]))
-        coverage[hypothesis] = int(h["coverage"])
-    return Task(str(data["name"]), int(data["examples"]), coverage)
+# -- loading --------------------------------------------------------------------------------
 
 
-def save_tasks(tasks: Iterable[Task], path: Path | str) -> None:
-    """Write ``tasks`` to ``path`` atomically (temporary file, fsync, rename)."""
-    document = {"format": FORMAT, "version": VERSION, "tasks": [_task_out(t) for t in tasks]}
-    write_json_atomic(document, path)
+def load_tasks(path: Path | str, primitives: Collection[str] | None = None) -> list[Task]:
+    """The tasks saved in ``path``, validated completely (see :func:`validate`).
 
-
-def write_json_atomic(document: object, path: Path | str) -> None:
-    """Write a JSON document so that a crash mid-write leaves any old file whole: a temporary
-    file in the same folder, flushed to disk, then renamed over the old one."""
-    path = Path(path)
-    descriptor, temporary = tempfile.mkstemp(
-        dir=path.parent, prefix=f".{path.name}.", suffix=".tmp"
-    )
-    try:
-        with os.fdopen(descriptor, "w", encoding="utf-8") as handle:
-            json.dump(document, handle, indent=1)
-            handle.write("\n")
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-
-
-def load_tasks(path: Path | str) -> list[Task]:
-    """The tasks saved in ``path``; raises :class:`TaskFileError` if the file is not usable."""
+    Raises:
+        TaskFileError: naming the file, the JSON path of the bad value and the reason.
+    """
     path = Path(path)
     try:
-        document = json.loads(path.read_text(encoding="utf-8"))
+        text = path.read_bytes().decode("utf-8")
     except OSError as error:
         raise TaskFileError(path, f"cannot read: {error.strerror or error}") from error
-    except (UnicodeDecodeError, json.JSONDecodeError) as error:
+    except UnicodeDecodeError as error:
         raise TaskFileError(path, f"corrupt, not valid JSON: {error}") from error
-    if not isinstance(document, dict) or document.get("format") != FORMAT:
-        raise TaskFileError(path, f"not a task file (expected format {FORMAT!r})")
-    if document.get("version") != VERSION:
-        raise TaskFileError(
-            path, f"format version {document.get('version')!r}, this build reads {VERSION}"
-        )
     try:
-        return [_task_in(t) for t in document["tasks"]]
-    except (KeyError, TypeError, ValueError, AttributeError) as error:
-        raise TaskFileError(path, f"malformed task data: {error!r}") from error
+        document = json.loads(text, parse_constant=_no_constant, parse_float=_finite)
+    except json.JSONDecodeError as error:
+        raise TaskFileError(path, f"corrupt, not valid JSON: {error}") from error
+    except ValueError as error:
+        raise TaskFileError(path, f"corrupt, not valid JSON: {error}") from error
+    problem = validate(document, primitives)
+    if problem is not None:
+        raise TaskFileError(path, problem)
+    return [_task_in(task) for task in document["tasks"]]
+
+
+def validate(document: Any, primitives: Collection[str] | None = None) -> str | None:
+    """What is wrong with a decoded task file, as "JSON path: reason", or None if nothing.
+
+    ``primitives``, if given, are the action names the robot can perform; a primitive step or
+    abstract action naming another is refused.
+    """
+    if not isinstance(document, dict) or document.get("format") != FORMAT:
+        return f"$.format: not a task file (expected format {FORMAT!r})"
+    if document.get("version") != VERSION:
+        return f"$.version: format version {document.get('version')!r}, this build reads {VERSION}"
+    error = jsonschema.exceptions.best_match(_VALIDATOR.iter_errors(document))
+    if error is not None:
+        return f"{error.json_path}: {_short(error.message)}"
+    names = {}
+    for t, task in enumerate(document["tasks"]):
+        where = f"$.tasks[{t}]"
+        if task["name"] in names:
+            return (f"{where}.name: duplicate task name {task['name']!r} "
+                    f"(also $.tasks[{names[task['name']]}])")
+        names[task["name"]] = t
+    for t, task in enumerate(document["tasks"]):
+        problem = _check_task(task, f"$.tasks[{t}]", names, primitives)
+        if problem is not None:
+            return problem
+    return None
+
+
+def _check_task(
+    task: dict, where: str, names: Mapping[str, int], primitives: Collection[str] | None
+) -> str | None:
+    seen: dict[Hypothesis, int] = {}
+    for h, hypothesis in enumerate(task["hypotheses"]):
+        at = f"{where}.hypotheses[{h}]"
+        if hypothesis["coverage"] > task["examples"]:
+            return (f"{at}.coverage: {hypothesis['coverage']} exceeds the task's "
+                    f"{task['examples']} examples")
+        problem = _check_goal(hypothesis["goal"], f"{at}.goal")
+        executables = hypothesis["executables"]
+        for e, executable in enumerate(executables):
+            problem = problem or _check_executable(
+                executable, f"{at}.executables[{e}]", len(executables), hypothesis["goal"],
+                names, primitives)
+        if problem is not None:
+            return problem
+        built = _hypothesis_in(hypothesis)
+        if built in seen:
+            return f"{at}: the same hypothesis as {where}.hypotheses[{seen[built]}]"
+        seen[built] = h
+    return None
+
+
+def _check_executable(
+    executable: dict, at: str, count: int, goal: dict, names: Mapping[str, int],
+    primitives: Collection[str] | None,
+) -> str | None:
+    if "subtask" in executable:
+        if executable["subtask"] not in names:
+            known = ", ".join(repr(n) for n in names) or "none"
+            return f"{at}.subtask: unknown sub-task {executable['subtask']!r} (tasks: {known})"
+        return None
+    key = "abstract" if "abstract" in executable else "primitive"
+    if primitives is not None and executable[key] not in primitives:
+        return (f"{at}.{key}: unknown primitive {executable[key]!r} "
+                f"(this robot's: {', '.join(sorted(primitives))})")
+    if key == "abstract":
+        if count != 1:
+            return f"{at}: an abstract action is a hypothesis's only executable"
+        if goal["kind"] != GoalKind.STATE_CHANGE or len(goal["beliefs"]) != 1:
+            return f"{at}: an abstract action needs a state-change goal of one belief"
+        return None
+    return _check_goal(executable["goal"], f"{at}.goal")
+
+
+def _check_goal(goal: dict, at: str) -> str | None:
+    beliefs = goal["beliefs"]
+    keys = [json.dumps(b, sort_keys=True) for b in beliefs]
+    for b, key in enumerate(keys):
+        if key in keys[:b]:
+            return f"{at}.beliefs[{b}]: the same belief twice"
+    if goal["kind"] == GoalKind.JUST_DO_IT:
+        if len(beliefs) != 1:
+            return f"{at}.beliefs: a just-do-it goal has one belief, not {len(beliefs)}"
+        if beliefs[0]["expectation"]:
+            return f"{at}.beliefs[0].expectation: a just-do-it goal expects no change"
+        return None
+    for b, belief in enumerate(beliefs):
+        if not belief["expectation"]:
+            return f"{at}.beliefs[{b}].expectation: a state-change belief expects a change"
+    return None
+
+
+def _short(message: str, limit: int = 300) -> str:
+    """A message with very long numbers cut to their first digits and their length."""
+    message = re.sub(r"\d{21,}", lambda m: f"{m[0][:6]}…({len(m[0])} digits)", message)
+    return message if len(message) <= limit else message[: limit - 1] + "…"
+
+
+def _no_constant(name: str) -> None:
+    raise ValueError(f"{name} is not a number a task file may hold")
+
+
+def _finite(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise ValueError(f"{_short(text, 40)} is too large for a number")
+    return value
+
+
+def _features_in(data: dict) -> Features:
+    return frozenset(data.items())
+
+
+def _goal_in(data: dict) -> Goal:
+    beliefs = frozenset(
+        GoalBelief(_features_in(b["criteria"]), _features_in(b["expectation"]))
+        for b in data["beliefs"]
+    )
+    return Goal(GoalKind(data["kind"]), beliefs)
+
+
+def _executable_in(data: dict) -> Executable:
+    if "abstract" in data:
+        return AbstractAction(data["abstract"])
+    if "subtask" in data:
+        return SubtaskStep(data["subtask"])
+    target = None if data["target"] is None else _features_in(data["target"])
+    return PrimitiveStep(data["primitive"], target, _goal_in(data["goal"]))
+
+
+def _hypothesis_in(data: dict) -> Hypothesis:
+    executables = tuple(_executable_in(e) for e in data["executables"])
+    return Hypothesis(executables, _goal_in(data["goal"]))
+
+
+def _task_in(data: dict) -> Task:
+    coverage = Counter({_hypothesis_in(h): h["coverage"] for h in data["hypotheses"]})
+    return Task(data["name"], data["examples"], coverage)

@@ -2,22 +2,24 @@
 
 import argparse
 import sys
-import tempfile
 from collections.abc import Callable, Sequence
+from contextlib import ExitStack
 from pathlib import Path
 
 import mujoco
+from PIL import Image
 
 from description import LEO_URDF, LEO_XML
 from description.joints import JOINT_GROUPS
-from description.scene import COLORS, MAX_BUTTONS, MIN_BUTTONS
 from description.urdf import check_urdf
 from learning import TaskLearner, qlearning
 from learning.errors import TaskFileError
-from learning.persistence import write_json_atomic
 from leo import bench
-from leo.errors import LeoError
+from leo.arguments import MAX_SEED, buttons_list, choice_of, floats_in, int_in, size_in
+from leo.errors import LeoError, UsageError
+from leo.interaction.agent import PRIMITIVES
 from leo.interaction.session import Session
+from leo.paths import Output, check_input, plan_outputs
 from leo.scenarios.format import (
     DEFAULT_SCENARIO,
     ButtonSpec,
@@ -25,31 +27,9 @@ from leo.scenarios.format import (
     builtin_scenarios,
     load_scenario,
 )
-from leo.sim.render import CAMERAS, FrameRenderer, RenderError, check_camera, parse_size, save_png
-from leo.sim.video import VideoError, VideoRecorder, check_writable, contact_sheet
+from leo.sim.render import CAMERAS, FrameRenderer, RenderError, check_camera, save_png
+from leo.sim.video import VideoError, VideoRecorder, contact_sheet
 from leo.sim.world import World
-
-
-class UsageError(LeoError):
-    """A command-line argument is wrong; the message names it and says why."""
-
-
-def parse_buttons(text: str) -> tuple[ButtonSpec, ...]:
-    """Buttons from "red:OFF,green:ON", Leo's left first."""
-    buttons = []
-    for i, item in enumerate(filter(None, (part.strip() for part in text.split(",")))):
-        color, sep, state = item.partition(":")
-        state = state.upper() if sep else "OFF"
-        if color not in COLORS:
-            raise UsageError(f"--buttons item {i} {item!r}: unknown colour {color!r} "
-                             f"(known: {', '.join(sorted(COLORS))})")
-        if state not in ("ON", "OFF"):
-            raise UsageError(f"--buttons item {i} {item!r}: state must be ON or OFF")
-        buttons.append(ButtonSpec(color, state))
-    if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
-        raise UsageError(f"--buttons {text!r}: {len(buttons)} buttons, "
-                         f"a scene holds {MIN_BUTTONS} to {MAX_BUTTONS}")
-    return tuple(buttons)
 
 
 def describe() -> str:
@@ -76,79 +56,68 @@ def describe() -> str:
     return "\n".join(lines)
 
 
-def snapshot(out: Path, camera: str, buttons: Sequence[ButtonSpec], size: str) -> Path:
-    """Render one still of Leo in its ready pose at the buttons."""
+def snapshot(
+    out: Output, camera: str, buttons: Sequence[ButtonSpec], size: tuple[int, int]
+) -> None:
+    """Render one still of Leo in its ready pose at the buttons into ``out``."""
     world = World(tuple(buttons))
-    renderer = FrameRenderer(world.model, check_camera(camera), parse_size(size))
+    renderer = FrameRenderer(world.model, check_camera(camera), size)
     frame = renderer.render(world.data)
     renderer.close()
-    try:
-        save_png(frame, out)
-    except OSError as error:
-        raise UsageError(f"--out {out}: cannot write there ({error.strerror})") from None
-    return out
+    with out.staged() as temporary:
+        save_png(frame, temporary)
 
 
-def write_json(path: Path, document: dict) -> None:
-    """Write a JSON file atomically, creating its folder."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    write_json_atomic(document, path)
-
-
-def _check_report_path(path: Path) -> None:
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=path.parent):
-            pass
-    except OSError as error:
-        raise UsageError(f"--report {path}: cannot write there ({error.strerror})") from None
+def _image_suffix(option: str, path: str) -> str:
+    """The suffix of an image file name, if Pillow can write that format."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in Image.registered_extensions():
+        raise UsageError(f"{option} {path}: not an image file name (use .png or .jpg)")
+    return suffix
 
 
 def _teach(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
-    report_path = Path(args.report) if args.report else None
-    if report_path is not None:
-        _check_report_path(report_path)
-    video = None
-    if args.video:
-        check_camera(args.camera)
-        size = parse_size(args.size)
-        if not 1 <= args.fps <= 120:
-            raise UsageError(f"--fps {args.fps}: frames per second must be 1 to 120")
-        check_writable(Path(args.video))
-        video = VideoRecorder(Path(args.video), args.camera, size, args.fps)
-    tasks = Path(args.tasks) if args.tasks else None
-    learner = TaskLearner.load(tasks) if tasks is not None and tasks.exists() else TaskLearner()
-    log = (lambda line: None) if args.quiet else (video.print if video else print)
-    session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
-    try:
+    source = args.scenario if Path(args.scenario).exists() else None
+    outputs = plan_outputs(
+        {"--video": args.video, "--report": args.report, "--tasks": args.tasks},
+        inputs={"SCENARIO": source, "--tasks": args.tasks},
+        suffixes={"--video": ".mp4"},
+    )
+    tasks = outputs.get("--tasks")
+    learner = TaskLearner()
+    if tasks is not None and tasks.target.exists():
+        learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
+    with ExitStack() as stack:
+        video = None
+        if "--video" in outputs:
+            temporary = stack.enter_context(outputs["--video"].staged())
+            video = VideoRecorder(temporary, args.camera, args.size, args.fps)
+            stack.callback(video.close)
+        log = (lambda line: None) if args.quiet else (video.print if video else print)
+        session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
         report = session.run()
-    finally:
-        if video is not None:
-            video.close()
-    if report_path is not None:
-        write_json(report_path, report)
+    if "--report" in outputs:
+        outputs["--report"].write_json(report)
     if tasks is not None:
-        learner.save(tasks)
-        print(f"learned tasks: {tasks}")
+        print(f"learned tasks: {learner.save(tasks.target)}")
     if not args.quiet:
         print(f"sim {report['sim_time_s']:.1f} s in {report['wall_time_s']:.1f} s wall "
               f"({report['real_time_factor']}x real time)")
     if video is not None:
         print(f"video: {args.video} ({video.frames} frames)")
-    if report_path is not None:
-        print(f"report: {report_path}")
+    if "--report" in outputs:
+        print(f"report: {args.report}")
     return 0
 
 
 def _strip(args: argparse.Namespace) -> int:
-    try:
-        times = [float(t) for t in args.times.split(",")]
-    except ValueError:
-        raise UsageError(f"--times {args.times!r}: expected seconds like 5,20,40") from None
-    if not Path(args.video).is_file():
-        raise UsageError(f"{args.video}: no such video")
-    print(f"wrote {contact_sheet(Path(args.video), times, Path(args.out), args.width)}")
+    check_input("VIDEO", args.video)
+    _image_suffix("--out", args.out)
+    out = plan_outputs({"--out": args.out}, inputs={"VIDEO": args.video})["--out"]
+    with out.staged() as temporary:
+        contact_sheet(Path(args.video), args.times, temporary, args.width)
+    print(f"wrote {args.out}")
     return 0
 
 
@@ -159,22 +128,24 @@ def _scenarios(args: argparse.Namespace) -> int:
 
 
 def _qlearning(args: argparse.Namespace) -> int:
+    outputs = plan_outputs({"--json": args.json})
     result = qlearning.run_table(runs=args.runs, seed=args.seed)
     print(qlearning.format_table(result))
     sweep = qlearning.sweep(runs=args.runs, seed=args.seed)
     print()
     print(qlearning.format_sweep(sweep))
     if args.json:
-        write_json(Path(args.json), {**result, "sweep": sweep})
+        outputs["--json"].write_json({**result, "sweep": sweep})
         print(f"wrote {args.json}")
     return 0
 
 
 def _bench(args: argparse.Namespace) -> int:
+    outputs = plan_outputs({"--json": args.json})
     rows = bench.run()
     print(bench.format_table(rows))
     if args.json:
-        write_json(Path(args.json), bench.to_json(rows))
+        outputs["--json"].write_json(bench.to_json(rows))
         print(f"wrote {args.json}")
     return 0
 
@@ -185,9 +156,22 @@ def _describe(args: argparse.Namespace) -> int:
 
 
 def _snapshot(args: argparse.Namespace) -> int:
-    buttons = parse_buttons(args.buttons)
-    print(f"wrote {snapshot(Path(args.out), args.camera, buttons, args.size)}")
+    _image_suffix("--out", args.out)
+    out = plan_outputs({"--out": args.out})["--out"]
+    snapshot(out, args.camera, args.buttons, args.size)
+    print(f"wrote {args.out}")
     return 0
+
+
+SEED = int_in(0, MAX_SEED)
+FPS = int_in(1, 120)
+RUNS = int_in(1, 1000)
+STRIP_WIDTH = int_in(16, 1280)
+TIMES = floats_in(0.0, 3600.0, 12)
+CAMERA = choice_of(CAMERAS)
+FRAME = size_in((16, 1920), (16, 1080))
+VIDEO_FRAME = size_in((16, 1920), (16, 1080), even=True)
+BUTTONS = buttons_list()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -196,27 +180,32 @@ def build_parser() -> argparse.ArgumentParser:
     teach = sub.add_parser("teach", help="run a teaching scenario in physics, headless")
     teach.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO,
                        help=f"a built-in name or a TOML file (default: {DEFAULT_SCENARIO})")
-    teach.add_argument("--seed", type=int, default=None, help="seed (default: the scenario's)")
+    teach.add_argument("--seed", type=SEED, default=None,
+                       help=f"seed, {SEED} (default: the scenario's)")
     teach.add_argument("--video", help="render the session offscreen to this .mp4")
-    teach.add_argument("--camera", default="front", help=f"one of {', '.join(CAMERAS)}")
-    teach.add_argument("--size", default="640x480", help="video WIDTHxHEIGHT")
-    teach.add_argument("--fps", type=int, default=30, help="video frames per second of sim time")
+    teach.add_argument("--camera", type=CAMERA, default="front", help=f"one of {CAMERA}")
+    teach.add_argument("--size", type=VIDEO_FRAME, default="640x480",
+                       help=f"video WIDTHxHEIGHT, {VIDEO_FRAME} (default: 640x480)")
+    teach.add_argument("--fps", type=FPS, default=30,
+                       help=f"video frames per second of sim time, {FPS} (default: 30)")
     teach.add_argument("--report", help="write the JSON report here")
     teach.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
-                       "saved back (atomically) at the end")
+                       "merged back into it (locked, atomically) at the end")
     teach.add_argument("--quiet", action="store_true", help="no transcript on stdout")
     teach.set_defaults(run=_teach)
     sub.add_parser("scenarios", help="the built-in scenarios").set_defaults(run=_scenarios)
     ql = sub.add_parser("qlearning", help="the paper's Table II beside ours")
-    ql.add_argument("--runs", type=int, default=25)
-    ql.add_argument("--seed", type=int, default=0)
+    ql.add_argument("--runs", type=RUNS, default=25, help=f"runs per row, {RUNS} (default: 25)")
+    ql.add_argument("--seed", type=SEED, default=0, help=f"seed, {SEED} (default: 0)")
     ql.add_argument("--json", help="write the table here")
     ql.set_defaults(run=_qlearning)
     strip = sub.add_parser("strip", help="a strip of frames from a video, for the README")
     strip.add_argument("video", help="an .mp4 made by leo teach --video")
     strip.add_argument("--out", required=True, help="image file to write")
-    strip.add_argument("--times", default="3,8,30,45,58,72", help="seconds of sim time")
-    strip.add_argument("--width", type=int, default=320, help="width of each frame")
+    strip.add_argument("--times", type=TIMES, default="3,8,30,45,58,72",
+                       help=f"seconds of sim time, {TIMES} (default: 3,8,30,45,58,72)")
+    strip.add_argument("--width", type=STRIP_WIDTH, default=320,
+                       help=f"width of each frame in pixels, {STRIP_WIDTH} (default: 320)")
     strip.set_defaults(run=_strip)
     perf = sub.add_parser("bench", help="the performance table")
     perf.add_argument("--json", help="write the table here")
@@ -226,17 +215,21 @@ def build_parser() -> argparse.ArgumentParser:
     )
     snap = sub.add_parser("snapshot", help="render a still frame offscreen")
     snap.add_argument("--out", required=True, help="PNG file to write")
-    snap.add_argument("--camera", default="front", help=f"one of {', '.join(CAMERAS)}")
-    snap.add_argument("--buttons", default="red:OFF,green:ON,blue:OFF",
-                      help="colour:state list, Leo's left first (2 to 5)")
-    snap.add_argument("--size", default="640x480", help="WIDTHxHEIGHT")
+    snap.add_argument("--camera", type=CAMERA, default="front", help=f"one of {CAMERA}")
+    snap.add_argument("--buttons", type=BUTTONS, default="red:OFF,green:ON,blue:OFF",
+                      help=f"colour:state list, Leo's left first, {BUTTONS}")
+    snap.add_argument("--size", type=FRAME, default="640x480",
+                      help=f"WIDTHxHEIGHT, {FRAME} (default: 640x480)")
     snap.set_defaults(run=_snapshot)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the `leo` command; bad input exits 2 with the argument and the reason."""
-    args = build_parser().parse_args(argv)
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as done:  # argparse: --help (0) or a refused argument (2)
+        return done.code if isinstance(done.code, int) else 2
     run: Callable[[argparse.Namespace], int] = args.run
     try:
         return run(args)

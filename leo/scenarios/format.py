@@ -186,9 +186,13 @@ class Scenario:
 def load_scenario(name_or_path: str | PathLike[str]) -> Scenario:
     """A built-in scenario by name, or a scenario file by path; raises :class:`ScenarioError`."""
     path = Path(name_or_path)
-    if path.suffix == ".toml" or path.is_file():
+    if path.suffix == ".toml" or path.exists() or path.parent != Path():
+        if path.is_dir():
+            raise ScenarioError(str(path), "is a folder, not a scenario file")
         try:
             text = path.read_text(encoding="utf-8")
+        except FileNotFoundError:
+            raise ScenarioError(str(path), "no such file") from None
         except (OSError, UnicodeDecodeError) as error:
             raise ScenarioError(str(path), f"cannot read the file: {error}") from None
         return parse_scenario(text, str(path))
@@ -216,6 +220,7 @@ def builtin_scenarios() -> list[Scenario]:
 
 def parse_scenario(text: str, file: str = "<string>") -> Scenario:
     """A scenario from TOML text; ``file`` names the source in error messages."""
+    text = text.removeprefix("\ufeff")  # a UTF-8 byte-order mark, as some editors write
     try:
         document = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
@@ -356,12 +361,12 @@ class _Checker:
 
     def button(self, item: Any, path: FieldPath) -> ButtonSpec:
         """One "colour:state" string, such as "red:OFF"."""
-        if not isinstance(item, str) or item.count(":") != 1:
+        if not isinstance(item, str):
             self.fail(path, f"expected 'colour:state' such as 'red:OFF', got {_shown(item)}")
-        color, state = (part.strip() for part in item.split(":"))
-        if color.lower() not in COLORS:
-            self.fail(path, f"unknown colour {color!r} (known: {', '.join(COLORS)})")
-        return ButtonSpec(color=color.lower(), state=self.state(state, path))
+        try:
+            return parse_button(item)
+        except ValueError as error:
+            self.fail(path, str(error))
 
     def utterance(self, item: Any, path: FieldPath, slots: int) -> Utterance:
         """One item of ``say``: a string, or a table { text, point, heard }."""
@@ -445,6 +450,19 @@ class _Checker:
         if isinstance(value, bool) or not isinstance(value, int | float) or not 0 <= value <= 1:
             self.fail((*path, key), f"expected a probability from 0 to 1, got {_shown(value)}")
         return float(value)
+
+
+def parse_button(item: str) -> ButtonSpec:
+    """One "colour:state" string such as "red:OFF" (either part in any case); raises
+    ValueError with the reason. The one parser of button specs: scenarios and the command line."""
+    if item.count(":") != 1:
+        raise ValueError(f"expected 'colour:state' such as 'red:OFF', got {item!r}")
+    color, state = (part.strip() for part in item.split(":"))
+    if color.lower() not in COLORS:
+        raise ValueError(f"unknown colour {color!r} (known: {', '.join(COLORS)})")
+    if state.upper() not in STATES:
+        raise ValueError(f"unknown state {state!r} (known: {', '.join(STATES)})")
+    return ButtonSpec(color=color.lower(), state=state.upper())
 
 
 def _shown(value: Any) -> str:

@@ -1,10 +1,16 @@
 import json
+import multiprocessing
 import os
+import random
+import re
+import signal
+import stat
+import time
 
 import pytest
 
-from learning import Action, TaskFileError, TaskLearner
-from learning.persistence import FORMAT, VERSION, load_tasks
+from learning import Action, TaskFileError, TaskLearner, atomic
+from learning.persistence import FORMAT, VERSION, load_tasks, validate
 
 
 @pytest.fixture
@@ -55,15 +61,14 @@ def test_crash_while_writing_leaves_the_old_file(taught, tmp_path, monkeypatch):
     TaskLearner().save(path)
     old = path.read_text()
 
-    def crash(document, handle, **kwargs):
-        handle.write('{"format": "leo-learning-tasks", "ver')
+    def crash(descriptor):
         raise OSError("disk full")
 
-    monkeypatch.setattr(json, "dump", crash)
-    with pytest.raises(OSError, match="disk full"):
+    monkeypatch.setattr(os, "fsync", crash)
+    with pytest.raises(TaskFileError, match="disk full"):
         taught.save(path)
     assert path.read_text() == old
-    assert os.listdir(tmp_path) == ["tasks.json"]
+    assert _files(tmp_path) == ["tasks.json"]
 
 
 def test_crash_at_rename_leaves_the_old_file(taught, tmp_path, monkeypatch):
@@ -75,10 +80,15 @@ def test_crash_at_rename_leaves_the_old_file(taught, tmp_path, monkeypatch):
         raise OSError("power cut")
 
     monkeypatch.setattr(os, "replace", crash)
-    with pytest.raises(OSError, match="power cut"):
+    with pytest.raises(TaskFileError, match="power cut"):
         taught.save(path)
     assert path.read_text() == old
-    assert os.listdir(tmp_path) == ["tasks.json"]
+    assert _files(tmp_path) == ["tasks.json"]
+
+
+def _files(folder):
+    """The files in ``folder`` but the save lock (which stays, as a lock must)."""
+    return sorted(name for name in os.listdir(folder) if not name.endswith(".lock"))
 
 
 @pytest.mark.parametrize(
@@ -90,10 +100,10 @@ def test_crash_at_rename_leaves_the_old_file(taught, tmp_path, monkeypatch):
         ('{"format": "something-else", "version": 1, "tasks": []}', "not a task file"),
         ("[1, 2, 3]", "not a task file"),
         ('{"format": "leo-learning-tasks", "version": 1, "tasks": [{"name": "x"}]}',
-         "malformed task data"),
+         r"\$\.tasks\[0\]: 'examples' is a required property"),
         ('{"format": "leo-learning-tasks", "version": 1, "tasks": [{"name": "x", "examples": 1,'
          ' "hypotheses": [{"executables": [], "coverage": 1, "goal": {"kind": "maybe",'
-         ' "beliefs": []}}]}]}', "malformed task data"),
+         ' "beliefs": []}}]}]}', r"\$\.tasks\[0\]\.hypotheses\[0\]\."),
     ],
 )
 def test_bad_files_are_refused_naming_file_and_reason(tmp_path, content, reason):
@@ -111,3 +121,264 @@ def test_bad_files_are_refused_naming_file_and_reason(tmp_path, content, reason)
 def test_missing_file_is_refused(tmp_path):
     with pytest.raises(TaskFileError, match="cannot read"):
         load_tasks(tmp_path / "absent.json")
+
+
+# -- deep validation: every bad value refused with its JSON path ----------------------------
+
+
+def _first(document, predicate):
+    """(task index, hypothesis index, executable index) of the first executable matching."""
+    for t, task in enumerate(document["tasks"]):
+        for h, hypothesis in enumerate(task["hypotheses"]):
+            for e, executable in enumerate(hypothesis["executables"]):
+                if predicate(executable):
+                    return t, h, e
+    raise AssertionError("no such executable")
+
+
+def _set_examples(value):
+    def change(d):
+        d["tasks"][0]["examples"] = value
+        return "$.tasks[0].examples"
+    return change
+
+
+def _set_coverage(value):
+    def change(d):
+        d["tasks"][0]["hypotheses"][0]["coverage"] = value
+        return "$.tasks[0].hypotheses[0].coverage"
+    return change
+
+
+def _no_hypotheses(d):
+    d["tasks"][1]["hypotheses"] = []
+    return "$.tasks[1].hypotheses"
+
+
+def _unknown_subtask(d):
+    t, h, e = _first(d, lambda x: "subtask" in x)
+    d["tasks"][t]["hypotheses"][h]["executables"][e]["subtask"] = "juggle"
+    return f"$.tasks[{t}].hypotheses[{h}].executables[{e}].subtask"
+
+
+def _explode(d):
+    t, h, e = _first(d, lambda x: "primitive" in x)
+    d["tasks"][t]["hypotheses"][h]["executables"][e]["primitive"] = "explode"
+    return f"$.tasks[{t}].hypotheses[{h}].executables[{e}].primitive"
+
+
+def _duplicate_name(d):
+    d["tasks"][2]["name"] = d["tasks"][0]["name"]
+    return "$.tasks[2].name"
+
+
+def _duplicate_hypothesis(d):
+    hypotheses = d["tasks"][0]["hypotheses"]
+    hypotheses.append(json.loads(json.dumps(hypotheses[0])))
+    return f"$.tasks[0].hypotheses[{len(hypotheses) - 1}]"
+
+
+def _unknown_key(d):
+    d["tasks"][0]["hypotheses"][0]["weight"] = 2
+    return "$.tasks[0].hypotheses[0]"
+
+
+def _bad_kind(d):
+    d["tasks"][0]["hypotheses"][0]["goal"]["kind"] = "maybe"
+    return "$.tasks[0].hypotheses[0].goal.kind"
+
+
+def _state_change_without_change(d):
+    d["tasks"][0]["hypotheses"][0]["goal"]["beliefs"][0]["expectation"] = {}
+    return "$.tasks[0].hypotheses[0].goal.beliefs[0].expectation"
+
+
+def _feature_list(d):
+    d["tasks"][0]["hypotheses"][0]["goal"]["beliefs"][0]["criteria"]["color"] = ["red"]
+    return "$.tasks[0].hypotheses[0].goal.beliefs[0].criteria.color"
+
+
+def _abstract_in_a_sequence(d):
+    t, h, _ = _first(d, lambda x: "abstract" in x)
+    executables = d["tasks"][t]["hypotheses"][h]["executables"]
+    executables.append(dict(executables[0]))
+    return f"$.tasks[{t}].hypotheses[{h}].executables[0]"
+
+
+def _task_as_string(d):
+    d["tasks"][3] = "point-red"
+    return "$.tasks[3]"
+
+
+@pytest.mark.parametrize(
+    ("change", "reason"),
+    [
+        (_set_examples(0), "less than the minimum of 1"),
+        (_set_examples("3"), "is not of type 'integer'"),
+        (_set_coverage(10**400), "100000…(401 digits) is greater than the maximum of 1000000000"),
+        (_set_coverage(-1), "less than the minimum of 0"),
+        (_set_coverage(2.5), "is not of type 'integer'"),
+        (_set_coverage(True), "is not of type 'integer'"),
+        (_set_coverage(99), "99 exceeds the task's 2 examples"),
+        (_no_hypotheses, "should be non-empty"),
+        (_unknown_subtask, "unknown sub-task 'juggle'"),
+        (_explode, "unknown primitive 'explode' (this robot's: look, point, press)"),
+        (_duplicate_name, "duplicate task name 'buttons-on' (also $.tasks[0])"),
+        (_duplicate_hypothesis, "the same hypothesis as $.tasks[0].hypotheses[0]"),
+        (_unknown_key, "'weight' was unexpected"),
+        (_bad_kind, "'maybe' is not one of ['state-change', 'just-do-it']"),
+        (_state_change_without_change, "a state-change belief expects a change"),
+        (_feature_list, "is not of type 'string', 'number', 'boolean'"),
+        (_abstract_in_a_sequence, "an abstract action is a hypothesis's only executable"),
+        (_task_as_string, "is not of type 'object'"),
+    ],
+)
+def test_a_bad_value_is_refused_with_its_json_path(taught, tmp_path, change, reason):
+    path = tmp_path / "tasks.json"
+    taught.save(path)
+    document = json.loads(path.read_text())
+    where = change(document)
+    path.write_text(json.dumps(document))
+    before = path.read_bytes()
+    with pytest.raises(TaskFileError) as caught:
+        TaskLearner.load(path, primitives={"press", "point", "look"})
+    assert str(caught.value).startswith(f"{path}: {where}: ")
+    assert reason in str(caught.value)
+    assert path.read_bytes() == before
+
+
+@pytest.mark.parametrize(
+    ("text", "reason"),
+    [
+        ('{"format": "leo-learning-tasks", "version": 1, "tasks": [], "x": NaN}', "NaN"),
+        ('{"format": "leo-learning-tasks", "version": 1, "tasks": [], "x": 1e400}', "too large"),
+        ('{"format": "leo-learning-tasks", "version": 2, "tasks": []}', "$.version"),
+    ],
+)
+def test_numbers_json_cannot_hold_and_other_versions_are_refused(tmp_path, text, reason):
+    path = tmp_path / "tasks.json"
+    path.write_text(text)
+    with pytest.raises(TaskFileError, match=re.escape(reason)):
+        load_tasks(path)
+
+
+def test_a_valid_file_passes_every_check(taught, tmp_path):
+    path = tmp_path / "tasks.json"
+    taught.save(path)
+    assert validate(json.loads(path.read_text()), {"press", "point", "look"}) is None
+    assert sorted(t.name for t in load_tasks(path)) == sorted(taught.tasks)
+
+
+# -- sharing a file: lock, merge by task name -----------------------------------------------
+
+
+def test_a_save_keeps_tasks_another_writer_saved_meanwhile(tmp_path, buttons, teach):
+    path = tmp_path / "tasks.json"
+    first, second = TaskLearner(), TaskLearner()
+    teach(first, "red-on", buttons("red:OFF", "green:OFF"), ["button0"])
+    teach(second, "green-on", buttons("red:OFF", "green:OFF"), ["button1"])
+    assert first.save(path).tasks == ("red-on",)
+    result = second.save(path)
+    assert result.tasks == ("red-on", "green-on") and result.kept == ("red-on",)
+    assert "kept from another session: red-on" in str(result)
+    assert sorted(TaskLearner.load(path).tasks) == ["green-on", "red-on"]
+    assert second.knows("red-on")  # the learner now knows the merged file
+
+
+def test_a_task_both_writers_taught_gets_both_writers_examples(tmp_path, buttons, teach):
+    path = tmp_path / "tasks.json"
+    start = TaskLearner()
+    teach(start, "buttons-on", buttons("red:OFF", "green:ON"), ["button0"])
+    start.save(path)
+    one, two = TaskLearner.load(path), TaskLearner.load(path)
+    teach(one, "buttons-on", buttons("red:OFF", "green:OFF"), ["button0", "button1"])
+    teach(two, "buttons-on", buttons("blue:OFF", "red:OFF"), ["button0", "button1"])
+    two.save(path)
+    result = one.save(path)
+    assert result.merged == ("buttons-on",)
+    merged = TaskLearner.load(path).task("buttons-on")
+    alone = TaskLearner()
+    for world, targets in ((buttons("red:OFF", "green:ON"), ["button0"]),
+                           (buttons("blue:OFF", "red:OFF"), ["button0", "button1"]),
+                           (buttons("red:OFF", "green:OFF"), ["button0", "button1"])):
+        teach(alone, "buttons-on", world, targets)
+    assert merged.examples == 3
+    assert dict(merged.coverage) == dict(alone.task("buttons-on").coverage)
+
+
+def test_a_symlinked_file_is_written_through_and_keeps_its_mode(taught, tmp_path):
+    target = tmp_path / "real.json"
+    TaskLearner().save(target)
+    os.chmod(target, 0o640)
+    link = tmp_path / "link.json"
+    link.symlink_to(target)
+    taught.save(link)
+    assert link.is_symlink() and os.readlink(link) == str(target)
+    assert sorted(t.name for t in load_tasks(target)) == sorted(taught.tasks)
+    assert stat.S_IMODE(target.stat().st_mode) == 0o640
+
+
+def test_a_new_file_takes_the_umask(taught, tmp_path):
+    old = os.umask(0o027)
+    try:
+        taught.save(tmp_path / "new.json")
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE((tmp_path / "new.json").stat().st_mode) == 0o640
+
+
+def _writer(path: str, who: str, rounds: int, world: dict, teach) -> None:
+    """Teach one task of its own and one shared task per round, saving after each."""
+    learner = TaskLearner.load(path) if os.path.exists(path) else TaskLearner()
+    for round_ in range(rounds):
+        teach(learner, f"{who}-{round_}", world, ["button0"])
+        teach(learner, "shared", world, ["button1"])
+        learner.save(path)
+
+
+def test_two_processes_saving_into_one_file_lose_nothing(tmp_path, buttons, teach):
+    path = str(tmp_path / "tasks.json")
+    fork = multiprocessing.get_context("fork")
+    world = buttons("red:OFF", "green:OFF")
+    writers = [fork.Process(target=_writer, args=(path, who, 20, world, teach))
+               for who in ("a", "b")]
+    for writer in writers:
+        writer.start()
+    for writer in writers:
+        writer.join(60)
+        assert writer.exitcode == 0
+    tasks = {t.name: t for t in load_tasks(path)}
+    assert set(tasks) == {f"{who}-{r}" for who in "ab" for r in range(20)} | {"shared"}
+    assert tasks["shared"].examples == 40
+    assert atomic.temporaries(atomic.resolve(path)) == []
+
+
+def _saver(path: str, versions: list[list]) -> None:
+    """Save the versions in turn, forever (until killed)."""
+    while True:
+        for tasks in versions:
+            learner = TaskLearner(tasks)
+            learner.save(path)
+
+
+def test_a_save_killed_at_any_point_leaves_the_old_or_the_new_file(tmp_path, taught):
+    path = tmp_path / "tasks.json"
+    small = list(taught.tasks.values())[:1]
+    versions = [small, list(taught.tasks.values())]
+    TaskLearner(small).save(path)
+    names = [sorted(t.name for t in version) for version in versions]
+    fork = multiprocessing.get_context("fork")
+    rng = random.Random(15)
+    leftovers = 0
+    for _ in range(20):
+        saver = fork.Process(target=_saver, args=(str(path), versions))
+        saver.start()
+        time.sleep(rng.uniform(0.01, 0.08))
+        os.kill(saver.pid, signal.SIGKILL)
+        saver.join()
+        assert sorted(t.name for t in load_tasks(path)) in names  # whole: old or new
+        leftovers += len(atomic.temporaries(path))
+        TaskLearner.load(path).save(path)  # the next start sweeps the dead writer's file
+        assert atomic.temporaries(path) == []
+    assert _files(tmp_path) == ["tasks.json"]
+    print(f"killed 20 saves, {leftovers} mid-write")

@@ -55,17 +55,19 @@ def test_snapshot_writes_a_frame_of_the_asked_size(tmp_path: Path) -> None:
 
 
 @pytest.mark.parametrize(("args", "reason"), [
-    (["snapshot", "--out", "x.png", "--camera", "top"], "--camera 'top': unknown camera"),
+    (["snapshot", "--out", "x.png", "--camera", "top"],
+     "argument --camera: 'top' is not one of front, leo_eye"),
     (["snapshot", "--out", "x.png", "--buttons", "red"], "1 buttons, a scene holds 2 to 5"),
     (["snapshot", "--out", "x.png", "--buttons", "red,mauve"], "unknown colour 'mauve'"),
-    (["snapshot", "--out", "x.png", "--buttons", "red:DIM,blue"], "state must be ON or OFF"),
+    (["snapshot", "--out", "x.png", "--buttons", "red:DIM,blue"], "unknown state 'DIM'"),
     (["snapshot", "--out", "x.png", "--buttons", ",".join(["red"] * 6)], "6 buttons"),
-    (["snapshot", "--out", "x.png", "--size", "big"], "--size 'big': expected WIDTHxHEIGHT"),
+    (["snapshot", "--out", "x.png", "--size", "big"],
+     "argument --size: 'big': expected WIDTHxHEIGHT"),
     (["teach", "--video", "out.avi"], "must end in .mp4"),
-    (["teach", "--video", "x.mp4", "--size", "0x0"], "--size '0x0'"),
-    (["teach", "--video", "x.mp4", "--camera", "top"], "--camera 'top'"),
+    (["teach", "--video", "x.mp4", "--size", "0x0"], "argument --size: '0x0' is out of range"),
+    (["teach", "--video", "x.mp4", "--camera", "top"], "argument --camera: 'top'"),
     (["teach", "--video", "x.mp4", "--size", "321x240"], "needs an even width and height"),
-    (["teach", "--video", "x.mp4", "--fps", "0"], "--fps 0: frames per second must be 1 to 120"),
+    (["teach", "--video", "x.mp4", "--fps", "0"], "argument --fps: 0 is out of range (1 to 120)"),
     (["teach", "no-such-scenario"], "no such file or built-in scenario"),
 ])
 def test_bad_arguments_exit_2_naming_the_argument(
