@@ -192,7 +192,7 @@ def load_scenario(name_or_path: str | PathLike[str]) -> Scenario:
         try:
             text = path.read_text(encoding="utf-8")
         except FileNotFoundError:
-            raise ScenarioError(str(path), "no such file") from None
+            raise ScenarioError(str(path), "cannot read the file: no such file") from None
         except (OSError, UnicodeDecodeError) as error:
             raise ScenarioError(str(path), f"cannot read the file: {error}") from None
         return parse_scenario(text, str(path))
