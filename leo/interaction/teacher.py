@@ -1,18 +1,28 @@
-"""The teacher across the table: a body that points, a script, and an automatic judge.
+"""The teacher across the table: a body that points, and the teachers that choose its words.
 
-The scripted teacher says a trial's ``say`` list. The automatic teacher of
-``feedback = "auto"`` judges the world against the scenario's ground-truth goal after Leo's
-attempt: "Good!", or "Not quite" and then it leads Leo through what remains, pointing at each
-button still wrong and asking Leo to press it, and closes with "Good!".
+A :class:`Teacher` is any policy that hears Leo and chooses the next utterance from a
+:class:`TeacherView` of the trial (its transcript, the world as perceived, a pending question or
+feedback); the live session's ``teach`` lets one speak until it returns None. The scripted
+teacher says a trial's ``say`` list. The automatic teacher of ``feedback = "auto"`` judges the
+world against the scenario's ground-truth goal after Leo's attempt: "Good!", or "Not quite" and
+then it leads Leo through what remains, pointing at each button still wrong and asking Leo to
+press it, and closes with "Good!".
 """
 
+from __future__ import annotations
+
 from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol
 
 import mujoco
 import numpy as np
 
-from leo.scenarios.format import GoalSpec, Utterance
+from leo.scenarios.format import GoalSpec, Trial, Utterance
 from leo.sim.world import World
+
+if TYPE_CHECKING:
+    from leo.interaction.agent import Event
 
 _REST_QUAT = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])  # arm hangs down
 
@@ -60,12 +70,45 @@ def _quat_x_towards(direction: np.ndarray) -> np.ndarray:
     return quat
 
 
+@dataclass(frozen=True)
+class TeacherView:
+    """What a teacher perceives of the trial before it speaks."""
+
+    events: list[Event]
+    """The transcript of this trial so far."""
+    beliefs: list[dict[str, str]]
+    """The world as perceived now: one feature dict per button, in slot order."""
+    question: str | None
+    """The question Leo is waiting on, if any."""
+    feedback_pending: bool
+    """Whether Leo executed a task and waits for "Good!" or "Not quite"."""
+
+
+class Teacher(Protocol):
+    """A policy that hears Leo and chooses the teacher's next utterance."""
+
+    def next_utterance(self, view: TeacherView) -> Utterance | None:
+        """The next thing to say, or None: nothing more this trial."""
+        ...
+
+
+class ScriptedTeacher:
+    """Says a trial's ``say`` list in order, whatever Leo does."""
+
+    def __init__(self, trial: Trial) -> None:
+        self._lines = iter(trial.say)
+
+    def next_utterance(self, view: TeacherView) -> Utterance | None:
+        return next(self._lines, None)
+
+
 class AutoTeacher:
     """The automatic teacher of one attempt: judges, then leads Leo through what remains.
 
-    Call :meth:`next_line` with the world's beliefs after each of Leo's turns; it returns the
-    next thing to say, or None once it has closed with "Good!". A button that stays wrong
-    after ``max_asks`` requests is given up on, so a faulty button cannot loop forever.
+    It has nothing to say unless Leo waits for feedback on an attempt when it is first asked;
+    then it judges the world after each of Leo's turns and returns None once it has closed with
+    "Good!". A button that stays wrong after ``max_asks`` requests is given up on, so a faulty
+    button cannot loop forever.
     """
 
     def __init__(self, goal: GoalSpec, max_asks: int = 3) -> None:
@@ -73,12 +116,17 @@ class AutoTeacher:
         self.max_asks = max_asks
         self.led = False
         self._asks: dict[int, int] = {}
+        self._started = False
         self._done = False
 
-    def next_line(self, beliefs: Sequence[dict[str, str]]) -> Utterance | None:
+    def next_utterance(self, view: TeacherView) -> Utterance | None:
         """What the teacher says next, judging the world as it is now."""
-        if self._done:
-            return None
+        if not self._started:
+            self._started = True
+            self._done = not view.feedback_pending
+        return None if self._done else self._judge(view.beliefs)
+
+    def _judge(self, beliefs: Sequence[dict[str, str]]) -> Utterance:
         remaining = [
             i for i in self.goal.remaining(beliefs) if self._asks.get(i, 0) < self.max_asks
         ]

@@ -2,37 +2,55 @@
 
 import numpy as np
 
-from leo.interaction.teacher import AutoTeacher, TeacherBody
-from leo.scenarios.format import ButtonSpec, GoalSpec
+from leo.interaction.teacher import AutoTeacher, ScriptedTeacher, TeacherBody, TeacherView
+from leo.scenarios.format import ButtonSpec, GoalSpec, parse_scenario
 from leo.sim.world import World
 
 GOAL = GoalSpec(where={"type": "button"}, state="ON")
 
 
-def _beliefs(*states: str) -> list[dict[str, str]]:
-    return [{"type": "button", "color": "red", "state": s} for s in states]
+def _view(*states: str, pending: bool = True) -> TeacherView:
+    beliefs = [{"type": "button", "color": "red", "state": s} for s in states]
+    return TeacherView(events=[], beliefs=beliefs, question=None, feedback_pending=pending)
 
 
 def test_achieved_goal_gets_good() -> None:
     teacher = AutoTeacher(GOAL)
-    assert teacher.next_line(_beliefs("ON", "ON")).text == "Good!"
-    assert teacher.next_line(_beliefs("ON", "ON")) is None
+    assert teacher.next_utterance(_view("ON", "ON")).text == "Good!"
+    assert teacher.next_utterance(_view("ON", "ON")) is None
 
 
 def test_not_quite_then_leads_through_each_remaining_button() -> None:
     teacher = AutoTeacher(GOAL)
-    assert teacher.next_line(_beliefs("ON", "OFF", "OFF")).text == "Not quite"
-    line = teacher.next_line(_beliefs("ON", "OFF", "OFF"))
+    assert teacher.next_utterance(_view("ON", "OFF", "OFF")).text == "Not quite"
+    line = teacher.next_utterance(_view("ON", "OFF", "OFF"))
     assert (line.text, line.point) == ("Press this", 1)
-    line = teacher.next_line(_beliefs("ON", "ON", "OFF"))
+    line = teacher.next_utterance(_view("ON", "ON", "OFF"))
     assert (line.text, line.point) == ("Press this", 2)
-    assert teacher.next_line(_beliefs("ON", "ON", "ON")).text == "Good!"
+    assert teacher.next_utterance(_view("ON", "ON", "ON")).text == "Good!"
+
+
+def test_nothing_to_judge_without_an_attempt_awaiting_feedback() -> None:
+    teacher = AutoTeacher(GOAL)
+    assert teacher.next_utterance(_view("OFF", pending=False)) is None
+    assert teacher.next_utterance(_view("OFF")) is None
+
+
+def test_the_scripted_teacher_says_its_lines_in_order_then_nothing() -> None:
+    trial = parse_scenario(
+        'name = "s"\ndescription = "d"\n[[trials]]\nbuttons = ["red:OFF", "green:ON"]\n'
+        'say = ["Let\'s learn x", { text = "Press this", point = 1 }]\n'
+    ).trials[0]
+    teacher = ScriptedTeacher(trial)
+    lines = [teacher.next_utterance(_view("OFF", "ON")) for _ in range(3)]
+    assert [(u.text, u.point) if u else None for u in lines] == [
+        ("Let's learn x", None), ("Press this", 1), None]
 
 
 def test_a_button_that_never_lights_is_given_up_after_three_asks() -> None:
     teacher = AutoTeacher(GOAL, max_asks=3)
-    stuck = _beliefs("OFF")
-    lines = [teacher.next_line(stuck) for _ in range(6)]
+    stuck = _view("OFF")
+    lines = [teacher.next_utterance(stuck) for _ in range(6)]
     assert [line.text if line else None for line in lines] == [
         "Not quite", "Press this", "Press this", "Press this", "Good!", None]
 

@@ -54,7 +54,7 @@ def test_frame_count_is_sim_time_times_fps(filmed) -> None:
 
 def test_the_led_lights_up_in_the_frames_after_the_press(filmed) -> None:
     session, _, frames = filmed
-    world = session.agent.body.world
+    world = session.live.world
     press = world.presses[0]
     assert press.button == 0 and press.lit
     row, col = _pixel(world.model, world.data, world.data.geom("button0_led").xpos)

@@ -1,0 +1,500 @@
+"""The live session: one teacher, one Leo, one learner and one world, one teacher turn per call.
+
+Every front end drives this API and nothing else: the scripted ``leo teach`` (a loop over a
+scenario's trials), ``leo chat`` (a person at a terminal), the web page and the study runner.
+A trial is opened with :meth:`LiveSession.new_trial` (a new world of 2 to 5 buttons; Leo's joint
+state and the sim clock carry over), the teacher speaks with :meth:`LiveSession.say` (optionally
+pointing at a button) and :meth:`LiveSession.end_trial` closes it into an entry of the report.
+Each call returns a :class:`Turn`: the transcript events it produced, the buttons' states and
+Leo's current :class:`Beliefs`. Input is checked before anything happens; a bad call raises
+:class:`LiveSessionError` naming the field and leaves the session as it was.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+from numbers import Real
+
+import mujoco
+
+from control.dynamics import Dynamics
+from description import LEO_XML
+from learning import TaskLearner
+from leo.errors import LeoError
+from leo.interaction.agent import Agent, Event, describe_goal
+from leo.interaction.dialog import (
+    COLORS,
+    TASK_NAME,
+    BeginTask,
+    CanYou,
+    DoTask,
+    EndTask,
+    ParseError,
+    Recognizer,
+    parse,
+)
+from leo.interaction.teacher import Teacher, TeacherView
+from leo.scenarios.format import MAX_BUTTONS, MIN_BUTTONS, STATES, ButtonSpec, GoalSpec, Utterance
+from leo.sim.body import Body
+from leo.sim.video import VideoRecorder
+from leo.sim.world import FaultModel, LeoState, World
+
+SETTLE = 0.3
+"""Quiet time at the start of every trial, while the new scene settles (s)."""
+MAX_TEXT = 500
+"""The longest utterance the session accepts (characters)."""
+MAX_TURNS = 100
+"""The most utterances :meth:`LiveSession.teach` lets one teacher say in one call."""
+
+StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
+
+
+class LiveSessionError(LeoError):
+    """A call the live session refuses: ``field`` names the argument, ``reason`` says why."""
+
+    def __init__(self, field: str, reason: str) -> None:
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{field}: {reason}")
+
+
+@dataclass(frozen=True)
+class Beliefs:
+    """What Leo believes about one task: its best hypothesis, confidence and the runners-up."""
+
+    task: str | None
+    """The task in focus (taught, executed or last named), or the one asked about."""
+    best: dict | None
+    """The best hypothesis, as ``learner.summary(task)["best_hypothesis"]``; None if unknown."""
+    confidence: float | None
+    """The confidence Leo acts on (the learner's value; below .5 Leo acts tentatively)."""
+    top: list[tuple[dict, float]]
+    """The most probable hypotheses (described) with their posterior, most probable first."""
+
+
+@dataclass(frozen=True)
+class Turn:
+    """What one call to the session produced."""
+
+    events: list[Event]
+    """The transcript events of this call, in order."""
+    buttons: list[dict]
+    """``{"color", "state"}`` of every button after the call, in slot order."""
+    beliefs: Beliefs
+    question: str | None = None
+    """A question Leo is waiting on, if any (none yet: questions come with the learner issue)."""
+
+
+@dataclass
+class _Trial:
+    """The open trial: its number, task, ground truth, world and where its transcript starts."""
+
+    index: int
+    task: str | None
+    goal: GoalSpec | None
+    world: World
+    before: list[dict]
+    first_event: int
+
+
+class _Pacer:
+    """Sleeps after a physics step whenever sim time runs ahead of wall time times ``pace``."""
+
+    def __init__(self, pace: float) -> None:
+        self.pace = pace
+        self._wall = time.perf_counter()
+        self._sim = 0.0
+
+    def restart(self, sim_time: float) -> None:
+        """Pace from here: a person's thinking time between turns is not made up for."""
+        self._wall = time.perf_counter()
+        self._sim = sim_time
+
+    def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        ahead = (data.time - self._sim) / self.pace - (time.perf_counter() - self._wall)
+        if ahead > 0:
+            time.sleep(ahead)
+
+
+class LiveSession:
+    """One teacher, one Leo, one learner, one world at a time; the teacher acts one turn a call.
+
+    Args:
+        learner: The learner to teach (default: one that knows nothing yet).
+        seed: Seeds faults and speech recognition; the same seed and calls give the same report.
+        name: The session's name in the report (``scenario``) and the video's title card.
+        description: The video's subtitle.
+        video: A recorder to film the session with, if any.
+        on_step: Called after every physics step (a viewer hooks in here).
+        pace: None runs as fast as possible; 1.0 keeps sim time at wall time, 0.5 half speed.
+        log: Called with each transcript event as it happens.
+        trials: How many trials are planned, for the video's "Trial i/n" caption.
+    """
+
+    def __init__(
+        self,
+        *,
+        learner: TaskLearner | None = None,
+        seed: int = 0,
+        name: str = "live",
+        description: str = "",
+        video: VideoRecorder | None = None,
+        on_step: StepCallback | None = None,
+        pace: float | None = None,
+        log: Callable[[Event], None] | None = None,
+        trials: int | None = None,
+    ) -> None:
+        if pace is not None and (not _is_number(pace) or not pace > 0):
+            raise LiveSessionError("pace", f"must be a positive number or None, got {pace!r}")
+        if isinstance(seed, bool) or not isinstance(seed, int):
+            raise LiveSessionError("seed", f"must be a whole number, got {seed!r}")
+        self._learner = learner if learner is not None else TaskLearner()
+        self.seed = seed
+        self.name = name
+        self.video = video
+        self._on_step = on_step
+        self._pacer = _Pacer(pace) if pace is not None else None
+        self._log = log
+        self._planned = trials
+        self._events: list[Event] = []
+        self._trials: list[dict] = []
+        self._index = 0
+        self._open: _Trial | None = None
+        self._world: World | None = None
+        self._leo: LeoState | None = None
+        self._focus: str | None = None
+        self._busy = 0.0
+        self.agent = Agent(self._learner, Recognizer(0.0, seed), self._event)
+        self._dynamics = Dynamics(mujoco.MjModel.from_xml_path(str(LEO_XML)))
+        if video is not None:
+            video.captions.title = name
+            video.captions.subtitle = description
+
+    # -- state ----------------------------------------------------------------------------
+
+    @property
+    def learner(self) -> TaskLearner:
+        return self._learner
+
+    @property
+    def events(self) -> list[Event]:
+        """The whole transcript so far."""
+        return self._events
+
+    @property
+    def trial_index(self) -> int:
+        """The number of the open (or last) trial, from 1; 0 before the first."""
+        return self._index
+
+    @property
+    def in_trial(self) -> bool:
+        """Whether a trial is open (``say`` needs one)."""
+        return self._open is not None
+
+    @property
+    def world(self) -> World | None:
+        """The open (or last) trial's world."""
+        return self._world
+
+    @property
+    def time(self) -> float:
+        """Sim time now (s)."""
+        return float(self._world.data.time) if self._world is not None else 0.0
+
+    @property
+    def feedback_pending(self) -> bool:
+        """Whether Leo executed a task and waits for "Good!" or "Not quite"."""
+        return self._open is not None and self.agent.feedback_pending
+
+    def beliefs(self, task: str | None = None, top: int = 5) -> Beliefs:
+        """Leo's beliefs about a task (default: the task in focus), with ``top`` runners-up."""
+        if isinstance(top, bool) or not isinstance(top, int) or top < 0:
+            raise LiveSessionError("top", f"must be a whole number >= 0, got {top!r}")
+        name = task if task is not None else self._focus
+        if name is None or not self._learner.knows(name):
+            return Beliefs(name, None, None, [])
+        posterior = self._learner.task(name).posterior()
+        ranked = sorted(posterior.items(), key=lambda item: -item[1])[:top]
+        return Beliefs(
+            task=name,
+            best=self._learner.summary(name)["best_hypothesis"],
+            confidence=self._learner.best(name)[1],
+            top=[(hypothesis.describe(), p) for hypothesis, p in ranked],
+        )
+
+    def world_beliefs(self) -> list[dict]:
+        """Perception's feature dict of every button, in slot order (empty before a trial)."""
+        return list(self.agent.beliefs().values()) if self._world is not None else []
+
+    def buttons(self) -> list[dict]:
+        """``{"color", "state"}`` of every button now, in slot order."""
+        world = self._world
+        if world is None:
+            return []
+        return [
+            {"color": b.color, "state": "ON" if world.is_on(i) else "OFF"}
+            for i, b in enumerate(world.buttons)
+        ]
+
+    # -- the teacher's turns ----------------------------------------------------------------
+
+    def new_trial(
+        self,
+        buttons: Sequence[ButtonSpec],
+        *,
+        task: str | None = None,
+        goal: GoalSpec | None = None,
+        fault_rate: float = 0.0,
+        fail_presses: Sequence[int] = (),
+        speech_failure_rate: float = 0.0,
+    ) -> Turn:
+        """Set up a new world of buttons (an open trial is ended first, its entry kept).
+
+        ``task`` is the trial's task in the report (default: the first task its words name),
+        ``goal`` the teacher's ground truth, judged into ``goal_achieved`` at the end.
+        """
+        buttons = _checked_buttons(buttons)
+        if task is not None and not (isinstance(task, str) and TASK_NAME.fullmatch(task)):
+            raise LiveSessionError("task", f"{task!r} is not a task name like buttons-on")
+        if goal is not None and not isinstance(goal, GoalSpec):
+            raise LiveSessionError("goal", f"must be a GoalSpec or None, got {goal!r}")
+        _check_rate("fault_rate", fault_rate)
+        _check_rate("speech_failure_rate", speech_failure_rate)
+        fail_presses = _checked_presses(fail_presses)
+        with self._turn() as start:
+            if self._open is not None:
+                self._close()
+            self._index += 1
+            seed = self.seed * 1000 + self._index
+            world = World(buttons, FaultModel(fault_rate, seed, fail_presses), self._leo)
+            body = Body(world, self._dynamics, self._callbacks(world))
+            self._world = world
+            self.agent.enter(body)
+            self.agent.recognizer = Recognizer(speech_failure_rate, seed)
+            if task is not None:
+                self._focus = task
+            self._open = _Trial(self._index, task, goal, world, self.buttons(), start)
+            layout = ", ".join(f"{b.color}:{b.state}" for b in buttons)
+            self._event(Event(body.time, "system", "trial", f"trial {self._index}: {layout}"))
+            body.wait(SETTLE)
+            self.agent.make_eye_contact()
+        return self._result(start)
+
+    def say(self, text: str, point: int | None = None, heard: str | None = None) -> Turn:
+        """The teacher says ``text``, pointing at slot ``point``; Leo answers and acts.
+
+        ``heard`` is what the speech recogniser makes of the first attempt (a mumble, say);
+        Leo's hand-to-ear cue then gets the words repeated as said.
+        """
+        trial = self._require_trial("say")
+        _check_text("text", text)
+        if heard is not None:
+            _check_text("heard", heard)
+        slots = trial.world.n_buttons
+        if point is not None and (
+            isinstance(point, bool) or not isinstance(point, int) or not 0 <= point < slots
+        ):
+            raise LiveSessionError("point", f"{point!r} is not a button here (0 to {slots - 1})")
+        with self._turn() as start:
+            self._name_task(trial, text)
+            self.agent.hear(Utterance(text, point, heard))
+        return self._result(start)
+
+    def teach(self, teacher: Teacher, max_turns: int = MAX_TURNS) -> list[Turn]:
+        """Let a teacher speak until it has nothing more to say this trial."""
+        trial = self._require_trial("teach")
+        turns: list[Turn] = []
+        while (utterance := teacher.next_utterance(self._view(trial))) is not None:
+            if len(turns) == max_turns:
+                raise LiveSessionError("teacher", f"said more than {max_turns} things in a row")
+            turns.append(self.say(utterance.text, utterance.point, utterance.heard))
+        return turns
+
+    def end_trial(self) -> dict:
+        """Close the open trial; returns its report entry."""
+        self._require_trial("end_trial")
+        with self._turn():
+            return self._close()
+
+    def report(self) -> dict:
+        """The session's report (stable keys of the DESIGN) with its transcript."""
+        learner = self._learner
+        tasks = {
+            name: {
+                "best_hypothesis": learner.summary(name)["best_hypothesis"],
+                "confidence": round(learner.best(name)[1], 4),
+                "examples": learner.task(name).examples,
+            }
+            for name in learner.tasks
+        }
+        sim = self.time
+        return {
+            "scenario": self.name,
+            "seed": self.seed,
+            "sim_time_s": round(sim, 3),
+            "wall_time_s": round(self._busy, 3),
+            "real_time_factor": round(sim / self._busy, 2) if self._busy else None,
+            "trials": list(self._trials),
+            "tasks": tasks,
+            "transcript": [
+                {"time": round(e.time, 3), "who": e.who, "kind": e.kind, "text": e.text}
+                for e in self._events
+            ],
+        }
+
+    # -- helpers --------------------------------------------------------------------------
+
+    @contextlib.contextmanager
+    def _turn(self) -> Iterator[int]:
+        """One call: yields where its events start; paces it and counts its wall time."""
+        start = time.perf_counter()
+        if self._pacer is not None:
+            self._pacer.restart(self.time)
+        try:
+            yield len(self._events)
+        finally:
+            self._busy += time.perf_counter() - start
+
+    def _result(self, start: int) -> Turn:
+        return Turn(self._events[start:], self.buttons(), self.beliefs())
+
+    def _callbacks(self, world: World) -> list[StepCallback]:
+        callbacks = []
+        if self.video is not None:
+            self.video.use(world.model)
+            shown = f"/{self._planned}" if self._planned else ""
+            self.video.captions.trial = f"Trial {self._index}{shown}"
+            callbacks.append(self.video.on_step)
+        if self._on_step is not None:
+            callbacks.append(self._on_step)
+        if self._pacer is not None:
+            callbacks.append(self._pacer.on_step)
+        return callbacks
+
+    def _require_trial(self, call: str) -> _Trial:
+        if self._open is None:
+            raise LiveSessionError("trial", f"{call}: no trial is open; start one with new_trial")
+        return self._open
+
+    def _view(self, trial: _Trial) -> TeacherView:
+        return TeacherView(
+            events=self._events[trial.first_event:],
+            beliefs=self.world_beliefs(),
+            question=None,
+            feedback_pending=self.agent.feedback_pending,
+        )
+
+    def _name_task(self, trial: _Trial, text: str) -> None:
+        """Bring a task the words name into focus; the first one is the trial's task."""
+        try:
+            act = parse(text)
+        except ParseError:
+            return
+        if isinstance(act, CanYou):
+            act = act.act
+        if isinstance(act, BeginTask | EndTask | DoTask):
+            self._focus = act.task
+            if trial.task is None:
+                trial.task = act.task
+
+    def _close(self) -> dict:
+        trial = self._open
+        assert trial is not None
+        beliefs = self.world_beliefs()
+        entry = {
+            "index": trial.index,
+            "task": trial.task,
+            "buttons_before": trial.before,
+            "buttons_after": self.buttons(),
+            "leo_actions": [action.to_json() for action in self.agent.actions],
+            "goal_achieved": None if trial.goal is None else trial.goal.achieved(beliefs),
+            "best_hypothesis": None,
+            "confidence": None,
+        }
+        if trial.task is not None and self._learner.knows(trial.task):
+            entry["best_hypothesis"] = self._learner.summary(trial.task)["best_hypothesis"]
+            entry["confidence"] = round(self._learner.best(trial.task)[1], 4)
+        self._trials.append(entry)
+        self._event(Event(self.time, "system", "result", self._result_line(trial)))
+        self._leo = trial.world.leo()
+        self._open = None
+        return entry
+
+    def _result_line(self, trial: _Trial) -> str:
+        if trial.task is None or not self._learner.knows(trial.task):
+            return f"trial {trial.index} done"
+        hypothesis, confidence = self._learner.best(trial.task)
+        shown = describe_goal(hypothesis.describe())
+        tentative = " (tentative)" if confidence < 0.5 else ""
+        return (f"trial {trial.index} done; best hypothesis for {trial.task}: "
+                f"[{hypothesis.executable}] {shown}, confidence {confidence:.2f}{tentative}")
+
+    def _event(self, event: Event) -> None:
+        self._events.append(event)
+        if self._log is not None:
+            self._log(event)
+        if self.video is not None:
+            self._caption(event)
+
+    def _caption(self, event: Event) -> None:
+        captions = self.video.captions
+        if event.who == "teacher":
+            captions.teacher = event.text
+        elif event.kind in ("cue", "speech", "action"):
+            captions.leo = event.text
+        task = self._open.task if self._open is not None else None
+        if task is not None and self._learner.knows(task):
+            hypothesis, confidence = self._learner.best(task)
+            goal = hypothesis.describe().get("goal") or {}
+            beliefs = goal if isinstance(goal, list) else [goal]
+            shown = " & ".join(" ".join(b.values()) for b in beliefs if b) or "just do it"
+            captions.hypothesis = f"{task}: {hypothesis.executable} until {shown}"
+            captions.confidence = confidence
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, Real) and not isinstance(value, bool)
+
+
+def _check_text(field: str, text: object) -> None:
+    if not isinstance(text, str):
+        raise LiveSessionError(field, f"must be text, got {type(text).__name__}")
+    if not text.strip():
+        raise LiveSessionError(field, "nothing was said (empty text)")
+    if len(text) > MAX_TEXT:
+        raise LiveSessionError(field, f"{len(text)} characters; at most {MAX_TEXT}")
+
+
+def _check_rate(field: str, rate: object) -> None:
+    if not _is_number(rate) or not 0.0 <= rate <= 1.0:
+        raise LiveSessionError(field, f"must be a probability in [0, 1], got {rate!r}")
+
+
+def _checked_buttons(buttons: object) -> tuple[ButtonSpec, ...]:
+    if isinstance(buttons, str | bytes) or not isinstance(buttons, Sequence):
+        raise LiveSessionError("buttons", f"must be a list of ButtonSpec, got {buttons!r}")
+    if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
+        raise LiveSessionError(
+            "buttons", f"{len(buttons)} buttons; a scene holds {MIN_BUTTONS} to {MAX_BUTTONS}"
+        )
+    for i, button in enumerate(buttons):
+        if not isinstance(button, ButtonSpec):
+            raise LiveSessionError(f"buttons[{i}]", f"must be a ButtonSpec, got {button!r}")
+        if button.color not in COLORS:
+            raise LiveSessionError(f"buttons[{i}].color", f"unknown colour {button.color!r} "
+                                   f"(known: {', '.join(sorted(COLORS))})")
+        if button.state not in STATES:
+            raise LiveSessionError(f"buttons[{i}].state", f"{button.state!r} is not ON or OFF")
+    return tuple(buttons)
+
+
+def _checked_presses(presses: object) -> tuple[int, ...]:
+    if isinstance(presses, str | bytes) or not isinstance(presses, Sequence):
+        raise LiveSessionError("fail_presses", f"must be a list of press numbers, got {presses!r}")
+    for press in presses:
+        if isinstance(press, bool) or not isinstance(press, int) or press < 1:
+            raise LiveSessionError("fail_presses", f"{press!r} is not a press number (1, 2, ...)")
+    return tuple(presses)

@@ -1,0 +1,187 @@
+"""The live session API: Fig. 2 turn by turn, refused input, the step hook and pacing."""
+
+import itertools
+import json
+import time
+
+import pytest
+
+from leo.cli import main
+from leo.interaction.live import MAX_TEXT, LiveSession, LiveSessionError, Turn
+from leo.scenarios.format import ButtonSpec, GoalSpec
+
+GOAL = GoalSpec(where={"type": "button"}, state="ON")
+
+
+def buttons(text: str) -> list[ButtonSpec]:
+    return [ButtonSpec(*item.split(":")) for item in text.split(",")]
+
+
+def states(turn: Turn) -> list[str]:
+    return [b["state"] for b in turn.buttons]
+
+
+def said(turn: Turn, kind: str) -> list[str]:
+    return [e.text for e in turn.events if e.who == "leo" and e.kind == kind]
+
+
+def test_fig2_turn_by_turn_gives_the_report_of_leo_teach(tmp_path) -> None:
+    path = tmp_path / "fig2.json"
+    assert main(["teach", "fig2-buttons-on", "--quiet", "--report", str(path)]) == 0
+    scripted = json.loads(path.read_text())
+    live = LiveSession(seed=0, name="fig2-buttons-on")
+
+    # Trial 1: one press, a most specific hypothesis with a low confidence.
+    turn = live.new_trial(buttons("red:OFF,green:ON"), goal=GOAL)
+    assert states(turn) == ["OFF", "ON"] and turn.beliefs.best is None
+    turn = live.say("Let's learn buttons-on")
+    assert said(turn, "cue") == ["perks ears", "subtle nod"]
+    turn = live.say("Press the red button")
+    assert "press button 0 (red)" in said(turn, "action") and states(turn) == ["ON", "ON"]
+    turn = live.say("buttons-on is done")
+    first = turn.beliefs
+    assert first.task == "buttons-on"
+    assert first.best["goal"] == {"type": "button", "color": "red", "location": "left",
+                                  "state": "ON"}
+    assert first.confidence == pytest.approx(0.1603, abs=1e-4)
+    assert len(first.top) == 5
+    posteriors = [p for _, p in first.top]
+    assert posteriors == sorted(posteriors, reverse=True) and sum(posteriors) <= 1.0
+    assert first.top[0] == ({k: v for k, v in first.best.items()
+                             if k not in ("coverage", "subtasks")}, first.confidence)
+    assert live.end_trial()["confidence"] == pytest.approx(0.1603, abs=1e-4)
+
+    # Trial 2: the teacher presses both; the goal generalises over colour and place.
+    live.new_trial(buttons("red:OFF,green:OFF"), goal=GOAL)
+    for text in ("Let's learn buttons-on", "Press the red button", "Press the green button"):
+        live.say(text)
+    turn = live.say("buttons-on is done")
+    assert turn.beliefs.best["goal"] == {"type": "button", "state": "ON"}
+    live.end_trial()
+
+    # Trials 3 and 4: Leo does it, solicits feedback, the teacher says "Good!" and Leo nods.
+    for layout, presses in (("red:OFF,green:OFF,blue:OFF", 3), ("red:ON,green:OFF,blue:OFF", 3)):
+        faults = [1] if layout.startswith("red:ON") else []
+        live.new_trial(buttons(layout), goal=GOAL, fail_presses=faults)
+        turn = live.say("Do buttons-on")
+        assert len(said(turn, "action")) == presses
+        assert states(turn) == ["ON", "ON", "ON"]
+        assert said(turn, "cue")[-1] == "perks ears, leans forward" and live.feedback_pending
+        turn = live.say("Good!")
+        assert "nods" in said(turn, "cue") and not live.feedback_pending
+        live.end_trial()
+
+    report = live.report()
+    for key in ("wall_time_s", "real_time_factor"):
+        report.pop(key)
+        scripted.pop(key)
+    assert report == scripted
+    assert [t["confidence"] for t in report["trials"]] == [0.1603, 0.1932, 0.2465, 0.2842]
+
+
+@pytest.fixture(scope="module")
+def session() -> LiveSession:
+    """A session with one open trial of three buttons in which Leo has pressed red."""
+    live = LiveSession(seed=1)
+    live.new_trial(buttons("red:OFF,green:OFF,blue:ON"))
+    live.say("Press the red button")
+    return live
+
+
+def snapshot(live: LiveSession) -> tuple:
+    return (len(live.events), live.time, live.trial_index, live.in_trial,
+            [b["state"] for b in live.buttons()], len(live.report()["trials"]))
+
+
+@pytest.mark.parametrize(("kwargs", "field"), [
+    ({"text": ""}, "text"),
+    ({"text": "   "}, "text"),
+    ({"text": "x" * (MAX_TEXT + 1)}, "text"),
+    ({"text": 42}, "text"),
+    ({"text": "Press this", "point": 3}, "point"),
+    ({"text": "Press this", "point": -1}, "point"),
+    ({"text": "Press this", "point": True}, "point"),
+    ({"text": "Press this", "point": "1"}, "point"),
+    ({"text": "Press this", "heard": "y" * (MAX_TEXT + 1)}, "heard"),
+])
+def test_bad_say_names_the_field_and_changes_nothing(session, kwargs, field) -> None:
+    before = snapshot(session)
+    with pytest.raises(LiveSessionError) as error:
+        session.say(**kwargs)
+    assert error.value.field == field and str(error.value).startswith(f"{field}: ")
+    assert snapshot(session) == before
+
+
+@pytest.mark.parametrize(("args", "kwargs", "field"), [
+    ((buttons("red:OFF"),), {}, "buttons"),
+    ((buttons("red:OFF,red:OFF,red:OFF,red:OFF,red:OFF,red:OFF"),), {}, "buttons"),
+    (("red:OFF,green:ON",), {}, "buttons"),
+    (([ButtonSpec("red", "OFF"), "green:ON"],), {}, "buttons[1]"),
+    ((buttons("red:OFF,mauve:ON"),), {}, "buttons[1].color"),
+    ((buttons("red:OFF,green:LIT"),), {}, "buttons[1].state"),
+    ((buttons("red:OFF,green:ON"),), {"task": "two words"}, "task"),
+    ((buttons("red:OFF,green:ON"),), {"goal": {"state": "ON"}}, "goal"),
+    ((buttons("red:OFF,green:ON"),), {"fault_rate": 1.5}, "fault_rate"),
+    ((buttons("red:OFF,green:ON"),), {"speech_failure_rate": -0.1}, "speech_failure_rate"),
+    ((buttons("red:OFF,green:ON"),), {"fail_presses": [0]}, "fail_presses"),
+])
+def test_bad_new_trial_names_the_field_and_keeps_the_open_trial(
+    session, args, kwargs, field
+) -> None:
+    before = snapshot(session)
+    with pytest.raises(LiveSessionError) as error:
+        session.new_trial(*args, **kwargs)
+    assert error.value.field == field
+    assert snapshot(session) == before and session.in_trial
+
+
+def test_say_and_end_trial_need_an_open_trial() -> None:
+    live = LiveSession()
+    for call in (lambda: live.say("Press the red button"), live.end_trial):
+        with pytest.raises(LiveSessionError, match="no trial is open") as error:
+            call()
+        assert error.value.field == "trial"
+    assert live.events == [] and live.time == 0.0
+    with pytest.raises(LiveSessionError) as error:
+        LiveSession(pace=0)
+    assert error.value.field == "pace"
+
+
+def test_a_new_trial_ends_the_open_one_and_keeps_its_entry() -> None:
+    live = LiveSession(seed=2)
+    live.new_trial(buttons("red:OFF,green:OFF"))
+    live.say("Let's learn red-on")
+    live.say("Press the red button")
+    live.say("red-on is done")
+    turn = live.new_trial(buttons("red:OFF,green:OFF,blue:OFF"))
+    assert [e.kind for e in turn.events][:2] == ["result", "trial"]
+    entry = live.report()["trials"][0]
+    assert (entry["index"], entry["task"], [b["state"] for b in entry["buttons_after"]]) == (
+        1, "red-on", ["ON", "OFF"])
+    assert turn.beliefs.task == "red-on"
+    turn = live.say("Do red-on")
+    assert said(turn, "action") == ["press button 0 (red)"]
+    assert "glances to teacher" in said(turn, "cue")  # one example: Leo is not confident
+    assert states(turn) == ["ON", "OFF", "OFF"] and live.trial_index == 2
+
+
+def test_on_step_sees_every_physics_step() -> None:
+    steps: list[float] = []
+    live = LiveSession(on_step=lambda model, data: steps.append(data.time))
+    live.new_trial(buttons("red:OFF,green:OFF"))
+    start, count = live.time, len(steps)
+    live.say("Look at the green button")
+    timestep = live.world.model.opt.timestep
+    assert len(steps) - count == round((live.time - start) / timestep)
+    assert steps[-1] == live.time
+    gaps = [b - a for a, b in itertools.pairwise(steps)]
+    assert max(gaps) == pytest.approx(timestep) and min(gaps) == pytest.approx(timestep)
+
+
+def test_pace_one_keeps_sim_time_behind_wall_time() -> None:
+    live = LiveSession(pace=1.0)
+    start_sim, start_wall = live.time, time.perf_counter()
+    live.new_trial(buttons("red:OFF,green:OFF"))
+    sim = live.time - start_sim
+    assert sim > 0.3  # the settling time, and Leo's eye contact
+    assert time.perf_counter() - start_wall >= sim
