@@ -50,30 +50,48 @@ FIST: dict[str, float] = {
 }
 """The fingers curled away so only the index touches or points."""
 PERK_EARS = {"ear_pitch_l": 0.6, "ear_pitch_r": 0.6, "ear_yaw_l": 0.2, "ear_yaw_r": 0.2}
+"""Ears pricked: tips up and forward (positive ear pitch raises a tip, positive yaw turns it
+forward)."""
 DROOP_EARS = {"ear_pitch_l": -0.7, "ear_pitch_r": -0.7, "ear_yaw_l": -0.2, "ear_yaw_r": -0.2}
+"""Ears drooping: tips down and back."""
 EXPRESSIONS: dict[str, dict[str, float]] = {
     "neutral": {j: 0.0 for g in ("brows", "mouth") for j in JOINT_GROUPS[g]}
     | {"lid_upper_l": 0.0, "lid_upper_r": 0.0, "lid_lower_l": 0.0, "lid_lower_r": 0.0}
     | {"ear_pitch_l": 0.1, "ear_pitch_r": 0.1, "ear_yaw_l": 0.0, "ear_yaw_r": 0.0},
     "happy": {
-        "corner_raise_l": 0.3, "corner_raise_r": 0.3, "corner_pull_l": 0.2, "corner_pull_r": 0.2,
-        "brow_inner_l": -0.2, "brow_inner_r": -0.2, "brow_outer_l": -0.2, "brow_outer_r": -0.2,
-        "lid_lower_l": 0.3, "lid_lower_r": 0.3, "ear_pitch_l": 0.5, "ear_pitch_r": 0.5,
-        "jaw": 0.12, "snout": 0.1,
+        "corner_raise_l": 0.32, "corner_raise_r": 0.32, "corner_pull_l": 0.2, "corner_pull_r": 0.2,
+        "brow_inner_l": 0.15, "brow_inner_r": 0.15, "brow_outer_l": 0.15, "brow_outer_r": 0.15,
+        "lid_lower_l": 0.3, "lid_lower_r": 0.3, "ear_pitch_l": 0.45, "ear_pitch_r": 0.45,
+        "ear_yaw_l": 0.15, "ear_yaw_r": 0.15, "jaw": 0.12, "snout": 0.12, "lip_upper_c": 0.1,
+    },
+    "sad": {
+        "corner_raise_l": -0.32, "corner_raise_r": -0.32, "brow_inner_l": 0.35,
+        "brow_inner_r": 0.35, "brow_outer_l": -0.3, "brow_outer_r": -0.3, "lid_upper_l": 0.4,
+        "lid_upper_r": 0.4, "ear_pitch_l": -0.6, "ear_pitch_r": -0.6, "ear_yaw_l": -0.25,
+        "ear_yaw_r": -0.25, "lip_lower_c": 0.2, "lip_lower_l": 0.15, "lip_lower_r": 0.15,
+    },
+    "surprise": {
+        "brow_inner_l": 0.38, "brow_inner_r": 0.38, "brow_outer_l": 0.38, "brow_outer_r": 0.38,
+        "lid_upper_l": -0.25, "lid_upper_r": -0.25, "lid_lower_l": -0.2, "lid_lower_r": -0.2,
+        "jaw": 0.35, "lip_upper_c": 0.15, "ear_pitch_l": 0.5, "ear_pitch_r": 0.5,
+        "ear_yaw_l": 0.1, "ear_yaw_r": 0.1,
     },
     "uncertain": {
-        "brow_inner_l": -0.35, "brow_inner_r": -0.35, "brow_outer_l": 0.2, "brow_outer_r": 0.2,
-        "corner_raise_l": -0.2, "corner_raise_r": -0.1, "corner_pull_l": -0.15,
-        "ear_pitch_l": -0.3, "ear_pitch_r": 0.2, "ear_yaw_l": -0.2, "lid_upper_l": 0.25,
-        "lid_upper_r": 0.15,
+        "brow_inner_l": 0.35, "brow_inner_r": 0.1, "brow_outer_l": -0.2, "brow_outer_r": 0.2,
+        "corner_raise_l": -0.2, "corner_raise_r": 0.12, "corner_pull_l": -0.15,
+        "ear_pitch_l": 0.3, "ear_pitch_r": -0.4, "ear_yaw_l": 0.2, "ear_yaw_r": -0.2,
+        "lid_upper_l": 0.25, "lid_upper_r": 0.1,
     },
     "attentive": {
-        "brow_inner_l": -0.3, "brow_inner_r": -0.3, "brow_outer_l": -0.3, "brow_outer_r": -0.3,
+        "brow_inner_l": 0.3, "brow_inner_r": 0.3, "brow_outer_l": 0.3, "brow_outer_r": 0.3,
         "lid_upper_l": -0.2, "lid_upper_r": -0.2, "ear_pitch_l": 0.7, "ear_pitch_r": 0.7,
         "ear_yaw_l": 0.3, "ear_yaw_r": 0.3, "jaw": 0.0,
     },
 }
-"""Facial expressions: target values of brows, lids, ears and mouth (unnamed joints hold)."""
+"""Facial expressions: target values of brows, lids, ears and mouth (unnamed joints hold).
+
+Signs: positive brows, lips (upper), corner raise and snout go up; positive lower lips and jaw go
+down (open); positive corner pull draws the corner back and out; positive lids close."""
 NOD_DEPTH = {"subtle": 0.1, "full": 0.22}
 """How far neck pitch and head pitch each dip in a nod (rad)."""
 SHAKE_ANGLE = 0.25
@@ -425,7 +443,7 @@ def lean_forward(
 def blink(model: mujoco.MjModel, qpos: np.ndarray) -> Gesture:
     """Close and reopen both eyes' lids."""
     lids = _current(model, qpos, JOINT_GROUPS["eyelids"])
-    closed = {"lid_upper_l": 1.05, "lid_upper_r": 1.05, "lid_lower_l": 0.35, "lid_lower_r": 0.35}
+    closed = {"lid_upper_l": 1.05, "lid_upper_r": 1.05, "lid_lower_l": 0.45, "lid_lower_r": 0.45}
     return joint_gesture("blink", model, qpos, [closed, lids])
 
 
@@ -448,7 +466,7 @@ def hand_to_ear(
     data = mujoco.MjData(model)
     data.qpos[:] = q0
     mujoco.mj_kinematics(model, data)
-    head = data.body("head")
+    head = data.body("head_pitch_link")
     lateral = 1.0 if side == "l" else -1.0
     goal = head.xpos + head.xmat.reshape(3, 3) @ np.array(HAND_TO_EAR) * (1.0, lateral, 1.0)
     cupped = _fist(side, q0, model, index=0.6)
@@ -468,10 +486,10 @@ def _current(model: mujoco.MjModel, qpos: np.ndarray, joints: Sequence[str]) -> 
 
 
 def bench_press(colors: Sequence[str] = ("red", "green", "blue"), button: int = 0) -> dict:
-    """Plan and run one press from `ready` in physics: sim time, wall times and their ratio."""
+    """Plan and run one press from `home` in physics: sim time, wall times and their ratio."""
     model = build_scene(colors)
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     mujoco.mj_forward(model, data)
     runner = Runner(model)
     start = time.perf_counter()

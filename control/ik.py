@@ -40,7 +40,7 @@ COLLISION_GEOM_GROUP = 3
 
 def hand_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
     """Names of the collision geoms of one hand (palm, thumb and fingers) and its forearm."""
-    roots = (model.body(f"hand_{side}").id, model.body(f"forearm_{side}").id)
+    roots = (model.body(f"wrist_yaw_{side}_link").id, model.body(f"elbow_{side}_link").id)
     return tuple(
         model.geom(g).name
         for g in range(model.ngeom)
@@ -404,7 +404,7 @@ def bench_ik_frozen(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[fl
 def _bench_press_ticks(mode: str, solver: str, samples: int) -> list[float]:
     scene = build_scene(BENCH_COLORS)
     data = mujoco.MjData(scene)
-    mujoco.mj_resetDataKeyframe(scene, data, scene.key("ready").id)
+    mujoco.mj_resetDataKeyframe(scene, data, scene.key("home").id)
     mujoco.mj_kinematics(scene, data)
     top = data.site(f"button{BENCH_BUTTON}_cap_top").xpos.copy()
     side = "l" if top[1] > 0 else "r"

@@ -330,16 +330,16 @@ SHOWCASE_POSES: dict[str, dict[str, float]] = {
         "ear_yaw_l": 0.3, "ear_yaw_r": 0.3, "corner_raise_l": 0.25, "corner_raise_r": 0.25,
     },
 }
-"""Full-body poses as changes from the `ready` keyframe (rad), for benchmarks and tests."""
+"""Full-body poses as changes from the `home` keyframe (rad), for benchmarks and tests."""
 
 
 def ready_pose(model: mujoco.MjModel) -> np.ndarray:
-    """Leo's 65 joint positions in the `ready` keyframe."""
-    return model.key("ready").qpos[:N_JOINTS].copy()
+    """Leo's 65 joint positions in the `home` keyframe."""
+    return model.key("home").qpos[:N_JOINTS].copy()
 
 
 def pose(model: mujoco.MjModel, changes: dict[str, float]) -> np.ndarray:
-    """The `ready` pose with some joints set to the given positions (rad)."""
+    """The `home` pose with some joints set to the given positions (rad)."""
     q = ready_pose(model)
     for name, value in changes.items():
         q[model.joint(name).id] = value
@@ -347,7 +347,7 @@ def pose(model: mujoco.MjModel, changes: dict[str, float]) -> np.ndarray:
 
 
 def bench_trajectory_planning(samples: int = 300) -> list[float]:
-    """Plan a full-body move from `ready` through two poses and back (3 waypoints)."""
+    """Plan a full-body move from `home` through two poses and back (3 waypoints)."""
     model = build_scene(BENCH_COLORS)
     limits = joint_limits(model)
     q0 = ready_pose(model)
@@ -356,13 +356,13 @@ def bench_trajectory_planning(samples: int = 300) -> list[float]:
 
 
 def bench_tracker_tick(samples: int = 3000) -> list[float]:
-    """One tracker tick in the 3-button scene, Leo holding `ready`."""
+    """One tracker tick in the 3-button scene, Leo holding `home`."""
     _, data, hold = _holding_ready()
     return _timed(lambda: hold(data), samples)
 
 
 def bench_mj_step(samples: int = 3000) -> list[float]:
-    """One mj_step of the 3-button scene, Leo held in `ready` by the tracker (untimed)."""
+    """One mj_step of the 3-button scene, Leo held in `home` by the tracker (untimed)."""
     model, data, hold = _holding_ready()
     times = []
     for _ in range(samples):
@@ -374,7 +374,7 @@ def bench_mj_step(samples: int = 3000) -> list[float]:
 
 
 def _holding_ready() -> tuple[mujoco.MjModel, mujoco.MjData, Callable[[mujoco.MjData], object]]:
-    """The 3-button scene at `ready`, and one tracker tick holding Leo there."""
+    """The 3-button scene at `home`, and one tracker tick holding Leo there."""
     model = build_scene(BENCH_COLORS)
     tracker = Tracker(model, Dynamics(model))
     q_ref, zero = ready_pose(model), np.zeros(N_JOINTS)
@@ -383,7 +383,7 @@ def _holding_ready() -> tuple[mujoco.MjModel, mujoco.MjData, Callable[[mujoco.Mj
 
 def _ready_data(model: mujoco.MjModel) -> mujoco.MjData:
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     mujoco.mj_forward(model, data)
     return data
 

@@ -193,7 +193,7 @@
     <limit lower="-0.3" upper="0.5" effort="30" velocity="10" />
     <dynamics damping="2" friction="0" />
   </joint>
-  <link name="chest">
+  <link name="torso_roll_link">
     <inertial>
       <origin xyz="0.00935875216638 0 0.115320623917" rpy="0 -0.0926837247951 0" />
       <mass value="1.81269896112" />
@@ -235,7 +235,7 @@
   <joint name="torso_roll" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="torso_pitch_link" />
-    <child link="chest" />
+    <child link="torso_roll_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.3" upper="0.3" effort="30" velocity="10" />
     <dynamics damping="2" friction="0" />
@@ -256,7 +256,7 @@
   </link>
   <joint name="neck_yaw" type="revolute">
     <origin xyz="0 0 0.235" rpy="0 0 0" />
-    <parent link="chest" />
+    <parent link="torso_roll_link" />
     <child link="neck_yaw_link" />
     <axis xyz="0 0 1" />
     <limit lower="-1.2" upper="1.2" effort="8" velocity="10" />
@@ -320,11 +320,11 @@
     <limit lower="-0.4" upper="0.4" effort="8" velocity="10" />
     <dynamics damping="0.3" friction="0" />
   </joint>
-  <link name="head">
+  <link name="head_pitch_link">
     <inertial>
-      <origin xyz="0.017991533396 0 0.0595233167585" rpy="3.14159265359 -1.01989096584 0" />
-      <mass value="0.748050909932" />
-      <inertia ixx="0.00215846407128" ixy="0" ixz="0" iyy="0.00190903545963" iyz="0" izz="0.00175551647771" />
+      <origin xyz="0.0184067986552 0 0.0596142003309" rpy="3.14159265359 -1.05626384127 0" />
+      <mass value="0.753539900616" />
+      <inertia ixx="0.00217292139964" ixy="0" ixz="0" iyy="0.00192241117116" iyz="0" izz="0.00176246196086" />
     </inertial>
     <visual name="skull">
       <origin xyz="0.005 0 0.065" rpy="0 0 0" />
@@ -355,9 +355,9 @@
       <material name="fur" />
     </visual>
     <visual name="muzzle">
-      <origin xyz="0.075 0 0.028" rpy="0 0 0" />
+      <origin xyz="0.075 0 0.032" rpy="0 0 0" />
       <geometry>
-        <sphere radius="0.036" />
+        <sphere radius="0.0373333333333" />
       </geometry>
       <material name="cream" />
     </visual>
@@ -371,15 +371,15 @@
   <joint name="head_pitch" type="revolute">
     <origin xyz="0 0 0.02" rpy="0 0 0" />
     <parent link="neck_roll_link" />
-    <child link="head" />
+    <child link="head_pitch_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.5" upper="0.5" effort="8" velocity="10" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="head_gaze" />
-  <joint name="head_to_head_gaze" type="fixed">
+  <joint name="head_pitch_link_to_head_gaze" type="fixed">
     <origin xyz="0.07 0 0.07" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="head_gaze" />
   </joint>
   <link name="eye_pan_l_link">
@@ -391,13 +391,13 @@
   </link>
   <joint name="eye_pan_l" type="revolute">
     <origin xyz="0.07 0.033 0.07" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="eye_pan_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.7" upper="0.7" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
-  <link name="eye_l">
+  <link name="eye_tilt_l_link">
     <inertial>
       <origin xyz="0.000955340510463 0 0" rpy="1.57079632679 0 1.57079632679" />
       <mass value="0.00779146394017" />
@@ -428,15 +428,15 @@
   <joint name="eye_tilt_l" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="eye_pan_l_link" />
-    <child link="eye_l" />
+    <child link="eye_tilt_l_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.6" upper="0.6" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="gaze_l" />
-  <joint name="eye_l_to_gaze_l" type="fixed">
+  <joint name="eye_tilt_l_link_to_gaze_l" type="fixed">
     <origin xyz="0 0 0" rpy="0 0 0" />
-    <parent link="eye_l" />
+    <parent link="eye_tilt_l_link" />
     <child link="gaze_l" />
   </joint>
   <link name="eye_pan_r_link">
@@ -448,13 +448,13 @@
   </link>
   <joint name="eye_pan_r" type="revolute">
     <origin xyz="0.07 -0.033 0.07" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="eye_pan_r_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.7" upper="0.7" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
-  <link name="eye_r">
+  <link name="eye_tilt_r_link">
     <inertial>
       <origin xyz="0.000955340510463 0 0" rpy="1.57079632679 0 1.57079632679" />
       <mass value="0.00779146394017" />
@@ -485,15 +485,15 @@
   <joint name="eye_tilt_r" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="eye_pan_r_link" />
-    <child link="eye_r" />
+    <child link="eye_tilt_r_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.6" upper="0.6" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="gaze_r" />
-  <joint name="eye_r_to_gaze_r" type="fixed">
+  <joint name="eye_tilt_r_link_to_gaze_r" type="fixed">
     <origin xyz="0 0 0" rpy="0 0 0" />
-    <parent link="eye_r" />
+    <parent link="eye_tilt_r_link" />
     <child link="gaze_r" />
   </joint>
   <link name="lid_upper_l_link">
@@ -512,11 +512,17 @@
   </link>
   <joint name="lid_upper_l" type="revolute">
     <origin xyz="0.07 0.033 0.07" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="lid_upper_l_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="1.1" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="lid_upper_edge_l" />
+  <joint name="lid_upper_l_link_to_lid_upper_edge_l" type="fixed">
+    <origin xyz="0.014 0 0.013" rpy="0 0 0" />
+    <parent link="lid_upper_l_link" />
+    <child link="lid_upper_edge_l" />
   </joint>
   <link name="lid_lower_l_link">
     <inertial>
@@ -534,11 +540,17 @@
   </link>
   <joint name="lid_lower_l" type="revolute">
     <origin xyz="0.07 0.033 0.07" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="lid_lower_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.8" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="lid_lower_edge_l" />
+  <joint name="lid_lower_l_link_to_lid_lower_edge_l" type="fixed">
+    <origin xyz="0.013 0 -0.013" rpy="0 0 0" />
+    <parent link="lid_lower_l_link" />
+    <child link="lid_lower_edge_l" />
   </joint>
   <link name="lid_upper_r_link">
     <inertial>
@@ -556,11 +568,17 @@
   </link>
   <joint name="lid_upper_r" type="revolute">
     <origin xyz="0.07 -0.033 0.07" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="lid_upper_r_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="1.1" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="lid_upper_edge_r" />
+  <joint name="lid_upper_r_link_to_lid_upper_edge_r" type="fixed">
+    <origin xyz="0.014 0 0.013" rpy="0 0 0" />
+    <parent link="lid_upper_r_link" />
+    <child link="lid_upper_edge_r" />
   </joint>
   <link name="lid_lower_r_link">
     <inertial>
@@ -578,11 +596,17 @@
   </link>
   <joint name="lid_lower_r" type="revolute">
     <origin xyz="0.07 -0.033 0.07" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="lid_lower_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.8" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="lid_lower_edge_r" />
+  <joint name="lid_lower_r_link_to_lid_lower_edge_r" type="fixed">
+    <origin xyz="0.013 0 -0.013" rpy="0 0 0" />
+    <parent link="lid_lower_r_link" />
+    <child link="lid_lower_edge_r" />
   </joint>
   <link name="brow_inner_l_link">
     <inertial>
@@ -614,11 +638,17 @@
   </link>
   <joint name="brow_inner_l" type="revolute">
     <origin xyz="0.082 0.033 0.097" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="brow_inner_l_link" />
-    <axis xyz="1 0 0" />
+    <axis xyz="-1 0 0" />
     <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="brow_inner_tip_l" />
+  <joint name="brow_inner_l_link_to_brow_inner_tip_l" type="fixed">
+    <origin xyz="0 -0.018 0" rpy="0 0 0" />
+    <parent link="brow_inner_l_link" />
+    <child link="brow_inner_tip_l" />
   </joint>
   <link name="brow_outer_l_link">
     <inertial>
@@ -650,11 +680,17 @@
   </link>
   <joint name="brow_outer_l" type="revolute">
     <origin xyz="0.082 0.033 0.097" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="brow_outer_l_link" />
-    <axis xyz="-1 0 0" />
+    <axis xyz="1 0 0" />
     <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="brow_outer_tip_l" />
+  <joint name="brow_outer_l_link_to_brow_outer_tip_l" type="fixed">
+    <origin xyz="-0.004 0.018 0" rpy="0 0 0" />
+    <parent link="brow_outer_l_link" />
+    <child link="brow_outer_tip_l" />
   </joint>
   <link name="brow_inner_r_link">
     <inertial>
@@ -686,11 +722,17 @@
   </link>
   <joint name="brow_inner_r" type="revolute">
     <origin xyz="0.082 -0.033 0.097" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="brow_inner_r_link" />
-    <axis xyz="-1 0 0" />
+    <axis xyz="1 0 0" />
     <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="brow_inner_tip_r" />
+  <joint name="brow_inner_r_link_to_brow_inner_tip_r" type="fixed">
+    <origin xyz="0 0.018 0" rpy="0 0 0" />
+    <parent link="brow_inner_r_link" />
+    <child link="brow_inner_tip_r" />
   </joint>
   <link name="brow_outer_r_link">
     <inertial>
@@ -722,11 +764,17 @@
   </link>
   <joint name="brow_outer_r" type="revolute">
     <origin xyz="0.082 -0.033 0.097" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="brow_outer_r_link" />
-    <axis xyz="1 0 0" />
+    <axis xyz="-1 0 0" />
     <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
     <dynamics damping="0.001" friction="0" />
+  </joint>
+  <link name="brow_outer_tip_r" />
+  <joint name="brow_outer_r_link_to_brow_outer_tip_r" type="fixed">
+    <origin xyz="-0.004 -0.018 0" rpy="0 0 0" />
+    <parent link="brow_outer_r_link" />
+    <child link="brow_outer_tip_r" />
   </joint>
   <link name="ear_yaw_l_link">
     <inertial>
@@ -737,13 +785,13 @@
   </link>
   <joint name="ear_yaw_l" type="revolute">
     <origin xyz="-0.01 0.065 0.115" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="ear_yaw_l_link" />
-    <axis xyz="0 0 1" />
+    <axis xyz="0 0 -1" />
     <limit lower="-0.6" upper="0.6" effort="1" velocity="10" />
     <dynamics damping="0.01" friction="0" />
   </joint>
-  <link name="ear_l">
+  <link name="ear_pitch_l_link">
     <inertial>
       <origin xyz="0.00212232030265 0.095 -0.005" rpy="1.57079632679 0 0" />
       <mass value="0.0996513189719" />
@@ -767,10 +815,16 @@
   <joint name="ear_pitch_l" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="ear_yaw_l_link" />
-    <child link="ear_l" />
-    <axis xyz="-1 0 0" />
+    <child link="ear_pitch_l_link" />
+    <axis xyz="1 0 0" />
     <limit lower="-0.9" upper="0.8" effort="1" velocity="10" />
     <dynamics damping="0.01" friction="0" />
+  </joint>
+  <link name="ear_tip_l" />
+  <joint name="ear_pitch_l_link_to_ear_tip_l" type="fixed">
+    <origin xyz="0 0.19 -0.005" rpy="0 0 0" />
+    <parent link="ear_pitch_l_link" />
+    <child link="ear_tip_l" />
   </joint>
   <link name="ear_yaw_r_link">
     <inertial>
@@ -781,13 +835,13 @@
   </link>
   <joint name="ear_yaw_r" type="revolute">
     <origin xyz="-0.01 -0.065 0.115" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="ear_yaw_r_link" />
-    <axis xyz="0 0 -1" />
+    <axis xyz="0 0 1" />
     <limit lower="-0.6" upper="0.6" effort="1" velocity="10" />
     <dynamics damping="0.01" friction="0" />
   </joint>
-  <link name="ear_r">
+  <link name="ear_pitch_r_link">
     <inertial>
       <origin xyz="0.00212232030265 -0.095 -0.005" rpy="1.57079632679 0 0" />
       <mass value="0.0996513189719" />
@@ -811,26 +865,32 @@
   <joint name="ear_pitch_r" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="ear_yaw_r_link" />
-    <child link="ear_r" />
-    <axis xyz="1 0 0" />
+    <child link="ear_pitch_r_link" />
+    <axis xyz="-1 0 0" />
     <limit lower="-0.9" upper="0.8" effort="1" velocity="10" />
     <dynamics damping="0.01" friction="0" />
   </joint>
+  <link name="ear_tip_r" />
+  <joint name="ear_pitch_r_link_to_ear_tip_r" type="fixed">
+    <origin xyz="0 -0.19 -0.005" rpy="0 0 0" />
+    <parent link="ear_pitch_r_link" />
+    <child link="ear_tip_r" />
+  </joint>
   <link name="snout_link">
     <inertial>
-      <origin xyz="0.02311747851 0 0.000389684813754" rpy="0 -1.52627539445 3.14159265359" />
+      <origin xyz="0.02311747851 0 0.00329226361032" rpy="0 -1.53744816826 3.14159265359" />
       <mass value="0.0263139800665" />
-      <inertia ixx="1.26984616365e-05" ixy="0" ixz="0" iyy="9.88933553919e-06" iyz="0" izz="6.0373776471e-06" />
+      <inertia ixx="1.26926775225e-05" ixy="0" ixz="0" iyy="9.87313896375e-06" iyz="0" izz="6.02696518563e-06" />
     </inertial>
     <visual name="snout">
-      <origin xyz="0.02 0 0" rpy="0 0 0" />
+      <origin xyz="0.02 0 0.003" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.0276666666667" />
       </geometry>
       <material name="cream" />
     </visual>
     <visual name="nose">
-      <origin xyz="0.052 0 0.004" rpy="0 0 0" />
+      <origin xyz="0.052 0 0.006" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.013" />
       </geometry>
@@ -839,43 +899,49 @@
   </link>
   <joint name="snout" type="revolute">
     <origin xyz="0.08 0 0.045" rpy="0 0 0" />
-    <parent link="head" />
+    <parent link="head_pitch_link" />
     <child link="snout_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.25" upper="0.25" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
+  <link name="nose_tip" />
+  <joint name="snout_link_to_nose_tip" type="fixed">
+    <origin xyz="0.064 0 0.006" rpy="0 0 0" />
+    <parent link="snout_link" />
+    <child link="nose_tip" />
+  </joint>
   <link name="lip_upper_l_link">
     <inertial>
-      <origin xyz="0.007 -0.006 0" rpy="-1.57079632679 -0.862170054667 0.862170054667" />
-      <mass value="0.000358479682042" />
-      <inertia ixx="1.8565705529e-08" ixy="0" ixz="0" iyy="1.8565705529e-08" iyz="0" izz="2.73915782125e-09" />
+      <origin xyz="0.025 0.001 -0.021" rpy="1.67046497929 0.538227148812 0.591636129845" />
+      <mass value="0.000561283553135" />
+      <inertia ixx="4.38035219102e-08" ixy="0" ixz="0" iyy="4.38035219102e-08" iyz="0" izz="5.45111109474e-09" />
     </inertial>
     <visual name="lip_upper_l">
-      <origin xyz="0.007 -0.006 0" rpy="-1.57079632679 -0.862170054667 0.862170054667" />
+      <origin xyz="0.025 0.001 -0.021" rpy="1.67046497929 0.538227148812 0.591636129845" />
       <geometry>
-        <cylinder radius="0.004" length="0.0184390889146" />
+        <cylinder radius="0.0045" length="0.0234093998214" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_l">
-      <origin xyz="0.014 -0.012 0" rpy="-1.57079632679 -0.862170054667 0.862170054667" />
+      <origin xyz="0.019 0.011 -0.02" rpy="1.67046497929 0.538227148812 0.591636129845" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_l">
-      <origin xyz="0 0 0" rpy="-1.57079632679 -0.862170054667 0.862170054667" />
+      <origin xyz="0.031 -0.009 -0.022" rpy="1.67046497929 0.538227148812 0.591636129845" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="lip_upper_l" type="revolute">
-    <origin xyz="0.09 0.02 0.022" rpy="0 0 0" />
-    <parent link="head" />
+    <origin xyz="0.07 0.02 0.035" rpy="0 0 0" />
+    <parent link="head_pitch_link" />
     <child link="lip_upper_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
@@ -883,71 +949,77 @@
   </joint>
   <link name="lip_upper_c_link">
     <inertial>
-      <origin xyz="0.006 0 0" rpy="-1.57079632679 -0.643501108793 0.643501108793" />
-      <mass value="0.000382017666677" />
-      <inertia ixx="2.2229406962e-08" ixy="0" ixz="0" iyy="2.2229406962e-08" iyz="0" izz="2.92746169832e-09" />
+      <origin xyz="0.029 0 -0.022" rpy="1.57079632679 0 0" />
+      <mass value="0.000675442420522" />
+      <inertia ixx="5.12040332627e-08" ixy="0" ixz="0" iyy="5.12040332627e-08" iyz="0" izz="8.05033117482e-09" />
     </inertial>
     <visual name="lip_upper_c">
-      <origin xyz="0.006 0 0" rpy="-1.57079632679 -0.643501108793 0.643501108793" />
+      <origin xyz="0.029 0 -0.022" rpy="1.57079632679 0 0" />
       <geometry>
-        <cylinder radius="0.004" length="0.02" />
+        <cylinder radius="0.005" length="0.022" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_c">
-      <origin xyz="0.012 -0.008 0" rpy="-1.57079632679 -0.643501108793 0.643501108793" />
+      <origin xyz="0.029 0.011 -0.022" rpy="1.57079632679 0 0" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.005" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_c">
-      <origin xyz="0 0.008 0" rpy="-1.57079632679 -0.643501108793 0.643501108793" />
+      <origin xyz="0.029 -0.011 -0.022" rpy="1.57079632679 0 0" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.005" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="lip_upper_c" type="revolute">
-    <origin xyz="0.1 0 0.022" rpy="0 0 0" />
-    <parent link="head" />
+    <origin xyz="0.075 0 0.035" rpy="0 0 0" />
+    <parent link="head_pitch_link" />
     <child link="lip_upper_c_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
+  <link name="lip_upper_mid" />
+  <joint name="lip_upper_c_link_to_lip_upper_mid" type="fixed">
+    <origin xyz="0.034 0 -0.022" rpy="0 0 0" />
+    <parent link="lip_upper_c_link" />
+    <child link="lip_upper_mid" />
+  </joint>
   <link name="lip_upper_r_link">
     <inertial>
-      <origin xyz="0.007 0.006 0" rpy="1.57079632679 -0.862170054667 -0.862170054667" />
-      <mass value="0.000358479682042" />
-      <inertia ixx="1.8565705529e-08" ixy="0" ixz="0" iyy="1.8565705529e-08" iyz="0" izz="2.73915782125e-09" />
+      <origin xyz="0.025 -0.001 -0.021" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
+      <mass value="0.000561283553135" />
+      <inertia ixx="4.38035219102e-08" ixy="0" ixz="0" iyy="4.38035219102e-08" iyz="0" izz="5.45111109474e-09" />
     </inertial>
     <visual name="lip_upper_r">
-      <origin xyz="0.007 0.006 0" rpy="1.57079632679 -0.862170054667 -0.862170054667" />
+      <origin xyz="0.025 -0.001 -0.021" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
       <geometry>
-        <cylinder radius="0.004" length="0.0184390889146" />
+        <cylinder radius="0.0045" length="0.0234093998214" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_r">
-      <origin xyz="0.014 0.012 0" rpy="1.57079632679 -0.862170054667 -0.862170054667" />
+      <origin xyz="0.019 -0.011 -0.02" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_r">
-      <origin xyz="0 0 0" rpy="1.57079632679 -0.862170054667 -0.862170054667" />
+      <origin xyz="0.031 0.009 -0.022" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="lip_upper_r" type="revolute">
-    <origin xyz="0.09 -0.02 0.022" rpy="0 0 0" />
-    <parent link="head" />
+    <origin xyz="0.07 -0.02 0.035" rpy="0 0 0" />
+    <parent link="head_pitch_link" />
     <child link="lip_upper_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
@@ -955,135 +1027,133 @@
   </joint>
   <link name="corner_raise_l_link">
     <inertial>
-      <origin xyz="0 0.004 0" rpy="0 0 0" />
-      <mass value="8.04247719319e-05" />
-      <inertia ixx="5.14718540364e-10" ixy="0" ixz="0" iyy="5.14718540364e-10" iyz="0" izz="5.14718540364e-10" />
+      <origin xyz="0 0.03 0" rpy="0 0 0" />
+      <mass value="0.001" />
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08" />
     </inertial>
-    <visual name="corner_raise_l">
-      <origin xyz="0 0.004 0" rpy="0 0 0" />
-      <geometry>
-        <sphere radius="0.004" />
-      </geometry>
-      <material name="lip" />
-    </visual>
   </link>
   <joint name="corner_raise_l" type="revolute">
-    <origin xyz="0.085 0.03 0.015" rpy="0 0 0" />
-    <parent link="head" />
+    <origin xyz="0.086 0.006 0.012" rpy="0 0 0" />
+    <parent link="head_pitch_link" />
     <child link="corner_raise_l_link" />
-    <axis xyz="-1 0 0" />
+    <axis xyz="1 0 0" />
     <limit lower="-0.35" upper="0.35" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
-  <link name="corner_l">
+  <link name="corner_pull_l_link">
     <inertial>
-      <origin xyz="0.006 -0.001 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
-      <mass value="0.000315976352775" />
-      <inertia ixx="1.30367974088e-08" ixy="0" ixz="0" iyy="1.30367974088e-08" iyz="0" izz="2.39913118711e-09" />
+      <origin xyz="0.026 0.015 0.0005" rpy="-1.67046497929 -0.87361015979 0.952573564689" />
+      <mass value="0.000413241298661" />
+      <inertia ixx="1.85773829542e-08" ixy="0" ixz="0" iyy="1.85773829542e-08" iyz="0" izz="3.95218326819e-09" />
     </inertial>
     <visual name="corner_l">
-      <origin xyz="0.006 -0.001 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
+      <origin xyz="0.026 0.015 0.0005" rpy="-1.67046497929 -0.87361015979 0.952573564689" />
       <geometry>
-        <cylinder radius="0.004" length="0.0156204993518" />
+        <cylinder radius="0.0045" length="0.0156524758425" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="corner_l">
-      <origin xyz="0.012 -0.006 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
+      <origin xyz="0.032 0.01 0.001" rpy="-1.67046497929 -0.87361015979 0.952573564689" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="corner_l">
-      <origin xyz="0 0.004 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
+      <origin xyz="0.02 0.02 0" rpy="-1.67046497929 -0.87361015979 0.952573564689" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="corner_pull_l" type="revolute">
-    <origin xyz="0 0 0" rpy="0 0 0" />
+    <origin xyz="-0.02 0.01 0" rpy="0 0 0" />
     <parent link="corner_raise_l_link" />
-    <child link="corner_l" />
+    <child link="corner_pull_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
+  <link name="mouth_corner_l" />
+  <joint name="corner_pull_l_link_to_mouth_corner_l" type="fixed">
+    <origin xyz="0.02 0.02 0" rpy="0 0 0" />
+    <parent link="corner_pull_l_link" />
+    <child link="mouth_corner_l" />
+  </joint>
   <link name="corner_raise_r_link">
     <inertial>
-      <origin xyz="0 -0.004 0" rpy="0 0 0" />
-      <mass value="8.04247719319e-05" />
-      <inertia ixx="5.14718540364e-10" ixy="0" ixz="0" iyy="5.14718540364e-10" iyz="0" izz="5.14718540364e-10" />
+      <origin xyz="0 -0.03 0" rpy="0 0 0" />
+      <mass value="0.001" />
+      <inertia ixx="1e-08" ixy="0" ixz="0" iyy="1e-08" iyz="0" izz="1e-08" />
     </inertial>
-    <visual name="corner_raise_r">
-      <origin xyz="0 -0.004 0" rpy="0 0 0" />
-      <geometry>
-        <sphere radius="0.004" />
-      </geometry>
-      <material name="lip" />
-    </visual>
   </link>
   <joint name="corner_raise_r" type="revolute">
-    <origin xyz="0.085 -0.03 0.015" rpy="0 0 0" />
-    <parent link="head" />
+    <origin xyz="0.086 -0.006 0.012" rpy="0 0 0" />
+    <parent link="head_pitch_link" />
     <child link="corner_raise_r_link" />
-    <axis xyz="1 0 0" />
+    <axis xyz="-1 0 0" />
     <limit lower="-0.35" upper="0.35" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
-  <link name="corner_r">
+  <link name="corner_pull_r_link">
     <inertial>
-      <origin xyz="0.006 0.001 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
-      <mass value="0.000315976352775" />
-      <inertia ixx="1.30367974088e-08" ixy="0" ixz="0" iyy="1.30367974088e-08" iyz="0" izz="2.39913118711e-09" />
+      <origin xyz="0.026 -0.015 0.0005" rpy="1.67046497929 -0.87361015979 -0.952573564689" />
+      <mass value="0.000413241298661" />
+      <inertia ixx="1.85773829542e-08" ixy="0" ixz="0" iyy="1.85773829542e-08" iyz="0" izz="3.95218326819e-09" />
     </inertial>
     <visual name="corner_r">
-      <origin xyz="0.006 0.001 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
+      <origin xyz="0.026 -0.015 0.0005" rpy="1.67046497929 -0.87361015979 -0.952573564689" />
       <geometry>
-        <cylinder radius="0.004" length="0.0156204993518" />
+        <cylinder radius="0.0045" length="0.0156524758425" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="corner_r">
-      <origin xyz="0.012 0.006 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
+      <origin xyz="0.032 -0.01 0.001" rpy="1.67046497929 -0.87361015979 -0.952573564689" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="corner_r">
-      <origin xyz="0 -0.004 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
+      <origin xyz="0.02 -0.02 0" rpy="1.67046497929 -0.87361015979 -0.952573564689" />
       <geometry>
-        <sphere radius="0.004" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="corner_pull_r" type="revolute">
-    <origin xyz="0 0 0" rpy="0 0 0" />
+    <origin xyz="-0.02 -0.01 0" rpy="0 0 0" />
     <parent link="corner_raise_r_link" />
-    <child link="corner_r" />
+    <child link="corner_pull_r_link" />
     <axis xyz="0 0 -1" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
+  <link name="mouth_corner_r" />
+  <joint name="corner_pull_r_link_to_mouth_corner_r" type="fixed">
+    <origin xyz="0.02 -0.02 0" rpy="0 0 0" />
+    <parent link="corner_pull_r_link" />
+    <child link="mouth_corner_r" />
+  </joint>
   <link name="jaw_link">
     <inertial>
-      <origin xyz="0.0355091649695 0 -0.0049816700611" rpy="0 -1.55710397755 3.14159265359" />
-      <mass value="0.0308504398583" />
-      <inertia ixx="1.87272509373e-05" ixy="0" ixz="0" iyy="1.30693863318e-05" iyz="0" izz="8.42212534931e-06" />
+      <origin xyz="0.040593429548 0 -0.0108131409039" rpy="0 -1.55261542676 3.14159265359" />
+      <mass value="0.0264698030621" />
+      <inertia ixx="1.43394367967e-05" ixy="0" ixz="0" iyy="9.77318442288e-06" iyz="0" izz="6.72336694359e-06" />
     </inertial>
     <visual name="jaw">
-      <origin xyz="0.035 0 -0.006" rpy="0 0 0" />
+      <origin xyz="0.04 0 -0.012" rpy="0 0 0" />
       <geometry>
-        <sphere radius="0.0313333333333" />
+        <sphere radius="0.0296666666667" />
       </geometry>
       <material name="cream" />
     </visual>
     <visual name="tongue">
-      <origin xyz="0.04 0 0.004" rpy="0 0 0" />
+      <origin xyz="0.045 0 -0.002" rpy="0 0 0" />
       <geometry>
         <sphere radius="0.0166666666667" />
       </geometry>
@@ -1091,8 +1161,8 @@
     </visual>
   </link>
   <joint name="jaw" type="revolute">
-    <origin xyz="0.04 0 0.012" rpy="0 0 0" />
-    <parent link="head" />
+    <origin xyz="0.035 0 0.012" rpy="0 0 0" />
+    <parent link="head_pitch_link" />
     <child link="jaw_link" />
     <axis xyz="0 1 0" />
     <limit lower="0" upper="0.45" effort="0.3" velocity="10" />
@@ -1100,34 +1170,34 @@
   </joint>
   <link name="lip_lower_l_link">
     <inertial>
-      <origin xyz="0.006 -0.005 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
-      <mass value="0.000234222493092" />
-      <inertia ixx="8.87449134655e-09" ixy="0" ixz="0" iyy="8.87449134655e-09" iyz="0" izz="1.36861183553e-09" />
+      <origin xyz="0.025 0.001 0.0085" rpy="1.62075472252 0.539868879746 0.56611501975" />
+      <mass value="0.000432462622942" />
+      <inertia ixx="3.16854336616e-08" ixy="0" ixz="0" iyy="3.16854336616e-08" iyz="0" izz="3.33102134844e-09" />
     </inertial>
     <visual name="lip_lower_l">
-      <origin xyz="0.006 -0.005 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
+      <origin xyz="0.025 0.001 0.0085" rpy="1.62075472252 0.539868879746 0.56611501975" />
       <geometry>
-        <cylinder radius="0.0035" length="0.0156204993518" />
+        <cylinder radius="0.004" length="0.0233452350599" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_l">
-      <origin xyz="0.012 -0.01 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
+      <origin xyz="0.019 0.011 0.009" rpy="1.62075472252 0.539868879746 0.56611501975" />
       <geometry>
-        <sphere radius="0.0035" />
+        <sphere radius="0.004" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_l">
-      <origin xyz="0 0 0" rpy="-1.57079632679 -0.876058050598 0.876058050598" />
+      <origin xyz="0.031 -0.009 0.008" rpy="1.62075472252 0.539868879746 0.56611501975" />
       <geometry>
-        <sphere radius="0.0035" />
+        <sphere radius="0.004" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="lip_lower_l" type="revolute">
-    <origin xyz="0.058 0.018 0.002" rpy="0 0 0" />
+    <origin xyz="0.04 0.02 -0.01" rpy="0 0 0" />
     <parent link="jaw_link" />
     <child link="lip_lower_l_link" />
     <axis xyz="0 1 0" />
@@ -1136,70 +1206,76 @@
   </joint>
   <link name="lip_lower_c_link">
     <inertial>
-      <origin xyz="0.005 0 0" rpy="-1.57079632679 -0.620249485983 0.620249485983" />
-      <mass value="0.0002525120777" />
-      <inertia ixx="1.09755795169e-08" ixy="0" ixz="0" iyy="1.09755795169e-08" iyz="0" izz="1.48063554125e-09" />
+      <origin xyz="0.029 0 0.008" rpy="1.57079632679 0 0" />
+      <mass value="0.000496214559635" />
+      <inertia ixx="3.08992170112e-08" ixy="0" ixz="0" iyy="3.08992170112e-08" iyz="0" izz="4.79228753555e-09" />
     </inertial>
     <visual name="lip_lower_c">
-      <origin xyz="0.005 0 0" rpy="-1.57079632679 -0.620249485983 0.620249485983" />
+      <origin xyz="0.029 0 0.008" rpy="1.57079632679 0 0" />
       <geometry>
-        <cylinder radius="0.0035" length="0.0172046505341" />
+        <cylinder radius="0.0045" length="0.02" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_c">
-      <origin xyz="0.01 -0.007 0" rpy="-1.57079632679 -0.620249485983 0.620249485983" />
+      <origin xyz="0.029 0.01 0.008" rpy="1.57079632679 0 0" />
       <geometry>
-        <sphere radius="0.0035" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_c">
-      <origin xyz="0 0.007 0" rpy="-1.57079632679 -0.620249485983 0.620249485983" />
+      <origin xyz="0.029 -0.01 0.008" rpy="1.57079632679 0 0" />
       <geometry>
-        <sphere radius="0.0035" />
+        <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="lip_lower_c" type="revolute">
-    <origin xyz="0.068 0 0.002" rpy="0 0 0" />
+    <origin xyz="0.045 0 -0.01" rpy="0 0 0" />
     <parent link="jaw_link" />
     <child link="lip_lower_c_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
     <dynamics damping="0.002" friction="0" />
   </joint>
+  <link name="lip_lower_mid" />
+  <joint name="lip_lower_c_link_to_lip_lower_mid" type="fixed">
+    <origin xyz="0.034 0 0.006" rpy="0 0 0" />
+    <parent link="lip_lower_c_link" />
+    <child link="lip_lower_mid" />
+  </joint>
   <link name="lip_lower_r_link">
     <inertial>
-      <origin xyz="0.006 0.005 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
-      <mass value="0.000234222493092" />
-      <inertia ixx="8.87449134655e-09" ixy="0" ixz="0" iyy="8.87449134655e-09" iyz="0" izz="1.36861183553e-09" />
+      <origin xyz="0.025 -0.001 0.0085" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
+      <mass value="0.000432462622942" />
+      <inertia ixx="3.16854336616e-08" ixy="0" ixz="0" iyy="3.16854336616e-08" iyz="0" izz="3.33102134844e-09" />
     </inertial>
     <visual name="lip_lower_r">
-      <origin xyz="0.006 0.005 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
+      <origin xyz="0.025 -0.001 0.0085" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
       <geometry>
-        <cylinder radius="0.0035" length="0.0156204993518" />
+        <cylinder radius="0.004" length="0.0233452350599" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_r">
-      <origin xyz="0.012 0.01 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
+      <origin xyz="0.019 -0.011 0.009" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
       <geometry>
-        <sphere radius="0.0035" />
+        <sphere radius="0.004" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_r">
-      <origin xyz="0 0 0" rpy="1.57079632679 -0.876058050598 -0.876058050598" />
+      <origin xyz="0.031 0.009 0.008" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
       <geometry>
-        <sphere radius="0.0035" />
+        <sphere radius="0.004" />
       </geometry>
       <material name="lip" />
     </visual>
   </link>
   <joint name="lip_lower_r" type="revolute">
-    <origin xyz="0.058 -0.018 0.002" rpy="0 0 0" />
+    <origin xyz="0.04 -0.02 -0.01" rpy="0 0 0" />
     <parent link="jaw_link" />
     <child link="lip_lower_r_link" />
     <axis xyz="0 1 0" />
@@ -1222,7 +1298,7 @@
   </link>
   <joint name="shoulder_pitch_l" type="revolute">
     <origin xyz="0 0.115 0.2" rpy="0 0 0" />
-    <parent link="chest" />
+    <parent link="torso_roll_link" />
     <child link="shoulder_pitch_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-1" upper="2.6" effort="15" velocity="10" />
@@ -1243,7 +1319,7 @@
     <limit lower="-0.3" upper="1.6" effort="15" velocity="10" />
     <dynamics damping="0.3" friction="0" />
   </joint>
-  <link name="upper_arm_l">
+  <link name="shoulder_yaw_l_link">
     <inertial>
       <origin xyz="0.00208389715832 0 -0.0641317095174" rpy="0.00588634669991 0 1.57079632679" />
       <mass value="0.178301719373" />
@@ -1299,12 +1375,12 @@
   <joint name="shoulder_yaw_l" type="revolute">
     <origin xyz="0 0.015 0" rpy="0 0 0" />
     <parent link="shoulder_roll_l_link" />
-    <child link="upper_arm_l" />
+    <child link="shoulder_yaw_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-1.2" upper="1.2" effort="15" velocity="10" />
     <dynamics damping="0.3" friction="0" />
   </joint>
-  <link name="forearm_l">
+  <link name="elbow_l_link">
     <inertial>
       <origin xyz="0 0 -0.02315746478" rpy="0 0 0" />
       <mass value="0.0815280992718" />
@@ -1359,8 +1435,8 @@
   </link>
   <joint name="elbow_l" type="revolute">
     <origin xyz="0 0 -0.13" rpy="0 0 0" />
-    <parent link="upper_arm_l" />
-    <child link="forearm_l" />
+    <parent link="shoulder_yaw_l_link" />
+    <child link="elbow_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="0" upper="2.3" effort="8" velocity="10" />
     <dynamics damping="0.2" friction="0" />
@@ -1402,7 +1478,7 @@
   </link>
   <joint name="forearm_roll_l" type="revolute">
     <origin xyz="0 0 -0.06" rpy="0 0 0" />
-    <parent link="forearm_l" />
+    <parent link="elbow_l_link" />
     <child link="forearm_roll_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-1.5" upper="1.5" effort="3" velocity="10" />
@@ -1423,7 +1499,7 @@
     <limit lower="-1" upper="1" effort="3" velocity="10" />
     <dynamics damping="0.05" friction="0" />
   </joint>
-  <link name="hand_l">
+  <link name="wrist_yaw_l_link">
     <inertial>
       <origin xyz="0 0 -0.028" rpy="0 0 0" />
       <mass value="0.0151008" />
@@ -1446,18 +1522,18 @@
   <joint name="wrist_yaw_l" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="wrist_pitch_l_link" />
-    <child link="hand_l" />
+    <child link="wrist_yaw_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="-0.6" upper="0.6" effort="3" velocity="10" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="palm_l" />
-  <joint name="hand_l_to_palm_l" type="fixed">
+  <joint name="wrist_yaw_l_link_to_palm_l" type="fixed">
     <origin xyz="0 -0.011 -0.03" rpy="0 1.57079632679 0" />
-    <parent link="hand_l" />
+    <parent link="wrist_yaw_l_link" />
     <child link="palm_l" />
   </joint>
-  <link name="thumb_l_link">
+  <link name="thumb_abduct_l_link">
     <inertial>
       <origin xyz="0.006 -0.003 -0.006" rpy="-0.463647609001 -0.729727656227 0.179853499792" />
       <mass value="0.00106185831691" />
@@ -1487,13 +1563,13 @@
   </link>
   <joint name="thumb_abduct_l" type="revolute">
     <origin xyz="0.022 -0.004 -0.012" rpy="0 0 0" />
-    <parent link="hand_l" />
-    <child link="thumb_l_link" />
+    <parent link="wrist_yaw_l_link" />
+    <child link="thumb_abduct_l_link" />
     <axis xyz="0 0 -1" />
     <limit lower="0" upper="1.2" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="thumb_tip_l_link">
+  <link name="thumb_flex_l_link">
     <inertial>
       <origin xyz="0.003 -0.002 -0.008" rpy="-0.244978663127 -0.348918557301 0.0433881824889" />
       <mass value="0.000866888660217" />
@@ -1541,13 +1617,13 @@
   </link>
   <joint name="thumb_flex_l" type="revolute">
     <origin xyz="0.012 -0.006 -0.012" rpy="0 0 0" />
-    <parent link="thumb_l_link" />
-    <child link="thumb_tip_l_link" />
+    <parent link="thumb_abduct_l_link" />
+    <child link="thumb_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="index_l_link">
+  <link name="index_flex_l_link">
     <inertial>
       <origin xyz="0 0 -0.012" rpy="0 0 0" />
       <mass value="0.00130077643822" />
@@ -1595,13 +1671,13 @@
   </link>
   <joint name="index_flex_l" type="revolute">
     <origin xyz="0.014 0 -0.054" rpy="0 0 0" />
-    <parent link="hand_l" />
-    <child link="index_l_link" />
+    <parent link="wrist_yaw_l_link" />
+    <child link="index_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="index_tip_l_link">
+  <link name="index_curl_l_link">
     <inertial>
       <origin xyz="0 0 -0.009" rpy="0 0 0" />
       <mass value="0.000882159217128" />
@@ -1649,19 +1725,19 @@
   </link>
   <joint name="index_curl_l" type="revolute">
     <origin xyz="0 0 -0.024" rpy="0 0 0" />
-    <parent link="index_l_link" />
-    <child link="index_tip_l_link" />
+    <parent link="index_flex_l_link" />
+    <child link="index_curl_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_tip_l" />
-  <joint name="index_tip_l_link_to_index_tip_l" type="fixed">
+  <joint name="index_curl_l_link_to_index_tip_l" type="fixed">
     <origin xyz="0 0 -0.024" rpy="0 1.57079632679 0" />
-    <parent link="index_tip_l_link" />
+    <parent link="index_curl_l_link" />
     <child link="index_tip_l" />
   </joint>
-  <link name="middle_l_link">
+  <link name="middle_flex_l_link">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0" />
       <mass value="0.00114149769068" />
@@ -1709,13 +1785,13 @@
   </link>
   <joint name="middle_flex_l" type="revolute">
     <origin xyz="0 0 -0.054" rpy="0 0 0" />
-    <parent link="hand_l" />
-    <child link="middle_l_link" />
+    <parent link="wrist_yaw_l_link" />
+    <child link="middle_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="middle_tip_l_link">
+  <link name="middle_curl_l_link">
     <inertial>
       <origin xyz="0 0 -0.008" rpy="0 0 0" />
       <mass value="0.00081430081581" />
@@ -1763,13 +1839,13 @@
   </link>
   <joint name="middle_curl_l" type="revolute">
     <origin xyz="0 0 -0.02" rpy="0 0 0" />
-    <parent link="middle_l_link" />
-    <child link="middle_tip_l_link" />
+    <parent link="middle_flex_l_link" />
+    <child link="middle_curl_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="ring_l_link">
+  <link name="ring_flex_l_link">
     <inertial>
       <origin xyz="0 0 -0.009" rpy="0 0 0" />
       <mass value="0.00106185831691" />
@@ -1817,13 +1893,13 @@
   </link>
   <joint name="ring_flex_l" type="revolute">
     <origin xyz="-0.014 0 -0.054" rpy="0 0 0" />
-    <parent link="hand_l" />
-    <child link="ring_l_link" />
+    <parent link="wrist_yaw_l_link" />
+    <child link="ring_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="ring_tip_l_link">
+  <link name="ring_curl_l_link">
     <inertial>
       <origin xyz="0 0 -0.007" rpy="0 0 0" />
       <mass value="0.000746442414493" />
@@ -1871,8 +1947,8 @@
   </link>
   <joint name="ring_curl_l" type="revolute">
     <origin xyz="0 0 -0.018" rpy="0 0 0" />
-    <parent link="ring_l_link" />
-    <child link="ring_tip_l_link" />
+    <parent link="ring_flex_l_link" />
+    <child link="ring_curl_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
@@ -1893,7 +1969,7 @@
   </link>
   <joint name="shoulder_pitch_r" type="revolute">
     <origin xyz="0 -0.115 0.2" rpy="0 0 0" />
-    <parent link="chest" />
+    <parent link="torso_roll_link" />
     <child link="shoulder_pitch_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-1" upper="2.6" effort="15" velocity="10" />
@@ -1914,7 +1990,7 @@
     <limit lower="-0.3" upper="1.6" effort="15" velocity="10" />
     <dynamics damping="0.3" friction="0" />
   </joint>
-  <link name="upper_arm_r">
+  <link name="shoulder_yaw_r_link">
     <inertial>
       <origin xyz="0.00208389715832 0 -0.0641317095174" rpy="0.00588634669991 0 1.57079632679" />
       <mass value="0.178301719373" />
@@ -1970,12 +2046,12 @@
   <joint name="shoulder_yaw_r" type="revolute">
     <origin xyz="0 -0.015 0" rpy="0 0 0" />
     <parent link="shoulder_roll_r_link" />
-    <child link="upper_arm_r" />
+    <child link="shoulder_yaw_r_link" />
     <axis xyz="0 0 -1" />
     <limit lower="-1.2" upper="1.2" effort="15" velocity="10" />
     <dynamics damping="0.3" friction="0" />
   </joint>
-  <link name="forearm_r">
+  <link name="elbow_r_link">
     <inertial>
       <origin xyz="0 0 -0.02315746478" rpy="0 0 0" />
       <mass value="0.0815280992718" />
@@ -2030,8 +2106,8 @@
   </link>
   <joint name="elbow_r" type="revolute">
     <origin xyz="0 0 -0.13" rpy="0 0 0" />
-    <parent link="upper_arm_r" />
-    <child link="forearm_r" />
+    <parent link="shoulder_yaw_r_link" />
+    <child link="elbow_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="0" upper="2.3" effort="8" velocity="10" />
     <dynamics damping="0.2" friction="0" />
@@ -2073,7 +2149,7 @@
   </link>
   <joint name="forearm_roll_r" type="revolute">
     <origin xyz="0 0 -0.06" rpy="0 0 0" />
-    <parent link="forearm_r" />
+    <parent link="elbow_r_link" />
     <child link="forearm_roll_r_link" />
     <axis xyz="0 0 -1" />
     <limit lower="-1.5" upper="1.5" effort="3" velocity="10" />
@@ -2094,7 +2170,7 @@
     <limit lower="-1" upper="1" effort="3" velocity="10" />
     <dynamics damping="0.05" friction="0" />
   </joint>
-  <link name="hand_r">
+  <link name="wrist_yaw_r_link">
     <inertial>
       <origin xyz="0 0 -0.028" rpy="0 0 0" />
       <mass value="0.0151008" />
@@ -2117,18 +2193,18 @@
   <joint name="wrist_yaw_r" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
     <parent link="wrist_pitch_r_link" />
-    <child link="hand_r" />
+    <child link="wrist_yaw_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.6" upper="0.6" effort="3" velocity="10" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="palm_r" />
-  <joint name="hand_r_to_palm_r" type="fixed">
+  <joint name="wrist_yaw_r_link_to_palm_r" type="fixed">
     <origin xyz="0 0.011 -0.03" rpy="0 1.57079632679 0" />
-    <parent link="hand_r" />
+    <parent link="wrist_yaw_r_link" />
     <child link="palm_r" />
   </joint>
-  <link name="thumb_r_link">
+  <link name="thumb_abduct_r_link">
     <inertial>
       <origin xyz="0.006 0.003 -0.006" rpy="0.463647609001 -0.729727656227 -0.179853499792" />
       <mass value="0.00106185831691" />
@@ -2158,13 +2234,13 @@
   </link>
   <joint name="thumb_abduct_r" type="revolute">
     <origin xyz="0.022 0.004 -0.012" rpy="0 0 0" />
-    <parent link="hand_r" />
-    <child link="thumb_r_link" />
+    <parent link="wrist_yaw_r_link" />
+    <child link="thumb_abduct_r_link" />
     <axis xyz="0 0 1" />
     <limit lower="0" upper="1.2" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="thumb_tip_r_link">
+  <link name="thumb_flex_r_link">
     <inertial>
       <origin xyz="0.003 0.002 -0.008" rpy="0.244978663127 -0.348918557301 -0.0433881824889" />
       <mass value="0.000866888660217" />
@@ -2212,13 +2288,13 @@
   </link>
   <joint name="thumb_flex_r" type="revolute">
     <origin xyz="0.012 0.006 -0.012" rpy="0 0 0" />
-    <parent link="thumb_r_link" />
-    <child link="thumb_tip_r_link" />
+    <parent link="thumb_abduct_r_link" />
+    <child link="thumb_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="index_r_link">
+  <link name="index_flex_r_link">
     <inertial>
       <origin xyz="0 0 -0.012" rpy="0 0 0" />
       <mass value="0.00130077643822" />
@@ -2266,13 +2342,13 @@
   </link>
   <joint name="index_flex_r" type="revolute">
     <origin xyz="0.014 0 -0.054" rpy="0 0 0" />
-    <parent link="hand_r" />
-    <child link="index_r_link" />
+    <parent link="wrist_yaw_r_link" />
+    <child link="index_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="index_tip_r_link">
+  <link name="index_curl_r_link">
     <inertial>
       <origin xyz="0 0 -0.009" rpy="0 0 0" />
       <mass value="0.000882159217128" />
@@ -2320,19 +2396,19 @@
   </link>
   <joint name="index_curl_r" type="revolute">
     <origin xyz="0 0 -0.024" rpy="0 0 0" />
-    <parent link="index_r_link" />
-    <child link="index_tip_r_link" />
+    <parent link="index_flex_r_link" />
+    <child link="index_curl_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_tip_r" />
-  <joint name="index_tip_r_link_to_index_tip_r" type="fixed">
+  <joint name="index_curl_r_link_to_index_tip_r" type="fixed">
     <origin xyz="0 0 -0.024" rpy="0 1.57079632679 0" />
-    <parent link="index_tip_r_link" />
+    <parent link="index_curl_r_link" />
     <child link="index_tip_r" />
   </joint>
-  <link name="middle_r_link">
+  <link name="middle_flex_r_link">
     <inertial>
       <origin xyz="0 0 -0.01" rpy="0 0 0" />
       <mass value="0.00114149769068" />
@@ -2380,13 +2456,13 @@
   </link>
   <joint name="middle_flex_r" type="revolute">
     <origin xyz="0 0 -0.054" rpy="0 0 0" />
-    <parent link="hand_r" />
-    <child link="middle_r_link" />
+    <parent link="wrist_yaw_r_link" />
+    <child link="middle_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="middle_tip_r_link">
+  <link name="middle_curl_r_link">
     <inertial>
       <origin xyz="0 0 -0.008" rpy="0 0 0" />
       <mass value="0.00081430081581" />
@@ -2434,13 +2510,13 @@
   </link>
   <joint name="middle_curl_r" type="revolute">
     <origin xyz="0 0 -0.02" rpy="0 0 0" />
-    <parent link="middle_r_link" />
-    <child link="middle_tip_r_link" />
+    <parent link="middle_flex_r_link" />
+    <child link="middle_curl_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="ring_r_link">
+  <link name="ring_flex_r_link">
     <inertial>
       <origin xyz="0 0 -0.009" rpy="0 0 0" />
       <mass value="0.00106185831691" />
@@ -2488,13 +2564,13 @@
   </link>
   <joint name="ring_flex_r" type="revolute">
     <origin xyz="-0.014 0 -0.054" rpy="0 0 0" />
-    <parent link="hand_r" />
-    <child link="ring_r_link" />
+    <parent link="wrist_yaw_r_link" />
+    <child link="ring_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />
   </joint>
-  <link name="ring_tip_r_link">
+  <link name="ring_curl_r_link">
     <inertial>
       <origin xyz="0 0 -0.007" rpy="0 0 0" />
       <mass value="0.000746442414493" />
@@ -2542,8 +2618,8 @@
   </link>
   <joint name="ring_curl_r" type="revolute">
     <origin xyz="0 0 -0.018" rpy="0 0 0" />
-    <parent link="ring_r_link" />
-    <child link="ring_tip_r_link" />
+    <parent link="ring_flex_r_link" />
+    <child link="ring_curl_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
     <dynamics damping="0.005" friction="0" />

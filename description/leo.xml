@@ -3,9 +3,12 @@
 
        Frame: z up, Leo faces +x, Leo's left is +y. Every joint is a hinge with a range,
        armature and damping, driven by one torque motor. Axes are mirrored on the right side
-       so that equal joint values give a mirror-symmetric pose. Visual geoms are group 2 and
-       collide with nothing; collision geoms are group 3 and touch only the world
-       (contype 1, conaffinity 2), never Leo itself. -->
+       so that equal joint values give a mirror-symmetric pose. Every body with a joint is named
+       `<joint>_link` (the fixed root is `base`); the `home` keyframe is where Leo starts. Face
+       sites (ear tips, brow tips, lid edges, mouth corners, lip middles, nose tip) are the
+       landmarks that expression tests measure; the `face` camera follows the head. Visual
+       geoms are group 2 and collide with nothing; collision geoms are group 3 and touch only
+       the world (contype 1, conaffinity 2), never Leo itself. -->
   <compiler angle="radian" autolimits="true"/>
 
   <option timestep="0.002" integrator="implicitfast"/>
@@ -104,7 +107,7 @@
           <inertial pos="0 0 0.03" mass="0.3" diaginertia="0.0006 0.0006 0.0006"/>
           <joint name="torso_pitch" class="torso" axis="0 1 0" range="-0.3 0.5"/>
           <geom class="visual" name="lower_back" size="0.07 0.09 0.05" pos="-0.01 0 0.04"/>
-          <body name="chest">
+          <body name="torso_roll_link">
             <joint name="torso_roll" class="torso" axis="1 0 0" range="-0.3 0.3"/>
             <geom class="visual" name="chest" size="0.085 0.1 0.13" pos="0 0 0.12"/>
             <geom class="visual" name="belly" size="0.05 0.075 0.09" pos="0.04 0 0.1"
@@ -124,20 +127,20 @@
                   <inertial pos="0 0 0.005" mass="0.05" diaginertia="0.00003 0.00003 0.00003"/>
                   <joint name="neck_roll" class="neck" axis="1 0 0" range="-0.4 0.4"/>
                   <geom class="visual" name="neck_top" size="0.036 0.04 0.015" pos="0 0 0.01"/>
-                  <body name="head" pos="0 0 0.02">
+                  <body name="head_pitch_link" pos="0 0 0.02">
                     <joint name="head_pitch" class="neck" axis="0 1 0" range="-0.5 0.5"/>
                     <geom class="visual" name="skull" size="0.075 0.08 0.072" pos="0.005 0 0.065"/>
                     <geom class="visual" name="cheek_l" size="0.04 0.035 0.035" pos="0.045 0.045 0.035" material="cream"/>
                     <geom class="visual" name="cheek_r" size="0.04 0.035 0.035" pos="0.045 -0.045 0.035" material="cream"/>
                     <geom class="visual" name="forehead_tuft" size="0.03 0.04 0.018" pos="0.04 0 0.125"/>
-                    <geom class="visual" name="muzzle" size="0.04 0.042 0.026" pos="0.075 0 0.028" material="cream"/>
+                    <geom class="visual" name="muzzle" size="0.042 0.044 0.026" pos="0.075 0 0.032" material="cream"/>
                     <geom class="collision" name="head_collision" type="sphere" size="0.08" pos="0.01 0 0.06"/>
                     <site name="head_gaze" pos="0.07 0 0.07"/>
                     <!-- Eyes: pan then tilt; the gaze site's x axis is the line of sight. -->
                     <body name="eye_pan_l_link" pos="0.07 0.033 0.07">
                       <inertial pos="0 0 0" mass="0.004" diaginertia="4e-7 4e-7 4e-7"/>
                       <joint name="eye_pan_l" class="eye" axis="0 0 1" range="-0.7 0.7"/>
-                      <body name="eye_l">
+                      <body name="eye_tilt_l_link">
                         <joint name="eye_tilt_l" class="eye" axis="0 1 0" range="-0.6 0.6"/>
                         <geom class="visual" name="sclera_l" type="sphere" size="0.018" material="sclera"/>
                         <geom class="visual" name="iris_l" size="0.003 0.0105 0.0105" pos="0.0158 0 0" material="iris"/>
@@ -150,7 +153,7 @@
                     <body name="eye_pan_r_link" pos="0.07 -0.033 0.07">
                       <inertial pos="0 0 0" mass="0.004" diaginertia="4e-7 4e-7 4e-7"/>
                       <joint name="eye_pan_r" class="eye" axis="0 0 1" range="-0.7 0.7"/>
-                      <body name="eye_r">
+                      <body name="eye_tilt_r_link">
                         <joint name="eye_tilt_r" class="eye" axis="0 1 0" range="-0.6 0.6"/>
                         <geom class="visual" name="sclera_r" type="sphere" size="0.018" material="sclera"/>
                         <geom class="visual" name="iris_r" size="0.003 0.0105 0.0105" pos="0.0158 0 0" material="iris"/>
@@ -158,113 +161,136 @@
                         <site name="gaze_r" pos="0 0 0"/>
                       </body>
                     </body>
-                    <!-- Eyelids: shells hinged at the eye centre; positive closes. -->
+                    <!-- Eyelids: shells hinged at the eye centre; positive closes. The edge sites
+                         mark where upper and lower lids meet when closed. -->
                     <body name="lid_upper_l_link" pos="0.07 0.033 0.07">
                       <joint name="lid_upper_l" class="lid" axis="0 1 0"/>
                       <geom class="visual" name="lid_upper_l" size="0.012 0.021 0.007" pos="0.004 0 0.0175"/>
+                      <site name="lid_upper_edge_l" pos="0.014 0 0.013"/>
                     </body>
                     <body name="lid_lower_l_link" pos="0.07 0.033 0.07">
                       <joint name="lid_lower_l" class="lid" axis="0 -1 0" range="-0.3 0.8"/>
                       <geom class="visual" name="lid_lower_l" size="0.011 0.02 0.006" pos="0.004 0 -0.0175" material="cream"/>
+                      <site name="lid_lower_edge_l" pos="0.013 0 -0.013"/>
                     </body>
                     <body name="lid_upper_r_link" pos="0.07 -0.033 0.07">
                       <joint name="lid_upper_r" class="lid" axis="0 1 0"/>
                       <geom class="visual" name="lid_upper_r" size="0.012 0.021 0.007" pos="0.004 0 0.0175"/>
+                      <site name="lid_upper_edge_r" pos="0.014 0 0.013"/>
                     </body>
                     <body name="lid_lower_r_link" pos="0.07 -0.033 0.07">
                       <joint name="lid_lower_r" class="lid" axis="0 -1 0" range="-0.3 0.8"/>
                       <geom class="visual" name="lid_lower_r" size="0.011 0.02 0.006" pos="0.004 0 -0.0175" material="cream"/>
+                      <site name="lid_lower_edge_r" pos="0.013 0 -0.013"/>
                     </body>
-                    <!-- Brows: two segments per side, hinged at the brow's middle. -->
+                    <!-- Brows: two segments per side, hinged at the brow's middle; positive raises
+                         the segment's free end (its site). -->
                     <body name="brow_inner_l_link" pos="0.082 0.033 0.097">
-                      <joint name="brow_inner_l" class="brow" axis="1 0 0"/>
+                      <joint name="brow_inner_l" class="brow" axis="-1 0 0"/>
                       <geom class="visual" name="brow_inner_l" type="capsule" size="0.004" fromto="0 0 0 0 -0.018 0" material="dark_fur"/>
+                      <site name="brow_inner_tip_l" pos="0 -0.018 0"/>
                     </body>
                     <body name="brow_outer_l_link" pos="0.082 0.033 0.097">
-                      <joint name="brow_outer_l" class="brow" axis="-1 0 0"/>
+                      <joint name="brow_outer_l" class="brow" axis="1 0 0"/>
                       <geom class="visual" name="brow_outer_l" type="capsule" size="0.004" fromto="0 0 0 -0.004 0.018 0" material="dark_fur"/>
+                      <site name="brow_outer_tip_l" pos="-0.004 0.018 0"/>
                     </body>
                     <body name="brow_inner_r_link" pos="0.082 -0.033 0.097">
-                      <joint name="brow_inner_r" class="brow" axis="-1 0 0"/>
+                      <joint name="brow_inner_r" class="brow" axis="1 0 0"/>
                       <geom class="visual" name="brow_inner_r" type="capsule" size="0.004" fromto="0 0 0 0 0.018 0" material="dark_fur"/>
+                      <site name="brow_inner_tip_r" pos="0 0.018 0"/>
                     </body>
                     <body name="brow_outer_r_link" pos="0.082 -0.033 0.097">
-                      <joint name="brow_outer_r" class="brow" axis="1 0 0"/>
+                      <joint name="brow_outer_r" class="brow" axis="-1 0 0"/>
                       <geom class="visual" name="brow_outer_r" type="capsule" size="0.004" fromto="0 0 0 -0.004 -0.018 0" material="dark_fur"/>
+                      <site name="brow_outer_tip_r" pos="-0.004 -0.018 0"/>
                     </body>
-                    <!-- Ears: very large; yaw swings them fore and aft, positive pitch perks. -->
+                    <!-- Ears: very large. Positive yaw swings the tip forward, positive pitch
+                         raises it (perk); negative values turn it back and down (droop). -->
                     <body name="ear_yaw_l_link" pos="-0.01 0.065 0.115">
                       <inertial pos="0 0 0" mass="0.01" diaginertia="2e-6 2e-6 2e-6"/>
-                      <joint name="ear_yaw_l" class="ear" axis="0 0 1" range="-0.6 0.6"/>
-                      <body name="ear_l">
-                        <joint name="ear_pitch_l" class="ear" axis="-1 0 0" range="-0.9 0.8"/>
-                        <geom class="visual" name="ear_l" size="0.016 0.1 0.04" pos="0 0.095 -0.005" euler="0 0 0"/>
+                      <joint name="ear_yaw_l" class="ear" axis="0 0 -1" range="-0.6 0.6"/>
+                      <body name="ear_pitch_l_link">
+                        <joint name="ear_pitch_l" class="ear" axis="1 0 0" range="-0.9 0.8"/>
+                        <geom class="visual" name="ear_l" size="0.016 0.1 0.04" pos="0 0.095 -0.005"/>
                         <geom class="visual" name="ear_inner_l" size="0.006 0.085 0.03" pos="0.011 0.095 -0.005" material="ear_inner"/>
+                        <site name="ear_tip_l" pos="0 0.19 -0.005"/>
                       </body>
                     </body>
                     <body name="ear_yaw_r_link" pos="-0.01 -0.065 0.115">
                       <inertial pos="0 0 0" mass="0.01" diaginertia="2e-6 2e-6 2e-6"/>
-                      <joint name="ear_yaw_r" class="ear" axis="0 0 -1" range="-0.6 0.6"/>
-                      <body name="ear_r">
-                        <joint name="ear_pitch_r" class="ear" axis="1 0 0" range="-0.9 0.8"/>
+                      <joint name="ear_yaw_r" class="ear" axis="0 0 1" range="-0.6 0.6"/>
+                      <body name="ear_pitch_r_link">
+                        <joint name="ear_pitch_r" class="ear" axis="-1 0 0" range="-0.9 0.8"/>
                         <geom class="visual" name="ear_r" size="0.016 0.1 0.04" pos="0 -0.095 -0.005"/>
                         <geom class="visual" name="ear_inner_r" size="0.006 0.085 0.03" pos="0.011 -0.095 -0.005" material="ear_inner"/>
+                        <site name="ear_tip_r" pos="0 -0.19 -0.005"/>
                       </body>
                     </body>
-                    <!-- Snout: the nose pad wrinkles up. -->
+                    <!-- Snout: the nose pad wrinkles up (positive). -->
                     <body name="snout_link" pos="0.08 0 0.045">
                       <joint name="snout" class="mouth" axis="0 -1 0" range="-0.25 0.25"/>
-                      <geom class="visual" name="snout" size="0.035 0.03 0.018" pos="0.02 0 0" material="cream"/>
-                      <geom class="visual" name="nose" size="0.012 0.017 0.01" pos="0.052 0 0.004" material="nose"/>
+                      <geom class="visual" name="snout" size="0.035 0.03 0.018" pos="0.02 0 0.003" material="cream"/>
+                      <geom class="visual" name="nose" size="0.012 0.017 0.01" pos="0.052 0 0.006" material="nose"/>
+                      <site name="nose_tip" pos="0.064 0 0.006"/>
                     </body>
-                    <!-- Upper lips on the muzzle, hinged at their back edge. -->
-                    <body name="lip_upper_l_link" pos="0.09 0.02 0.022">
+                    <!-- Upper lips along the muzzle's lower rim, hinged well behind it so that a
+                         lip moves several millimetres; positive lifts. -->
+                    <body name="lip_upper_l_link" pos="0.07 0.02 0.035">
                       <joint name="lip_upper_l" class="mouth" axis="0 -1 0"/>
-                      <geom class="visual" name="lip_upper_l" type="capsule" size="0.004" fromto="0 0 0 0.014 -0.012 0" material="lip"/>
+                      <geom class="visual" name="lip_upper_l" type="capsule" size="0.0045" fromto="0.031 -0.009 -0.022 0.019 0.011 -0.02" material="lip"/>
                     </body>
-                    <body name="lip_upper_c_link" pos="0.1 0 0.022">
+                    <body name="lip_upper_c_link" pos="0.075 0 0.035">
                       <joint name="lip_upper_c" class="mouth" axis="0 -1 0"/>
-                      <geom class="visual" name="lip_upper_c" type="capsule" size="0.004" fromto="0 0.008 0 0.012 -0.008 0" material="lip"/>
+                      <geom class="visual" name="lip_upper_c" type="capsule" size="0.005" fromto="0.029 -0.011 -0.022 0.029 0.011 -0.022" material="lip"/>
+                      <site name="lip_upper_mid" pos="0.034 0 -0.022"/>
                     </body>
-                    <body name="lip_upper_r_link" pos="0.09 -0.02 0.022">
+                    <body name="lip_upper_r_link" pos="0.07 -0.02 0.035">
                       <joint name="lip_upper_r" class="mouth" axis="0 -1 0"/>
-                      <geom class="visual" name="lip_upper_r" type="capsule" size="0.004" fromto="0 0 0 0.014 0.012 0" material="lip"/>
+                      <geom class="visual" name="lip_upper_r" type="capsule" size="0.0045" fromto="0.031 0.009 -0.022 0.019 -0.011 -0.02" material="lip"/>
                     </body>
-                    <!-- Mouth corners: raise (smile) then pull back. -->
-                    <body name="corner_raise_l_link" pos="0.085 0.03 0.015">
-                      <joint name="corner_raise_l" class="mouth" axis="-1 0 0" range="-0.35 0.35"/>
-                      <geom class="visual" name="corner_raise_l" type="sphere" size="0.004" pos="0 0.004 0" material="lip"/>
-                      <body name="corner_l">
-                        <joint name="corner_pull_l" class="mouth" axis="0 0 1"/>
-                        <geom class="visual" name="corner_l" type="capsule" size="0.004" fromto="0 0.004 0 0.012 -0.006 0" material="lip"/>
+                    <!-- Mouth corners: raise (positive: up, a smile) about a hinge 3 cm inboard,
+                         then pull (positive: back and out) about a hinge behind and inboard. -->
+                    <body name="corner_raise_l_link" pos="0.086 0.036 0.012">
+                      <inertial pos="0 0 0" mass="0.001" diaginertia="1e-8 1e-8 1e-8"/>
+                      <joint name="corner_raise_l" class="mouth" axis="1 0 0" pos="0 -0.03 0" range="-0.35 0.35"/>
+                      <body name="corner_pull_l_link">
+                        <joint name="corner_pull_l" class="mouth" axis="0 0 1" pos="-0.02 -0.02 0"/>
+                        <geom class="visual" name="corner_l" type="capsule" size="0.0045" fromto="0 0 0 0.012 -0.01 0.001" material="lip"/>
+                        <site name="mouth_corner_l" pos="0 0 0"/>
                       </body>
                     </body>
-                    <body name="corner_raise_r_link" pos="0.085 -0.03 0.015">
-                      <joint name="corner_raise_r" class="mouth" axis="1 0 0" range="-0.35 0.35"/>
-                      <geom class="visual" name="corner_raise_r" type="sphere" size="0.004" pos="0 -0.004 0" material="lip"/>
-                      <body name="corner_r">
-                        <joint name="corner_pull_r" class="mouth" axis="0 0 -1"/>
-                        <geom class="visual" name="corner_r" type="capsule" size="0.004" fromto="0 -0.004 0 0.012 0.006 0" material="lip"/>
+                    <body name="corner_raise_r_link" pos="0.086 -0.036 0.012">
+                      <inertial pos="0 0 0" mass="0.001" diaginertia="1e-8 1e-8 1e-8"/>
+                      <joint name="corner_raise_r" class="mouth" axis="-1 0 0" pos="0 0.03 0" range="-0.35 0.35"/>
+                      <body name="corner_pull_r_link">
+                        <joint name="corner_pull_r" class="mouth" axis="0 0 -1" pos="-0.02 0.02 0"/>
+                        <geom class="visual" name="corner_r" type="capsule" size="0.0045" fromto="0 0 0 0.012 0.01 0.001" material="lip"/>
+                        <site name="mouth_corner_r" pos="0 0 0"/>
                       </body>
                     </body>
-                    <!-- Jaw with the lower lips. -->
-                    <body name="jaw_link" pos="0.04 0 0.012">
+                    <!-- Jaw (positive opens) with the lower lips, hinged like the upper ones;
+                         positive lowers (a pout). -->
+                    <body name="jaw_link" pos="0.035 0 0.012">
                       <joint name="jaw" class="mouth" axis="0 1 0" range="0 0.45"/>
-                      <geom class="visual" name="jaw" size="0.045 0.035 0.014" pos="0.035 0 -0.006" material="cream"/>
-                      <geom class="visual" name="tongue" size="0.025 0.02 0.005" pos="0.04 0 0.004" material="lip"/>
-                      <body name="lip_lower_l_link" pos="0.058 0.018 0.002">
+                      <geom class="visual" name="jaw" size="0.042 0.034 0.013" pos="0.04 0 -0.012" material="cream"/>
+                      <geom class="visual" name="tongue" size="0.025 0.02 0.005" pos="0.045 0 -0.002" material="lip"/>
+                      <body name="lip_lower_l_link" pos="0.04 0.02 -0.01">
                         <joint name="lip_lower_l" class="mouth" axis="0 1 0"/>
-                        <geom class="visual" name="lip_lower_l" type="capsule" size="0.0035" fromto="0 0 0 0.012 -0.01 0" material="lip"/>
+                        <geom class="visual" name="lip_lower_l" type="capsule" size="0.004" fromto="0.031 -0.009 0.008 0.019 0.011 0.009" material="lip"/>
                       </body>
-                      <body name="lip_lower_c_link" pos="0.068 0 0.002">
+                      <body name="lip_lower_c_link" pos="0.045 0 -0.01">
                         <joint name="lip_lower_c" class="mouth" axis="0 1 0"/>
-                        <geom class="visual" name="lip_lower_c" type="capsule" size="0.0035" fromto="0 0.007 0 0.01 -0.007 0" material="lip"/>
+                        <geom class="visual" name="lip_lower_c" type="capsule" size="0.0045" fromto="0.029 -0.01 0.008 0.029 0.01 0.008" material="lip"/>
+                        <site name="lip_lower_mid" pos="0.034 0 0.006"/>
                       </body>
-                      <body name="lip_lower_r_link" pos="0.058 -0.018 0.002">
+                      <body name="lip_lower_r_link" pos="0.04 -0.02 -0.01">
                         <joint name="lip_lower_r" class="mouth" axis="0 1 0"/>
-                        <geom class="visual" name="lip_lower_r" type="capsule" size="0.0035" fromto="0 0 0 0.012 0.01 0" material="lip"/>
+                        <geom class="visual" name="lip_lower_r" type="capsule" size="0.004" fromto="0.031 0.009 0.008 0.019 -0.011 0.009" material="lip"/>
                       </body>
                     </body>
+                    <!-- A close-up of the face from the front, following the head. -->
+                    <camera name="face" pos="0.62 0 0.09" xyaxes="0 1 0 0 0 1" fovy="34"/>
                   </body>
                 </body>
               </body>
@@ -277,12 +303,12 @@
               <body name="shoulder_roll_l_link">
                 <inertial pos="0 0 -0.01" mass="0.08" diaginertia="0.00004 0.00004 0.00004"/>
                 <joint name="shoulder_roll_l" class="shoulder" axis="1 0 0" range="-0.3 1.6"/>
-                <body name="upper_arm_l" pos="0 0.015 0">
+                <body name="shoulder_yaw_l_link" pos="0 0.015 0">
                   <joint name="shoulder_yaw_l" class="shoulder" axis="0 0 1" range="-1.2 1.2"/>
                   <geom class="visual" name="upper_arm_l" type="capsule" size="0.032" fromto="0 0 -0.01 0 0 -0.12"/>
                   <geom class="visual" name="bicep_l" size="0.028 0.022 0.04" pos="0.012 0 -0.06"/>
                   <geom class="collision" name="upper_arm_l_collision" type="capsule" size="0.03" fromto="0 0 -0.02 0 0 -0.115"/>
-                  <body name="forearm_l" pos="0 0 -0.13">
+                  <body name="elbow_l_link" pos="0 0 -0.13">
                     <joint name="elbow_l" class="elbow" axis="0 -1 0" range="0 2.3"/>
                     <geom class="visual" name="elbow_l" type="sphere" size="0.028"/>
                     <geom class="visual" name="forearm_upper_l" type="capsule" size="0.026" fromto="0 0 -0.01 0 0 -0.06"/>
@@ -294,46 +320,46 @@
                       <body name="wrist_pitch_l_link" pos="0 0 -0.06">
                         <inertial pos="0 0 -0.005" mass="0.02" diaginertia="4e-6 4e-6 4e-6"/>
                         <joint name="wrist_pitch_l" class="wrist" axis="0 -1 0" range="-1.0 1.0"/>
-                        <body name="hand_l">
+                        <body name="wrist_yaw_l_link">
                           <joint name="wrist_yaw_l" class="wrist" axis="-1 0 0" range="-0.6 0.6"/>
                           <geom class="visual" name="palm_l" type="box" size="0.022 0.011 0.026" pos="0 0 -0.028" material="skin"/>
                           <geom class="collision" name="palm_l_collision" type="box" size="0.022 0.011 0.026" pos="0 0 -0.028"/>
                           <site name="palm_l" pos="0 -0.011 -0.03" quat="0.7071068 0 0.7071068 0"/>
-                          <body name="thumb_l_link" pos="0.022 -0.004 -0.012">
+                          <body name="thumb_abduct_l_link" pos="0.022 -0.004 -0.012">
                             <joint name="thumb_abduct_l" class="finger" axis="0 0 -1" range="0 1.2"/>
                             <geom class="visual" name="thumb_base_l" type="capsule" size="0.0065" fromto="0 0 0 0.012 -0.006 -0.012" material="skin"/>
-                            <body name="thumb_tip_l_link" pos="0.012 -0.006 -0.012">
+                            <body name="thumb_flex_l_link" pos="0.012 -0.006 -0.012">
                               <joint name="thumb_flex_l" class="finger" axis="-1 0 0"/>
                               <geom class="visual" name="thumb_tip_l" type="capsule" size="0.006" fromto="0 0 0 0.006 -0.004 -0.016" material="skin"/>
                               <geom class="collision" name="thumb_l_collision" type="capsule" size="0.006" fromto="0 0 0 0.006 -0.004 -0.016"/>
                             </body>
                           </body>
-                          <body name="index_l_link" pos="0.014 0 -0.054">
+                          <body name="index_flex_l_link" pos="0.014 0 -0.054">
                             <joint name="index_flex_l" class="finger" axis="-1 0 0"/>
                             <geom class="visual" name="index_base_l" type="capsule" size="0.0065" fromto="0 0 0 0 0 -0.024" material="skin"/>
                             <geom class="collision" name="index_base_l_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.024"/>
-                            <body name="index_tip_l_link" pos="0 0 -0.024">
+                            <body name="index_curl_l_link" pos="0 0 -0.024">
                               <joint name="index_curl_l" class="finger" axis="-1 0 0" range="0 1.5"/>
                               <geom class="visual" name="index_tip_l" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.018" material="skin"/>
                               <geom class="collision" name="index_tip_l_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.018"/>
                               <site name="index_tip_l" pos="0 0 -0.024" quat="0.7071068 0 0.7071068 0"/>
                             </body>
                           </body>
-                          <body name="middle_l_link" pos="0 0 -0.054">
+                          <body name="middle_flex_l_link" pos="0 0 -0.054">
                             <joint name="middle_flex_l" class="finger" axis="-1 0 0"/>
                             <geom class="visual" name="middle_base_l" type="capsule" size="0.0065" fromto="0 0 0 0 0 -0.02" material="skin"/>
                             <geom class="collision" name="middle_base_l_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.02"/>
-                            <body name="middle_tip_l_link" pos="0 0 -0.02">
+                            <body name="middle_curl_l_link" pos="0 0 -0.02">
                               <joint name="middle_curl_l" class="finger" axis="-1 0 0" range="0 1.5"/>
                               <geom class="visual" name="middle_tip_l" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.016" material="skin"/>
                               <geom class="collision" name="middle_tip_l_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.016"/>
                             </body>
                           </body>
-                          <body name="ring_l_link" pos="-0.014 0 -0.054">
+                          <body name="ring_flex_l_link" pos="-0.014 0 -0.054">
                             <joint name="ring_flex_l" class="finger" axis="-1 0 0"/>
                             <geom class="visual" name="ring_base_l" type="capsule" size="0.0065" fromto="0 0 0 0 0 -0.018" material="skin"/>
                             <geom class="collision" name="ring_base_l_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.018"/>
-                            <body name="ring_tip_l_link" pos="0 0 -0.018">
+                            <body name="ring_curl_l_link" pos="0 0 -0.018">
                               <joint name="ring_curl_l" class="finger" axis="-1 0 0" range="0 1.5"/>
                               <geom class="visual" name="ring_tip_l" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.014" material="skin"/>
                               <geom class="collision" name="ring_tip_l_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.014"/>
@@ -354,12 +380,12 @@
               <body name="shoulder_roll_r_link">
                 <inertial pos="0 0 -0.01" mass="0.08" diaginertia="0.00004 0.00004 0.00004"/>
                 <joint name="shoulder_roll_r" class="shoulder" axis="-1 0 0" range="-0.3 1.6"/>
-                <body name="upper_arm_r" pos="0 -0.015 0">
+                <body name="shoulder_yaw_r_link" pos="0 -0.015 0">
                   <joint name="shoulder_yaw_r" class="shoulder" axis="0 0 -1" range="-1.2 1.2"/>
                   <geom class="visual" name="upper_arm_r" type="capsule" size="0.032" fromto="0 0 -0.01 0 0 -0.12"/>
                   <geom class="visual" name="bicep_r" size="0.028 0.022 0.04" pos="0.012 0 -0.06"/>
                   <geom class="collision" name="upper_arm_r_collision" type="capsule" size="0.03" fromto="0 0 -0.02 0 0 -0.115"/>
-                  <body name="forearm_r" pos="0 0 -0.13">
+                  <body name="elbow_r_link" pos="0 0 -0.13">
                     <joint name="elbow_r" class="elbow" axis="0 -1 0" range="0 2.3"/>
                     <geom class="visual" name="elbow_r" type="sphere" size="0.028"/>
                     <geom class="visual" name="forearm_upper_r" type="capsule" size="0.026" fromto="0 0 -0.01 0 0 -0.06"/>
@@ -371,46 +397,46 @@
                       <body name="wrist_pitch_r_link" pos="0 0 -0.06">
                         <inertial pos="0 0 -0.005" mass="0.02" diaginertia="4e-6 4e-6 4e-6"/>
                         <joint name="wrist_pitch_r" class="wrist" axis="0 -1 0" range="-1.0 1.0"/>
-                        <body name="hand_r">
+                        <body name="wrist_yaw_r_link">
                           <joint name="wrist_yaw_r" class="wrist" axis="1 0 0" range="-0.6 0.6"/>
                           <geom class="visual" name="palm_r" type="box" size="0.022 0.011 0.026" pos="0 0 -0.028" material="skin"/>
                           <geom class="collision" name="palm_r_collision" type="box" size="0.022 0.011 0.026" pos="0 0 -0.028"/>
                           <site name="palm_r" pos="0 0.011 -0.03" quat="0.7071068 0 0.7071068 0"/>
-                          <body name="thumb_r_link" pos="0.022 0.004 -0.012">
+                          <body name="thumb_abduct_r_link" pos="0.022 0.004 -0.012">
                             <joint name="thumb_abduct_r" class="finger" axis="0 0 1" range="0 1.2"/>
                             <geom class="visual" name="thumb_base_r" type="capsule" size="0.0065" fromto="0 0 0 0.012 0.006 -0.012" material="skin"/>
-                            <body name="thumb_tip_r_link" pos="0.012 0.006 -0.012">
+                            <body name="thumb_flex_r_link" pos="0.012 0.006 -0.012">
                               <joint name="thumb_flex_r" class="finger" axis="1 0 0"/>
                               <geom class="visual" name="thumb_tip_r" type="capsule" size="0.006" fromto="0 0 0 0.006 0.004 -0.016" material="skin"/>
                               <geom class="collision" name="thumb_r_collision" type="capsule" size="0.006" fromto="0 0 0 0.006 0.004 -0.016"/>
                             </body>
                           </body>
-                          <body name="index_r_link" pos="0.014 0 -0.054">
+                          <body name="index_flex_r_link" pos="0.014 0 -0.054">
                             <joint name="index_flex_r" class="finger" axis="1 0 0"/>
                             <geom class="visual" name="index_base_r" type="capsule" size="0.0065" fromto="0 0 0 0 0 -0.024" material="skin"/>
                             <geom class="collision" name="index_base_r_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.024"/>
-                            <body name="index_tip_r_link" pos="0 0 -0.024">
+                            <body name="index_curl_r_link" pos="0 0 -0.024">
                               <joint name="index_curl_r" class="finger" axis="1 0 0" range="0 1.5"/>
                               <geom class="visual" name="index_tip_r" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.018" material="skin"/>
                               <geom class="collision" name="index_tip_r_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.018"/>
                               <site name="index_tip_r" pos="0 0 -0.024" quat="0.7071068 0 0.7071068 0"/>
                             </body>
                           </body>
-                          <body name="middle_r_link" pos="0 0 -0.054">
+                          <body name="middle_flex_r_link" pos="0 0 -0.054">
                             <joint name="middle_flex_r" class="finger" axis="1 0 0"/>
                             <geom class="visual" name="middle_base_r" type="capsule" size="0.0065" fromto="0 0 0 0 0 -0.02" material="skin"/>
                             <geom class="collision" name="middle_base_r_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.02"/>
-                            <body name="middle_tip_r_link" pos="0 0 -0.02">
+                            <body name="middle_curl_r_link" pos="0 0 -0.02">
                               <joint name="middle_curl_r" class="finger" axis="1 0 0" range="0 1.5"/>
                               <geom class="visual" name="middle_tip_r" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.016" material="skin"/>
                               <geom class="collision" name="middle_tip_r_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.016"/>
                             </body>
                           </body>
-                          <body name="ring_r_link" pos="-0.014 0 -0.054">
+                          <body name="ring_flex_r_link" pos="-0.014 0 -0.054">
                             <joint name="ring_flex_r" class="finger" axis="1 0 0"/>
                             <geom class="visual" name="ring_base_r" type="capsule" size="0.0065" fromto="0 0 0 0 0 -0.018" material="skin"/>
                             <geom class="collision" name="ring_base_r_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.018"/>
-                            <body name="ring_tip_r_link" pos="0 0 -0.018">
+                            <body name="ring_curl_r_link" pos="0 0 -0.018">
                               <joint name="ring_curl_r" class="finger" axis="1 0 0" range="0 1.5"/>
                               <geom class="visual" name="ring_tip_r" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.014" material="skin"/>
                               <geom class="collision" name="ring_tip_r_collision" type="capsule" size="0.006" fromto="0 0 0 0 0 -0.014"/>
@@ -500,7 +526,7 @@
   <keyframe>
     <!-- Hands resting just above the table, eyes on the teacher. Rows: torso and neck; eyes,
          lids, brows, ears; mouth; left arm and hand; right arm and hand. -->
-    <key name="ready"
+    <key name="home"
       qpos="0 0 0 0 0 0 -0.12
         -0.014 -0.196 0.056 -0.196 0 0 0 0 0 0 0 0 0 0.1 0 0.1
         0 0 0 0 0 0 0 0 0 0 0 0

@@ -27,6 +27,7 @@ from leo.scenarios.format import (
     builtin_scenarios,
     load_scenario,
 )
+from leo.sim import faces
 from leo.sim.render import CAMERAS, FrameRenderer, RenderError, check_camera, save_png
 from leo.sim.video import VideoError, VideoRecorder, contact_sheet
 from leo.sim.world import World
@@ -221,6 +222,7 @@ def build_parser() -> argparse.ArgumentParser:
     snap.add_argument("--size", type=FRAME, default="640x480",
                       help=f"WIDTHxHEIGHT, {FRAME} (default: 640x480)")
     snap.set_defaults(run=_snapshot)
+    faces.add_parser(sub)
     return parser
 
 

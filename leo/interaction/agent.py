@@ -356,13 +356,13 @@ class Agent:
         return g.joint_gesture("ears back", self._model, self._qpos, [self._ready(_EARS)])
 
     def _upright(self) -> g.Gesture:
-        """Ears, torso and shoulders back to the ready keyframe, after a lean."""
+        """Ears, torso and shoulders back to the home keyframe, after a lean."""
         pose = self._ready((*_EARS, "torso_pitch", "shoulder_pitch_l", "shoulder_pitch_r"))
         return g.joint_gesture("upright", self._model, self._qpos, [pose])
 
     def _ready(self, joints: tuple[str, ...]) -> dict[str, float]:
-        """The ready keyframe's values of some joints."""
-        ready = self._model.key("ready").qpos
+        """The home keyframe's values of some joints."""
+        ready = self._model.key("home").qpos
         return {j: float(ready[self._model.joint(j).qposadr[0]]) for j in joints}
 
     def _relax(self) -> None:

@@ -8,7 +8,7 @@ from PIL import Image
 
 from leo.errors import LeoError
 
-CAMERAS = ("front", "leo_eye")
+CAMERAS = ("front", "leo_eye", "face")
 
 
 class RenderError(LeoError):

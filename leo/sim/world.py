@@ -82,7 +82,7 @@ class World:
     def __post_init__(self) -> None:
         self.model = build_scene([b.color for b in self.buttons])
         self.data = mujoco.MjData(self.model)
-        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key("ready").id)
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key("home").id)
         if self.leo_state is not None:
             self.data.qpos[:LEO_DOFS] = self.leo_state.qpos
             self.data.qvel[:LEO_DOFS] = self.leo_state.qvel

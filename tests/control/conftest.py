@@ -28,9 +28,9 @@ def dynamics(scene3: mujoco.MjModel) -> Dynamics:
 
 @pytest.fixture
 def ready_data(scene3: mujoco.MjModel) -> mujoco.MjData:
-    """Fresh data of the 3-button scene in the `ready` keyframe, forward computed."""
+    """Fresh data of the 3-button scene in the `home` keyframe, forward computed."""
     data = mujoco.MjData(scene3)
-    mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("ready").id)
+    mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("home").id)
     mujoco.mj_forward(scene3, data)
     return data
 
@@ -51,8 +51,8 @@ def runner5(scene5: mujoco.MjModel):
 
 @pytest.fixture
 def ready5(scene5: mujoco.MjModel) -> mujoco.MjData:
-    """Fresh data of the 5-button scene in the `ready` keyframe, forward computed."""
+    """Fresh data of the 5-button scene in the `home` keyframe, forward computed."""
     data = mujoco.MjData(scene5)
-    mujoco.mj_resetDataKeyframe(scene5, data, scene5.key("ready").id)
+    mujoco.mj_resetDataKeyframe(scene5, data, scene5.key("home").id)
     mujoco.mj_forward(scene5, data)
     return data

@@ -49,9 +49,9 @@ def _sight_error(data: mujoco.MjData, target: np.ndarray) -> float:
 
 @pytest.fixture(scope="module")
 def presses(scene5: mujoco.MjModel, runner5: Runner) -> list[tuple[Run, mujoco.MjData]]:
-    """Every slot pressed in turn from `ready`, the state carried from press to press."""
+    """Every slot pressed in turn from `home`, the state carried from press to press."""
     data = mujoco.MjData(scene5)
-    mujoco.mj_resetDataKeyframe(scene5, data, scene5.key("ready").id)
+    mujoco.mj_resetDataKeyframe(scene5, data, scene5.key("home").id)
     mujoco.mj_forward(scene5, data)
     runs = []
     for i in range(5):
@@ -134,7 +134,7 @@ def test_gaze_reaches_targets_within_0_6_s(
     face = g.teacher_face(ready5)
     targets = [face] + [ready5.site(f"button{i}_cap_top").xpos.copy() for i in range(5)]
     for target in targets:
-        mujoco.mj_resetDataKeyframe(scene5, ready5, scene5.key("ready").id)
+        mujoco.mj_resetDataKeyframe(scene5, ready5, scene5.key("home").id)
         mujoco.mj_forward(scene5, ready5)
         off_before = _sight_error(ready5, target)
         neck_before = ready5.qpos[3:7].copy()

@@ -50,7 +50,7 @@ def fingertip_ik(model, q, target):
 def press(scene3, limits, dynamics):
     """A press of button 2 with the right index finger: above, 9 mm into the cap, back."""
     data = mujoco.MjData(scene3)
-    mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("ready").id)
+    mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("home").id)
     mujoco.mj_forward(scene3, data)
     cap = data.site(f"button{BUTTON}_cap_top").xpos.copy()
     q0 = ready_pose(scene3)

@@ -1,6 +1,6 @@
-"""Computed-torque tracking in physics: full-body, face, ear and composed moves from `ready`.
+"""Computed-torque tracking in physics: full-body, face, ear and composed moves from `home`.
 
-Every move runs in the 3-button scene from the `ready` keyframe; over the whole motion (and a
+Every move runs in the 3-button scene from the `home` keyframe; over the whole motion (and a
 short settle) every joint must track within 0.5 degrees RMS and 2 degrees max, the reference
 must keep each joint's limits, no joint may leave its range, no torque may saturate, and the
 joints a move does not name must hold.
@@ -42,7 +42,7 @@ EARS = [
 
 
 def through(model, limits, changes):
-    """From `ready` through poses (changes from `ready`) and back to `ready`."""
+    """From `home` through poses (changes from `home`) and back to `home`."""
     q0 = ready(model)
     return plan(q0, [pose(model, c) for c in changes] + [q0], limits)
 
@@ -74,9 +74,9 @@ def runner(scene3, dynamics) -> Runner:
 
 @pytest.fixture(scope="module", params=sorted(MOVES))
 def executed(request, scene3, limits, runner):
-    """(reference, log) of each move run from `ready`."""
+    """(reference, log) of each move run from `home`."""
     data = mujoco.MjData(scene3)
-    mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("ready").id)
+    mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("home").id)
     mujoco.mj_forward(scene3, data)
     reference = MOVES[request.param](scene3, limits)
     return reference, runner.run(data, reference, settle=SETTLE)

@@ -8,6 +8,12 @@ from description import LEO_XML
 from description.joints import GROUP_OF, JOINT_GROUPS, JOINT_NAMES
 
 SITES = ("index_tip_l", "index_tip_r", "palm_l", "palm_r", "gaze_l", "gaze_r", "head_gaze")
+FACE_SITES = (
+    "ear_tip_l", "ear_tip_r", "brow_inner_tip_l", "brow_inner_tip_r", "brow_outer_tip_l",
+    "brow_outer_tip_r", "lid_upper_edge_l", "lid_upper_edge_r", "lid_lower_edge_l",
+    "lid_lower_edge_r", "mouth_corner_l", "mouth_corner_r", "lip_upper_mid", "lip_lower_mid",
+    "nose_tip",
+)
 GROUP_SIZES = {
     "torso": 3, "neck": 4, "eyes": 4, "eyelids": 4, "brows": 4, "ears": 4, "mouth": 12,
     "arms": 14, "hands": 16,
@@ -71,11 +77,12 @@ def test_height_is_about_076_m(model: mujoco.MjModel) -> None:
     assert 0.66 < top - bottom < 0.86
 
 
-def test_sites_cameras_and_ready_keyframe(model: mujoco.MjModel) -> None:
-    for site in SITES:
+def test_sites_cameras_and_home_keyframe(model: mujoco.MjModel) -> None:
+    for site in (*SITES, *FACE_SITES):
         assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, site) >= 0, site
-    assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "leo_eye") >= 0
-    key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, "ready")
+    for camera in ("leo_eye", "face"):
+        assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera) >= 0, camera
+    key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, "home")
     assert key >= 0
     q = model.key_qpos[key]
     lo, hi = model.jnt_range.T

@@ -45,7 +45,7 @@ def test_unknown_colour_is_refused() -> None:
 def test_ready_keyframe_loads_in_the_scene() -> None:
     model = build_scene(["red", "green", "blue"])
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     assert np.allclose(data.qpos[65:], 0.0)
     assert data.qpos[model.joint("elbow_l").qposadr[0]] > 1.0
 
@@ -69,7 +69,7 @@ def test_every_slot_is_within_reach_from_above() -> None:
     reach = {}
     for side in "lr":
         shoulder = data.body(f"shoulder_pitch_{side}_link").xpos
-        elbow = data.body(f"forearm_{side}").xpos
+        elbow = data.body(f"elbow_{side}_link").xpos
         wrist = data.body(f"wrist_pitch_{side}_link").xpos
         tip = data.site(f"index_tip_{side}").xpos
         arm = np.linalg.norm(elbow - shoulder) + np.linalg.norm(wrist - elbow)
@@ -132,7 +132,7 @@ def test_scene_is_stable_under_zero_and_random_torques(n: int) -> None:
     """Menagerie's model test: no warnings, no NaN, nothing flies off."""
     model = build_scene(COLORS_5[:n])
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     rng = np.random.default_rng(n)
     lo, hi = model.actuator_ctrlrange.T
     while data.time < 4.0:
@@ -147,7 +147,7 @@ def test_scene_is_stable_under_zero_and_random_torques(n: int) -> None:
 def test_ready_pose_has_the_eyes_on_the_teacher_and_the_hands_over_the_table() -> None:
     model = build_scene(COLORS_5)
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("ready").id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     mujoco.mj_forward(model, data)
     face = data.site("teacher_face").xpos
     for eye in ("gaze_l", "gaze_r"):
