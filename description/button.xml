@@ -4,7 +4,9 @@
        The spring's rest length sits above the joint's upper stop, so the cap rests preloaded
        against the stop and returns there when released. Cap and housing share the world's
        contact bits (contype 2, conaffinity 1), so they never collide with each other, only
-       with Leo. The LED is visual only; leo.world switches its colour. -->
+       with Leo. The LED is a ring on the housing around the cap, visual only: when the button
+       is ON, leo.sim.world switches the ring and the cap to glowing materials, so the state
+       reads at a glance even at 640x480 from across the room. -->
   <compiler angle="radian" autolimits="true"/>
 
   <default>
@@ -13,7 +15,7 @@
       <joint type="slide" axis="0 0 1" range="-0.01 0" stiffness="250" springref="0.004"
         damping="1.5" armature="0.001" solreflimit="0.004 1"/>
       <default class="led">
-        <geom type="sphere" size="0.0095" contype="0" conaffinity="0" group="2"
+        <geom type="cylinder" size="0.027 0.0015" contype="0" conaffinity="0" group="2"
           material="led_off"/>
       </default>
     </default>
@@ -28,10 +30,10 @@
     <body name="button" childclass="button">
       <geom name="housing" type="cylinder" size="0.03 0.009" pos="0 0 0.009" material="housing"
         mass="0.1"/>
-      <geom name="led" class="led" pos="0.022 0 0.017"/>
+      <geom name="led" class="led" pos="0 0 0.0185"/>
       <body name="cap" pos="0 0 0.028">
         <joint name="plunger"/>
-        <geom name="cap" type="cylinder" size="0.017 0.006" mass="0.01" rgba="0.8 0.1 0.1 1"/>
+        <geom name="cap" type="cylinder" size="0.017 0.006" mass="0.01"/>
         <site name="cap_top" pos="0 0 0.006" size="0.003" group="4"/>
       </body>
     </body>

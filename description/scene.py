@@ -34,7 +34,9 @@ COLORS: dict[str, tuple[float, float, float]] = {
     "orange": (0.95, 0.5, 0.08),
     "purple": (0.55, 0.2, 0.75),
 }
-"""Cap colours (RGB) by name; the LED lights in a brighter tint of the same colour."""
+"""Cap colours (RGB) by name; a lit button's cap and LED ring glow in a brighter tint of it."""
+LAMPS = ("led", "cap")
+"""The geoms of a button that change material when it is ON (the LED ring and the cap)."""
 
 
 class SceneError(ValueError):
@@ -94,17 +96,19 @@ def _check_count(n: int) -> None:
         raise SceneError(f"a scene holds {MIN_BUTTONS} to {MAX_BUTTONS} buttons, not {n}")
 
 
-def led_on_material(slot_index: int) -> str:
-    """Name of the material a lit LED of the given slot wears."""
-    return f"button{slot_index}_led_on"
+def lamp_materials(slot_index: int, lamp: str) -> tuple[str, str]:
+    """Names of the OFF and ON materials of one of a slot's ``LAMPS`` (e.g. its cap)."""
+    return f"button{slot_index}_{lamp}_off", f"button{slot_index}_{lamp}_on"
 
 
 def _attach_button(spec: mujoco.MjSpec, slot: ButtonSlot) -> None:
     button = mujoco.MjSpec.from_file(str(BUTTON_XML))
     rgb = COLORS[slot.color]
-    button.geom("cap").rgba = [*rgb, 1.0]
-    lit = [min(1.0, 0.15 + 1.1 * c) for c in rgb]
-    button.add_material(name="led_on", rgba=[*lit, 1.0], emission=0.7, specular=0.5)
+    dim = [0.5 * c for c in rgb]
+    button.add_material(name="cap_off", rgba=[*dim, 1.0], specular=0.3)
+    button.add_material(name="cap_on", rgba=[*rgb, 1.0], emission=1.0, specular=0.0)
+    button.add_material(name="led_on", rgba=[*rgb, 1.0], emission=1.0, specular=0.0)
+    button.geom("cap").material = "cap_off"
     frame = spec.worldbody.add_frame(pos=list(slot.position))
     frame.attach_body(button.body("button"), slot.prefix, "")
 

@@ -177,30 +177,37 @@ def format_table(result: dict) -> str:
     lines = [
         f"Q-learning, {result['runs']} runs each, alpha={result['alpha']}, "
         f"gamma={result['gamma']}, ties broken {result['tie_breaking']}ly",
-        f"{'configuration':<16}{'trials':>20}{'paper':>14}{'actions':>20}{'paper':>14}",
+        f"{'configuration':<16}{'trials':>16}{'paper':>16}{'actions':>16}{'paper':>16}",
     ]
     for config in result["configurations"]:
         name = f"{config['buttons']} (init {'w/ 2' if config['seeded'] else '.5'})"
         paper = config["paper"]
         lines.append(
-            f"{name:<16}{_cell(config['trials']):>20}{_cell(paper['trials']):>14}"
-            f"{_cell(config['actions']):>20}{_cell(paper['actions']):>14}"
+            f"{name:<16}{_cell(config['trials']):>16}{_cell(paper['trials']):>16}"
+            f"{_cell(config['actions']):>16}{_cell(paper['actions']):>16}"
         )
     return "\n".join(lines)
 
 
 def format_sweep(results: list[dict]) -> str:
-    """The sweep as text: mean trials and actions per configuration for each (alpha, gamma)."""
+    """The sweep as text: mean trials and actions per configuration for each (alpha, gamma).
+
+    Every row keeps the header's columns: a pair that did not converge shows "-" in its
+    cells and a numbered note under the table says why.
+    """
     names = [f"{b}{' seeded' if s else ''}" for b, s in CONFIGURATIONS]
-    header = "".join(f"{name + ' trials/acts':>22}" for name in names)
+    header = "".join(f"{name + ' trials':>18}{'acts':>8}" for name in names)
     lines = [f"{'alpha':>6}{'gamma':>7}{header}"]
+    notes = []
     for result in results:
         if result["configurations"] is None:
-            lines.append(f"{result['alpha']:>6}{result['gamma']:>7}   {result['error']}")
-            continue
-        cells = "".join(
-            f"{c['trials']['mean']:>11.1f}{c['actions']['mean']:>11.1f}"
-            for c in result["configurations"]
-        )
+            notes.append(result["error"])
+            cells = "".join(f"{'-':>18}{'-':>8}" for _ in names) + f"  ({len(notes)})"
+        else:
+            cells = "".join(
+                f"{c['trials']['mean']:>18.1f}{c['actions']['mean']:>8.1f}"
+                for c in result["configurations"]
+            )
         lines.append(f"{result['alpha']:>6}{result['gamma']:>7}{cells}")
+    lines += [f"({i}) {note}" for i, note in enumerate(notes, 1)]
     return "\n".join(lines)

@@ -29,7 +29,7 @@ from leo.scenarios.format import (
 )
 from leo.sim import faces
 from leo.sim.render import CAMERAS, FrameRenderer, RenderError, check_camera, save_png
-from leo.sim.video import VideoError, VideoRecorder, contact_sheet
+from leo.sim.video import VideoError, VideoRecorder, contact_sheet, default_times
 from leo.sim.world import World
 
 
@@ -93,7 +93,8 @@ def _teach(args: argparse.Namespace) -> int:
         video = None
         if "--video" in outputs:
             temporary = stack.enter_context(outputs["--video"].staged())
-            video = VideoRecorder(temporary, args.camera, args.size, args.fps)
+            progress = sys.stderr.isatty() and not args.quiet
+            video = VideoRecorder(temporary, args.camera, args.size, args.fps, progress=progress)
             stack.callback(video.close)
         log = (lambda line: None) if args.quiet else (video.print if video else print)
         session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
@@ -109,15 +110,37 @@ def _teach(args: argparse.Namespace) -> int:
         print(f"video: {args.video} ({video.frames} frames)")
     if "--report" in outputs:
         print(f"report: {args.report}")
-    return 0
+    return _goal_check(report) if args.goal_check else 0
+
+
+GOAL_MISSED = 3
+"""The exit status of a `leo teach` run in which a trial missed its ground-truth goal."""
+
+
+def _goal_check(report: dict) -> int:
+    """Say which trials missed their ground-truth goal, or never understood something."""
+    for trial in report["trials"]:
+        for text in trial["not_understood"]:
+            print(f"leo teach: trial {trial['index']}: Leo never understood {text!r}",
+                  file=sys.stderr)
+    missed = [t for t in report["trials"] if t["goal_achieved"] is False]
+    for trial in missed:
+        print(f"leo teach: trial {trial['index']}: the goal of {trial['task']} was not achieved "
+              f"(buttons after: {_layout(trial['buttons_after'])})", file=sys.stderr)
+    return GOAL_MISSED if missed else 0
+
+
+def _layout(buttons: list[dict]) -> str:
+    return ", ".join(f"{b['color']}:{b['state']}" for b in buttons)
 
 
 def _strip(args: argparse.Namespace) -> int:
     check_input("VIDEO", args.video)
     _image_suffix("--out", args.out)
     out = plan_outputs({"--out": args.out}, inputs={"VIDEO": args.video})["--out"]
+    times = args.times if args.times is not None else default_times(Path(args.video))
     with out.staged() as temporary:
-        contact_sheet(Path(args.video), args.times, temporary, args.width)
+        contact_sheet(Path(args.video), times, temporary, args.width)
     print(f"wrote {args.out}")
     return 0
 
@@ -192,7 +215,11 @@ def build_parser() -> argparse.ArgumentParser:
     teach.add_argument("--report", help="write the JSON report here")
     teach.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
                        "merged back into it (locked, atomically) at the end")
-    teach.add_argument("--quiet", action="store_true", help="no transcript on stdout")
+    teach.add_argument("--quiet", action="store_true",
+                       help="no transcript on stdout and no progress bar")
+    teach.add_argument("--no-goal-check", dest="goal_check", action="store_false",
+                       help=f"exit 0 even if a trial misses its ground-truth goal "
+                       f"(by default such a run exits {GOAL_MISSED})")
     teach.set_defaults(run=_teach)
     sub.add_parser("scenarios", help="the built-in scenarios").set_defaults(run=_scenarios)
     ql = sub.add_parser("qlearning", help="the paper's Table II beside ours")
@@ -203,8 +230,9 @@ def build_parser() -> argparse.ArgumentParser:
     strip = sub.add_parser("strip", help="a strip of frames from a video, for the README")
     strip.add_argument("video", help="an .mp4 made by leo teach --video")
     strip.add_argument("--out", required=True, help="image file to write")
-    strip.add_argument("--times", type=TIMES, default="3,8,30,45,58,72",
-                       help=f"seconds of sim time, {TIMES} (default: 3,8,30,45,58,72)")
+    strip.add_argument("--times", type=TIMES, default=None,
+                       help=f"seconds of sim time, {TIMES} (default: six spread evenly "
+                       "over the video)")
     strip.add_argument("--width", type=STRIP_WIDTH, default=320,
                        help=f"width of each frame in pixels, {STRIP_WIDTH} (default: 320)")
     strip.set_defaults(run=_strip)

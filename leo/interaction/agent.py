@@ -128,6 +128,8 @@ class Agent:
         self.perception: Perception | None = None
         self.teacher: TeacherBody | None = None
         self.actions: list[ActionRecord] = []
+        self.not_understood: list[str] = []
+        """The trial's utterances Leo never understood, however often they were repeated."""
         self.feedback_pending = False
 
     # -- the trial's world --------------------------------------------------------------
@@ -138,6 +140,7 @@ class Agent:
         self.perception = Perception(body.world)
         self.teacher = TeacherBody(body.world)
         self.actions = []
+        self.not_understood = []
         self.feedback_pending = False
 
     def beliefs(self) -> dict[str, dict[str, str]]:
@@ -165,6 +168,11 @@ class Agent:
                 self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
                 self.say(f"I can't: {error}")
             break
+        else:
+            self.not_understood.append(utterance.text)
+            self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+            self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
+                     "tries; let's go on.")
         self._teacher.rest()
 
     def say(self, text: str) -> None:
@@ -227,7 +235,8 @@ class Agent:
             self.say(f"I don't see {act.referent.describe()}.")
             return
         before = self.beliefs()
-        self._act(PRIMITIVES[type(act)], button)
+        if _unlit(self._act(PRIMITIVES[type(act)], button)):
+            self.say(f"button {button} did not light")
         if self.learner.teaching is not None:
             action = Action(PRIMITIVES[type(act)], object_id(button))
             self.learner.record_action(action, before, self.beliefs())
@@ -268,12 +277,15 @@ class Agent:
                   f"{describe_goal(execution.hypothesis.describe())}, "
                   f"confidence {execution.confidence:.2f}")
         self.cue("performs", self._ears_back())
+        unlit = None
         while (action := execution.next(self.beliefs())) is not None:
             button = button_of(action.target) if action.target else None
+            if button is not None and button == unlit:
+                self.say(f"button {button} did not light; trying again")
             if execution.tentative and button is not None:
                 self.cue("glances to teacher", self._glance(button))
             if button is not None:
-                self._act(action.name, button)
+                unlit = button if _unlit(self._act(action.name, button)) else None
         for give_up in execution.gave_up:
             self.say(f"I could not do it: {give_up.message}.")
         if teaching is not None:
@@ -299,8 +311,9 @@ class Agent:
 
     # -- acting -------------------------------------------------------------------------
 
-    def _act(self, action: str, button: int) -> None:
-        """Perform a primitive on a button, looking at it (breaking eye contact)."""
+    def _act(self, action: str, button: int) -> ActionRecord | None:
+        """Perform a primitive on a button, looking at it (breaking eye contact); returns its
+        record, or None if it could not be planned."""
         self.cue("breaks eye contact")
         self.cue("looks at object", self._look(button))
         color = self._body.world.buttons[button].color
@@ -310,10 +323,10 @@ class Agent:
             log = self._body.perform([self._gesture(action, button)])
         except ControlError as error:
             self.say(f"I cannot {action} button {button}: {error}")
-            return
+            return None
         if action != "press":
             self.actions.append(ActionRecord(action, button, color))
-            return
+            return self.actions[-1]
         touched = pressed_by_fingertip(log)
         if touched != [button]:
             self.note(f"the fingertip touched buttons {touched}, not only button {button}")
@@ -322,6 +335,7 @@ class Agent:
         self.actions.append(ActionRecord(action, button, color, lit, tuple(touched)))
         state = "ON" if self._body.world.is_on(button) else "OFF"
         self.note(f"button {button} is {state}" + ("" if lit else " (the press did not light)"))
+        return self.actions[-1]
 
     def _gesture(self, action: str, button: int) -> g.Gesture:
         target = self._perception.cap_top(button)
@@ -395,6 +409,11 @@ class Agent:
 
 
 _EARS = ("ear_yaw_l", "ear_pitch_l", "ear_yaw_r", "ear_pitch_r")
+
+
+def _unlit(record: ActionRecord | None) -> bool:
+    """Whether an action was a full press that did not light its button."""
+    return record is not None and record.lit is False
 
 
 def describe_goal(hypothesis: dict) -> str:

@@ -413,6 +413,7 @@ class LiveSession:
             "goal_achieved": None if trial.goal is None else trial.goal.achieved(beliefs),
             "best_hypothesis": None,
             "confidence": None,
+            "not_understood": list(self.agent.not_understood),
         }
         if trial.task is not None and self._learner.knows(trial.task):
             entry["best_hypothesis"] = self._learner.summary(trial.task)["best_hypothesis"]
@@ -441,10 +442,7 @@ class LiveSession:
 
     def _caption(self, event: Event) -> None:
         captions = self.video.captions
-        if event.who == "teacher":
-            captions.teacher = event.text
-        elif event.kind in ("cue", "speech", "action"):
-            captions.leo = event.text
+        captions.show(event)
         task = self._open.task if self._open is not None else None
         if task is not None and self._learner.knows(task):
             hypothesis, confidence = self._learner.best(task)

@@ -1,11 +1,14 @@
 """Offscreen frames of a scene from one of its cameras."""
 
+import warnings
+from functools import cache
 from pathlib import Path
 
 import mujoco
 import numpy as np
 from PIL import Image
 
+import leo
 from leo.errors import LeoError
 
 CAMERAS = ("front", "leo_eye", "face")
@@ -26,6 +29,26 @@ def parse_size(text: str) -> tuple[int, int]:
     return width, height
 
 
+@cache
+def check_gl() -> None:
+    """Fail in one line, naming MUJOCO_GL and what to set, if no OpenGL context can be made."""
+    hint = "set MUJOCO_GL=egl (or osmesa) to render offscreen without a display"
+    if leo.MUJOCO_GL.strip().lower() not in leo.GL_BACKENDS:
+        raise RenderError(f"MUJOCO_GL={leo.MUJOCO_GL!r} is not an OpenGL back end "
+                          f"({', '.join(leo.GL_BACKENDS)}); {hint}")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # glfw warns before it fails
+            context = mujoco.GLContext(16, 16)
+            context.make_current()
+            mujoco.MjrContext(mujoco.MjModel.from_xml_string("<mujoco/>"), 0).free()
+            context.free()
+    except Exception as error:  # each back end fails with its own exception class
+        reason = str(error).splitlines()[0] if str(error) else type(error).__name__
+        raise RenderError(f"MUJOCO_GL={leo.MUJOCO_GL}: cannot make an OpenGL context "
+                          f"({reason}); {hint}") from None
+
+
 def check_camera(camera: str) -> str:
     """The camera name, if the scene has it."""
     if camera not in CAMERAS:
@@ -41,6 +64,7 @@ class FrameRenderer:
     """
 
     def __init__(self, model: mujoco.MjModel, camera: str = "front", size=(640, 480)) -> None:
+        check_gl()
         self.camera = check_camera(camera)
         width, height = size
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)

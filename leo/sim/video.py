@@ -1,15 +1,19 @@
 """Offscreen video of a teaching session, stamped with sim time and burned-in captions.
 
-Frames are taken at a steady rate of sim time (one every ``1/fps`` s, from the session's
-first physics step to its last), so the video's length equals the session's sim time. The
-captions show the teacher's current words, Leo's current cue, the trial, and the best
-hypothesis with its confidence as a bar; the first seconds carry a title card over the
-scene. Encoding is H.264 through imageio-ffmpeg, with a tqdm progress bar on stderr.
+The video opens with a title card (the scenario's name and description over a dimmed still of
+the first frame) that lasts ``TITLE_SECONDS`` before the first sim frame; from then on a frame
+is taken every ``1/fps`` s of sim time, so the rest of the video's length equals the session's
+sim time. The top band shows the trial, a clock that changes every frame, and the best
+hypothesis with its confidence as a bar; the bottom band shows what the teacher said, Leo's
+current cue or action, and Leo's words or questions (held for ``SPEECH_HOLD`` s). Text is set
+in DejaVu Sans when the system has it (else Pillow's own font); a character the font cannot
+draw is shown as "?" rather than as an empty box. Encoding is H.264 through imageio-ffmpeg,
+with a tqdm progress bar on stderr when asked.
 """
 
 import sys
 from collections.abc import Sequence
-from dataclasses import astuple, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 
 import imageio.v2 as imageio
@@ -19,10 +23,20 @@ from PIL import Image, ImageDraw, ImageFont
 from tqdm import tqdm
 
 from leo.errors import LeoError
-from leo.sim.render import FrameRenderer
+from leo.sim.render import FrameRenderer, check_gl
 
-TITLE_SECONDS = 2.5
-"""How long the title card stays over the opening frames (s of sim time)."""
+TITLE_SECONDS = 2.0
+"""Length of the title card, shown before the first sim frame (s of video)."""
+SPEECH_HOLD = 3.0
+"""How long Leo's words or question stay in the bottom band (s of sim time)."""
+FONT_FILES = ("DejaVuSans.ttf", "NotoSans-Regular.ttf")
+"""Fonts tried in turn (Pillow looks them up in the system's font folders)."""
+MISSING = "?"
+"""What a character the font has no glyph for is shown as."""
+
+Font = ImageFont.FreeTypeFont | ImageFont.ImageFont
+Band = tuple[slice, slice, np.ndarray, np.ndarray]
+"""A patch of caption pixels ready to blend into frames (see ``_band``)."""
 
 
 class VideoError(LeoError):
@@ -31,15 +45,84 @@ class VideoError(LeoError):
 
 @dataclass
 class Captions:
-    """What the frames say; the agent updates it as the session goes."""
+    """What the frames say; :meth:`show` updates it from the transcript as the session goes."""
 
     title: str = ""
     subtitle: str = ""
     trial: str = ""
     teacher: str = ""
     leo: str = ""
+    says: str = ""
+    """Leo's last words ("Leo says: ...") or question ("Leo asks: ...")."""
+    says_until: float = 0.0
     hypothesis: str = ""
     confidence: float | None = None
+
+    def show(self, event) -> None:
+        """Take a transcript event (``leo.interaction.agent.Event``) into the captions."""
+        if event.kind == "trial":
+            self.teacher = self.leo = self.says = ""
+        elif event.who == "teacher" and event.kind == "speech":
+            self.teacher = event.text
+        elif event.who == "leo" and event.kind in ("cue", "action"):
+            self.leo = f"[{event.text}]" if event.kind == "cue" else event.text
+        elif event.who == "leo" and event.kind in ("speech", "question"):
+            label = "asks" if event.kind == "question" else "says"
+            self.says = f"Leo {label}: {event.text}"
+            self.says_until = event.time + SPEECH_HOLD
+
+    def bottom_lines(self, time: float) -> list[tuple[str, tuple[int, int, int, int]]]:
+        """The bottom band's lines at a sim time, each with its colour; empty ones left out."""
+        lines = []
+        if self.teacher:
+            lines.append((f"Teacher: {self.teacher}", (255, 230, 150, 255)))
+        if self.leo:
+            lines.append((f"Leo: {self.leo}", (170, 220, 255, 255)))
+        if self.says and time < self.says_until:
+            lines.append((self.says, (255, 255, 255, 255)))
+        return lines
+
+
+def load_font(size: int) -> Font:
+    """The caption font at a pixel size: the first of ``FONT_FILES`` found, else Pillow's."""
+    for name in FONT_FILES:
+        try:
+            return ImageFont.truetype(name, size)
+        except OSError:
+            continue
+    return ImageFont.load_default(size=size)
+
+
+class Typesetter:
+    """Makes text fit a font and a width: unknown glyphs become ``MISSING``, long text is cut
+    with an ellipsis. Every loop ends: each pass removes a character."""
+
+    def __init__(self, font: Font) -> None:
+        self.font = font
+        self._notdef = self._glyph("\U0010fffd")
+        self._known: dict[str, bool] = {}
+
+    def printable(self, text: str) -> str:
+        """The text with every character the font cannot draw replaced by ``MISSING``."""
+        return "".join(c if self._has(c) else MISSING for c in text)
+
+    def fit(self, text: str, room: float) -> str:
+        """The printable text, cut to ``room`` pixels with a trailing "…" ("" if nothing fits)."""
+        text = self.printable(text)
+        if self.font.getlength(text) <= room:
+            return text
+        while text and self.font.getlength(text + "…") > room:
+            text = text[:-1]
+        return text + "…" if text else ""
+
+    def _has(self, char: str) -> bool:
+        if char not in self._known:
+            self._known[char] = char.isspace() or self._glyph(char) != self._notdef
+        return self._known[char]
+
+    def _glyph(self, char: str) -> tuple:
+        mask = self.font.getmask(char)
+        return mask.size, bytes(mask)
 
 
 def check_writable(path: Path) -> None:
@@ -55,7 +138,7 @@ def check_writable(path: Path) -> None:
 
 
 class VideoRecorder:
-    """Renders a frame every ``1/fps`` s of sim time and encodes the video.
+    """Renders a title card, then a frame every ``1/fps`` s of sim time, and encodes the video.
 
     Args:
         path: The .mp4 file to write.
@@ -70,6 +153,7 @@ class VideoRecorder:
     ) -> None:
         if size[0] % 2 or size[1] % 2:
             raise VideoError(f"--size {size[0]}x{size[1]}: H.264 needs an even width and height")
+        check_gl()
         check_writable(path)
         self.path = path
         self.camera = camera
@@ -77,6 +161,9 @@ class VideoRecorder:
         self.fps = fps
         self.captions = Captions()
         self.frames = 0
+        """Frames written, title card included."""
+        self.title_frames = round(TITLE_SECONDS * fps)
+        self._sim_frames = 0
         self._renderer: FrameRenderer | None = None
         self._writer = imageio.get_writer(
             path, fps=fps, codec="libx264", quality=7, macro_block_size=2,
@@ -84,10 +171,13 @@ class VideoRecorder:
             output_params=["-preset", "ultrafast", "-crf", "23"],
         )
         self._progress = tqdm(desc="rendering", unit="frame", leave=False, disable=not progress)
-        self._font = ImageFont.load_default(size=max(12, size[1] // 30))
-        self._big = ImageFont.load_default(size=max(18, size[1] // 14))
-        self._overlay_key: tuple | None = None
-        self._overlay: list[tuple[slice, np.ndarray, np.ndarray]] = []
+        self._text = Typesetter(load_font(max(10, size[1] // 30)))
+        self._big = Typesetter(load_font(max(14, size[1] // 14)))
+        self._line = self._text.font.size + 6
+        self._top_key: tuple | None = None
+        self._top: Band | None = None
+        self._bottom_lines: list | None = None
+        self._bottom: Band | None = None
 
     def use(self, model: mujoco.MjModel) -> None:
         """Film a new trial's scene from here on."""
@@ -97,7 +187,7 @@ class VideoRecorder:
 
     def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Take every frame whose time has come; call after each physics step."""
-        while self.frames / self.fps <= data.time + 1e-9:
+        while self._sim_frames / self.fps <= data.time + 1e-9:
             self._capture(data)
 
     def print(self, line: str) -> None:
@@ -114,84 +204,152 @@ class VideoRecorder:
     def _capture(self, data: mujoco.MjData) -> None:
         assert self._renderer is not None, "use() a model before recording"
         frame = self._renderer.render(data)
-        self._writer.append_data(self._caption(frame, self.frames / self.fps))
+        if self.frames == 0:
+            card = self._title_card(frame)
+            for _ in range(self.title_frames):
+                self._write(card)
+        self._write(self._caption(frame, self._sim_frames / self.fps))
+        self._sim_frames += 1
+
+    def _write(self, frame: np.ndarray) -> None:
+        self._writer.append_data(frame)
         self.frames += 1
         self._progress.update()
 
     def _caption(self, frame: np.ndarray, time: float) -> np.ndarray:
-        """Blend the caption bands into the frame, redrawing them only when they change."""
-        title = time < TITLE_SECONDS
-        key = (astuple(self.captions), title, round(time * 2) / 2)
-        if key != self._overlay_key:
-            self._overlay_key = key
-            self._overlay = self._draw_overlay(frame.shape[1], frame.shape[0], time, title)
-        for rows, premultiplied, keep in self._overlay:
-            band = frame[rows].astype(np.uint16)
-            frame[rows] = ((band * keep + premultiplied) >> 8).astype(np.uint8)
+        """Blend the caption bands into the frame. The clock is drawn every frame, on a patch of
+        its own; the rest of the bands only when what they say changes."""
+        c = self.captions
+        lines = c.bottom_lines(time)
+        top_key = (c.trial, c.hypothesis, c.confidence)
+        if top_key != self._top_key:
+            self._top_key = top_key
+            self._top = _band(self._draw_top(), 0, frame)
+        if lines != self._bottom_lines:
+            self._bottom_lines = lines
+            self._bottom = _band(self._draw_bottom(lines), self.size[1] - self._bottom_h, frame)
+        _blend(frame, self._top)
+        _blend(frame, _band(self._draw_clock(time), 0, frame))
+        _blend(frame, self._bottom)
         return frame
 
-    def _draw_overlay(
-        self, width: int, height: int, time: float, title: bool
-    ) -> list[tuple[slice, np.ndarray, np.ndarray]]:
-        """The overlay as bands of rows: (rows, premultiplied RGB, 256 - alpha), 8-bit fixed
-        point, so blending a frame is two integer operations per pixel."""
-        line = self._font.size + 6
-        bottom = height - 2 * line - 8
-        bands = [slice(0, height)] if title else [slice(0, line + 5), slice(bottom, height)]
-        image = Image.new("RGBA", (width, height), (0, 0, 0, 0))
-        draw = ImageDraw.Draw(image)
-        c = self.captions
-        draw.rectangle((0, 0, width, line + 4), fill=(0, 0, 0, 150))
-        clock = round(time * 2) / 2
-        draw.text((8, 4), f"{c.trial}   t = {clock:5.1f} s", font=self._font, fill="white")
-        if c.hypothesis:
-            self._confidence_bar(draw, width, line, c)
-        draw.rectangle((0, bottom, width, height), fill=(0, 0, 0, 150))
-        draw.text((8, bottom + 4), f"Teacher: {c.teacher}", font=self._font,
-                  fill=(255, 230, 150, 255))
-        draw.text((8, bottom + 4 + line), f"Leo: {c.leo}", font=self._font,
-                  fill=(170, 220, 255, 255))
-        if title:
-            draw.rectangle((0, line + 5, width, bottom - 1), fill=(10, 15, 25, 215))
-            draw.text((width // 2, height // 2 - line), c.title, font=self._big, fill="white",
-                      anchor="mm")
-            draw.text((width // 2, height // 2 + line), c.subtitle, font=self._font,
-                      fill=(220, 220, 220, 255), anchor="mm")
-        overlay = []
-        for rows in bands:
-            pixels = np.asarray(image.crop((0, rows.start, width, rows.stop)), dtype=np.uint16)
-            alpha = pixels[..., 3:] + (pixels[..., 3:] > 0)  # 0..256
-            overlay.append((rows, pixels[..., :3] * alpha, 256 - alpha))
-        return overlay
+    @property
+    def _bottom_h(self) -> int:
+        return 3 * self._line + 8
 
-    def _confidence_bar(self, draw: ImageDraw.ImageDraw, width: int, line: int,
-                        c: Captions) -> None:
-        """The best hypothesis, cut to the room left of its confidence bar, and the bar."""
-        bar_w = width // 6
-        x1 = width - bar_w - 8
-        room = x1 - 16 - self._font.getlength(f"{c.trial}   t = 000.0 s") - 16
-        text = c.hypothesis
-        while text and self._font.getlength(text) > room:
-            text = text[:-2] + "…"
-        draw.text((x1 - 8, 4), text, font=self._font, fill="white", anchor="ra")
+    def _clock_text(self, time: float) -> str:
+        return f"{self._text.printable(self.captions.trial)}   t = {time:6.2f} s".strip()
+
+    def _draw_clock(self, time: float) -> Image.Image:
+        """The trial and the sim time, on a transparent patch over the top band's left end."""
+        text = self._clock_text(time)
+        width = min(self.size[0], int(self._text.font.getlength(text)) + 12)
+        image = Image.new("RGBA", (width, self._line + 5), (0, 0, 0, 0))
+        ImageDraw.Draw(image).text((8, 4), text, font=self._text.font, fill="white")
+        return image
+
+    def _draw_top(self) -> Image.Image:
+        """The top band without its clock: the hypothesis and its confidence bar."""
+        width, c = self.size[0], self.captions
+        image = Image.new("RGBA", (width, self._line + 5), (0, 0, 0, 150))
+        if c.hypothesis:
+            draw = ImageDraw.Draw(image)
+            bar_w = width // 6
+            x1 = width - bar_w - 8
+            clock = self._text.font.getlength(self._clock_text(999.99))
+            room = x1 - 16 - clock - 16
+            draw.text((x1 - 8, 4), self._text.fit(c.hypothesis, room), font=self._text.font,
+                      fill="white", anchor="ra")
+            self._confidence_bar(draw, x1, bar_w, c.confidence)
+        return image
+
+    def _draw_bottom(self, lines: list[tuple[str, tuple[int, int, int, int]]]) -> Image.Image:
+        """Up to three lines: the teacher's words, Leo's cue or action, Leo's words."""
+        width = self.size[0]
+        image = Image.new("RGBA", (width, self._bottom_h), (0, 0, 0, 150))
+        draw = ImageDraw.Draw(image)
+        for i, (text, colour) in enumerate(lines):
+            draw.text((8, 4 + i * self._line), self._text.fit(text, width - 16),
+                      font=self._text.font, fill=colour)
+        return image
+
+    def _confidence_bar(self, draw: ImageDraw.ImageDraw, x1: int, bar_w: int,
+                        confidence: float | None) -> None:
+        line = self._line
         draw.rectangle((x1, 6, x1 + bar_w, line - 2), outline="white")
-        if c.confidence is not None:
-            fill = (90, 200, 90, 255) if c.confidence >= 0.5 else (230, 170, 60, 255)
-            draw.rectangle((x1, 6, x1 + int(bar_w * c.confidence), line - 2), fill=fill)
-            draw.text((x1 + bar_w // 2, line // 2 + 2), f"{c.confidence:.2f}", font=self._font,
-                      fill="white", anchor="mm")
+        if confidence is not None:
+            fill = (90, 200, 90, 255) if confidence >= 0.5 else (230, 170, 60, 255)
+            draw.rectangle((x1, 6, x1 + int(bar_w * confidence), line - 2), fill=fill)
+            draw.text((x1 + bar_w // 2, line // 2 + 2), f"{confidence:.2f}",
+                      font=self._text.font, fill="white", anchor="mm")
+
+    def _title_card(self, frame: np.ndarray) -> np.ndarray:
+        """The scenario's name and description over a dimmed still of the first frame."""
+        width, height = self.size
+        image = Image.fromarray(frame).convert("RGBA")
+        veil = Image.new("RGBA", image.size, (10, 15, 25, 215))
+        image = Image.alpha_composite(image, veil)
+        draw = ImageDraw.Draw(image)
+        c, line = self.captions, self._line
+        draw.text((width // 2, height // 2 - line), self._big.fit(c.title, width - 16),
+                  font=self._big.font, fill="white", anchor="mm")
+        draw.text((width // 2, height // 2 + line), self._text.fit(c.subtitle, width - 16),
+                  font=self._text.font, fill=(220, 220, 220, 255), anchor="mm")
+        return np.asarray(image.convert("RGB"))
+
+
+
+def _band(image: Image.Image, top: int, frame: np.ndarray) -> Band:
+    """A patch of a frame from its top-left corner as (rows, columns, premultiplied RGB,
+    256 - alpha), 8-bit fixed point, so blending is two integer operations per pixel; cut to
+    the frame if it is larger."""
+    top = max(0, top)
+    height = min(image.height, frame.shape[0] - top)
+    image = image.crop((0, 0, min(image.width, frame.shape[1]), height))
+    pixels = np.asarray(image, dtype=np.uint16)
+    alpha = pixels[..., 3:] + (pixels[..., 3:] > 0)  # 0..256
+    return (slice(top, top + image.height), slice(0, image.width), pixels[..., :3] * alpha,
+            256 - alpha)
+
+
+def _blend(frame: np.ndarray, band: Band | None) -> None:
+    if band is None:
+        return
+    rows, columns, premultiplied, keep = band
+    part = frame[rows, columns].astype(np.uint16)
+    frame[rows, columns] = ((part * keep + premultiplied) >> 8).astype(np.uint8)
+
+
+def sim_frame(time: float, fps: float) -> int:
+    """The index of the frame at a sim time in a video made here (after its title card)."""
+    return round(TITLE_SECONDS * fps) + round(time * fps)
+
+
+def default_times(video: Path, count: int = 6) -> list[float]:
+    """``count`` sim times spread evenly inside a video, neither at its first nor last frame."""
+    reader = imageio.get_reader(video)
+    fps = reader.get_meta_data()["fps"]
+    frames = reader.count_frames()
+    reader.close()
+    sim = (frames - round(TITLE_SECONDS * fps) - 1) / fps
+    if sim <= 0:
+        raise VideoError(f"{video}: no sim frames after the title card")
+    return [round(sim * (i + 0.5) / count, 2) for i in range(count)]
 
 
 def contact_sheet(video: Path, times: Sequence[float], out: Path, width: int = 320) -> Path:
-    """A strip of frames of a video at the given times (s), side by side, as one image."""
+    """A strip of frames of a video at the given sim times (s), side by side, as one image."""
     reader = imageio.get_reader(video)
     fps = reader.get_meta_data()["fps"]
     tiles = []
     for t in times:
         try:
-            frame = reader.get_data(round(t * fps))
+            if t < 0:
+                raise IndexError
+            frame = reader.get_data(sim_frame(t, fps))
         except IndexError:
-            raise VideoError(f"{video}: no frame at {t} s") from None
+            reader.close()
+            raise VideoError(f"{video}: no frame at {t} s of sim time") from None
         image = Image.fromarray(frame)
         tiles.append(image.resize((width, width * image.height // image.width)))
     reader.close()

@@ -13,7 +13,7 @@ import mujoco
 import numpy as np
 
 from description.joints import JOINT_NAMES
-from description.scene import PLUNGER_TRAVEL, build_scene, led_on_material
+from description.scene import LAMPS, PLUNGER_TRAVEL, build_scene, lamp_materials
 from leo.scenarios.format import ButtonSpec
 
 PRESS_DEPTH = 0.7
@@ -91,12 +91,7 @@ class World:
         self._plunger_qpos = np.array(
             [self.model.joint(f"button{i}_plunger").qposadr[0] for i in range(len(self.buttons))]
         )
-        self._leds = [self.model.geom(f"button{i}_led").id for i in range(len(self.buttons))]
-        self._led_off = [self.model.geom_matid[g] for g in self._leds]
-        self._led_on = [
-            mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_MATERIAL, led_on_material(i))
-            for i in range(len(self.buttons))
-        ]
+        self._lamps = [self._lamp_geoms(i) for i in range(len(self.buttons))]
         self._latches = [_Latch(on=b.on) for b in self.buttons]
         self.presses: list[PressEvent] = []
         for i in range(len(self.buttons)):
@@ -133,8 +128,17 @@ class World:
         data = self.data
         return LeoState(data.qpos[:LEO_DOFS].copy(), data.qvel[:LEO_DOFS].copy(), data.time)
 
+    def _lamp_geoms(self, button: int) -> list[tuple[int, int, int]]:
+        """(geom, OFF material, ON material) of each of a button's lamps (LED ring, cap)."""
+        material = mujoco.mjtObj.mjOBJ_MATERIAL
+        lamps = []
+        for lamp in LAMPS:
+            off, on = (mujoco.mj_name2id(self.model, material, name)
+                       for name in lamp_materials(button, lamp))
+            lamps.append((self.model.geom(f"button{button}_{lamp}").id, off, on))
+        return lamps
+
     def _show(self, button: int) -> None:
         on = self._latches[button].on
-        self.model.geom_matid[self._leds[button]] = (
-            self._led_on[button] if on else self._led_off[button]
-        )
+        for geom, off_material, on_material in self._lamps[button]:
+            self.model.geom_matid[geom] = on_material if on else off_material

@@ -1,3 +1,5 @@
+import re
+
 import numpy as np
 import pytest
 
@@ -88,3 +90,13 @@ def test_format_table_puts_ours_beside_the_paper(table):
     assert "12.0 (5, 35)" in text and "45.0 (34, 80)" in text
     trials = table["configurations"][0]["trials"]
     assert f"{trials['mean']:5.1f} ({trials['min']}, {trials['max']})" in text
+
+
+def test_the_sweep_table_keeps_its_columns_when_a_pair_does_not_converge(monkeypatch):
+    monkeypatch.setattr(qlearning, "MAX_TRIALS", 200)
+    results = sweep(alphas=(0.5,), gammas=(0.5, 0.95), runs=5)
+    lines = format_sweep(results).splitlines()
+    table, notes = lines[:3], lines[3:]
+    assert len({len(re.sub(r"  \(\d+\)$", "", line)) for line in table}) == 1  # as wide
+    assert table[2].split()[2:8] == ["-"] * 6 and table[2].endswith("(1)")
+    assert notes[0].startswith("(1) ") and "did not converge in 200 trials" in notes[0]

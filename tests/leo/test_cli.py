@@ -1,6 +1,9 @@
 """The `leo` command: its outputs, its stable report keys, and its refusals of bad input."""
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -179,3 +182,64 @@ def test_a_corrupt_task_file_is_refused(tmp_path: Path, capsys: pytest.CaptureFi
     assert main(["teach", "just-do-it", "--tasks", str(tasks), "--quiet"]) == 2
     assert "tasks.json: corrupt, not valid JSON" in capsys.readouterr().err
     assert tasks.read_text() == "{not json"
+
+
+MISSED = """\
+name = "missed"
+description = "the teacher's goal is red ON; Leo is shown green"
+seed = 0
+
+[goals.red-on]
+where = { color = "red" }
+state = "ON"
+
+[[trials]]
+buttons = ["red:OFF", "green:OFF"]
+say = ["Let's learn red-on", "Press the green button", "red-on is done"]
+"""
+
+
+def test_a_missed_goal_exits_3_unless_the_check_is_off(
+    tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    scenario = tmp_path / "missed.toml"
+    scenario.write_text(MISSED)
+    report = tmp_path / "r.json"
+    assert main(["teach", str(scenario), "--quiet", "--report", str(report)]) == 3
+    err = capsys.readouterr().err
+    assert "trial 1: the goal of red-on was not achieved (buttons after: red:OFF, green:ON)" in err
+    assert json.loads(report.read_text())["trials"][0]["goal_achieved"] is False  # still written
+    assert main(["teach", str(scenario), "--quiet", "--no-goal-check"]) == 0
+
+
+def test_no_progress_bar_off_a_terminal_and_a_strip_inside_the_video(
+    tmp_path: Path, capsys: pytest.CaptureFixture
+) -> None:
+    scenario = tmp_path / "short.toml"
+    scenario.write_text(SHORT_SCENARIO)
+    video = tmp_path / "v.mp4"
+    assert main(["teach", str(scenario), "--video", str(video), "--size", "160x120",
+                 "--fps", "5"]) == 0
+    captured = capsys.readouterr()
+    assert "rendering" not in captured.err and "frame/s" not in captured.err
+    assert "teacher  Press the red button" in captured.out
+    strip = tmp_path / "strip.png"
+    assert main(["strip", str(video), "--out", str(strip), "--width", "40"]) == 0
+    assert Image.open(strip).size == (6 * 40, 30)
+    assert main(["strip", str(video), "--out", str(strip), "--times", "999"]) == 2
+    assert "no frame at 999.0 s of sim time" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("backend", ["glfw", "vulkan"])
+def test_a_bad_mujoco_gl_is_reported_in_one_line(backend: str, tmp_path: Path) -> None:
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["MUJOCO_GL"] = backend
+    result = subprocess.run(
+        [sys.executable, "-m", "leo.cli", "snapshot", "--out", str(tmp_path / "x.png")],
+        env=env, capture_output=True, text=True, timeout=120, check=False,
+    )
+    assert result.returncode == 2
+    assert len(result.stderr.splitlines()) == 1, result.stderr
+    assert f"MUJOCO_GL={backend}" in result.stderr.replace("'", "")
+    assert "set MUJOCO_GL=egl" in result.stderr
+    assert not (tmp_path / "x.png").exists()

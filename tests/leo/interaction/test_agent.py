@@ -78,3 +78,14 @@ def test_a_dialog_step_out_of_order_gets_a_shake_not_a_crash(leo) -> None:
     agent.hear(Utterance("buttons-on is done"))  # nothing is being taught
     assert "shakes head" in _cues(events)
     assert any(e.kind == "speech" and e.text.startswith("I can't: ") for e in events)
+
+
+def test_an_utterance_never_understood_ends_with_leo_saying_so(leo) -> None:
+    agent, events = leo
+    agent.hear(Utterance("Do it"))
+    teacher = [e.text for e in events if e.who == "teacher"]
+    assert teacher == ["Do it"] * 5
+    assert _cues(events).count("hand to ear") == 5
+    said = [e.text for e in events if e.who == "leo" and e.kind == "speech"]
+    assert said == ["I did not understand 'Do it', even after 5 tries; let's go on."]
+    assert agent.not_understood == ["Do it"] and agent.actions == []

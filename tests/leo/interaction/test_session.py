@@ -68,6 +68,8 @@ def test_fig2_trial_4_completes_a_partly_done_state_and_retries_the_failed_press
     assert done[1] == (first[0], True)  # ... and the same button is pressed again
     assert states(trial["buttons_after"]) == ["ON", "ON", "ON"]
     assert trial["goal_achieved"] is True
+    assert f"button {first[0]} did not light; trying again" in spoken("fig2-buttons-on", "leo")
+    assert all(t["not_understood"] == [] for t in report("fig2-buttons-on")["trials"])
 
 
 def test_fig2_confidence_rises_with_each_example() -> None:

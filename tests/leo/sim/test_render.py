@@ -1,5 +1,6 @@
 """Offscreen frames and the checks of their arguments."""
 
+import numpy as np
 import pytest
 
 from leo.scenarios.format import ButtonSpec
@@ -32,3 +33,33 @@ def test_frames_have_the_asked_size_and_show_the_scene(camera: str) -> None:
     renderer.close()
     assert frame.shape == (120, 160, 3)
     assert frame.std() > 10
+
+
+def test_a_lit_button_reads_at_640x480_from_the_front_camera() -> None:
+    """The LED ring and the cap glow: at least 30 pixels change between OFF and ON."""
+    frames = []
+    for state in ("OFF", "ON"):
+        world = World((ButtonSpec("green", state), ButtonSpec("red", "OFF")))
+        renderer = FrameRenderer(world.model, "front", (640, 480))
+        frames.append(renderer.render(world.data).astype(int))
+        renderer.close()
+    changed = np.abs(frames[1] - frames[0]).max(axis=2) > 60
+    assert changed.sum() >= 30
+    rows, cols = np.nonzero(changed)
+    assert np.ptp(rows) < 40 and np.ptp(cols) < 40  # all of it at the one button
+    assert frames[1][changed].mean() > frames[0][changed].mean() + 60  # brighter when ON
+
+
+def test_the_front_camera_shows_leo_the_buttons_and_the_teacher() -> None:
+    world = World((ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF"), ButtonSpec("blue", "ON")))
+    model, data = world.model, world.data
+    cam = model.camera("front").id
+    rot = data.cam_xmat[cam].reshape(3, 3)
+    half_y = np.tan(np.radians(model.cam_fovy[cam]) / 2)
+    points = [data.site("head_gaze").xpos, data.site("teacher_face").xpos,
+              data.site("teacher_fingertip").xpos,
+              *(data.site(f"button{i}_cap_top").xpos for i in range(3))]
+    for point in points:
+        x, y, z = rot.T @ (point - data.cam_xpos[cam])
+        assert z < 0  # in front of the camera
+        assert abs(y / -z) < 0.85 * half_y and abs(x / -z) < 0.9 * half_y * 4 / 3
