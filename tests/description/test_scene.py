@@ -5,10 +5,12 @@ import numpy as np
 import pytest
 
 from description.scene import (
+    LAMPS,
     PLUNGER_TRAVEL,
     SceneError,
     build_scene,
     build_spec,
+    lamp_materials,
 )
 
 COLORS_5 = ["red", "green", "blue", "yellow", "red"]
@@ -27,8 +29,21 @@ def test_slots_run_from_leos_left_to_right(n: int) -> None:
 
 def test_duplicate_colours_and_cap_colour() -> None:
     model = build_scene(["red", "red", "blue"])
-    assert np.allclose(model.geom("button0_cap").rgba, model.geom("button1_cap").rgba)
-    assert not np.allclose(model.geom("button0_cap").rgba, model.geom("button2_cap").rgba)
+
+    def cap_rgba(i: int) -> np.ndarray:
+        return model.mat_rgba[model.geom_matid[model.geom(f"button{i}_cap").id]]
+
+    assert np.allclose(cap_rgba(0), cap_rgba(1))
+    assert not np.allclose(cap_rgba(0), cap_rgba(2))
+
+
+def test_a_lit_buttons_cap_and_led_glow_in_its_colour() -> None:
+    model = build_scene(["red", "green"])
+    for lamp in LAMPS:
+        off, on = (model.material(name) for name in lamp_materials(0, lamp))
+        assert on.emission[0] == 1.0 and off.emission[0] == 0.0
+        assert np.argmax(on.rgba[:3]) == 0  # red when lit, not washed out to white
+        assert on.rgba[:3].sum() > 1.5 * off.rgba[:3].sum()
 
 
 @pytest.mark.parametrize("colors", [["red"], ["red"] * 6])
