@@ -11,7 +11,7 @@ from PIL import Image
 import leo
 from leo.errors import LeoError
 
-CAMERAS = ("front", "leo_eye", "face")
+CAMERAS = ("room", "front", "leo_eye", "face")
 
 
 class RenderError(LeoError):

@@ -35,12 +35,12 @@ def test_frames_have_the_asked_size_and_show_the_scene(camera: str) -> None:
     assert frame.std() > 10
 
 
-def test_a_lit_button_reads_at_640x480_from_the_front_camera() -> None:
+def test_a_lit_button_reads_at_640x480_from_the_video_camera() -> None:
     """The LED ring and the cap glow: at least 30 pixels change between OFF and ON."""
     frames = []
     for state in ("OFF", "ON"):
         world = World((ButtonSpec("green", state), ButtonSpec("red", "OFF")))
-        renderer = FrameRenderer(world.model, "front", (640, 480))
+        renderer = FrameRenderer(world.model, "room", (640, 480))
         frames.append(renderer.render(world.data).astype(int))
         renderer.close()
     changed = np.abs(frames[1] - frames[0]).max(axis=2) > 60
@@ -50,10 +50,10 @@ def test_a_lit_button_reads_at_640x480_from_the_front_camera() -> None:
     assert frames[1][changed].mean() > frames[0][changed].mean() + 60  # brighter when ON
 
 
-def test_the_front_camera_shows_leo_the_buttons_and_the_teacher() -> None:
+def test_the_room_camera_shows_leo_the_buttons_and_the_teacher() -> None:
     world = World((ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF"), ButtonSpec("blue", "ON")))
     model, data = world.model, world.data
-    cam = model.camera("front").id
+    cam = model.camera("room").id
     rot = data.cam_xmat[cam].reshape(3, 3)
     half_y = np.tan(np.radians(model.cam_fovy[cam]) / 2)
     points = [data.site("head_gaze").xpos, data.site("teacher_face").xpos,
