@@ -20,19 +20,13 @@ import numpy as np
 
 from control.errors import InvalidTargetError, UnreachableTargetError
 from description import LEO_XML
-from description.joints import GROUP_OF, JOINT_NAMES, arm_joints
+from description.joints import GROUP_OF, JOINT_NAMES, arm_joints, group_limits
 from description.scene import PLUNGER_TRAVEL, build_scene
 
 SOLVERS = ("daqp", "osqp", "quadprog")
 """QP back ends the IK accepts."""
 DEFAULT_SOLVER = "daqp"
 """The fastest solver on the press task set (`bench_ik`)."""
-
-IK_SPEED: dict[str, float] = {
-    "torso": 1.0, "neck": 3.0, "eyes": 8.0, "eyelids": 8.0, "brows": 8.0, "ears": 6.0,
-    "mouth": 8.0, "arms": 4.0, "hands": 6.0,
-}
-"""Per-group joint speed (rad/s) bounding each IK step; keeps steps small and the path smooth."""
 
 COLLISION_GEOM_GROUP = 3
 """Geom group of the collision geoms, Leo's and the world's."""
@@ -176,7 +170,8 @@ class IKOptions:
 
     solver: str = DEFAULT_SOLVER
     dt: float = 0.02
-    """Pseudo-time of one IK tick (s); with `IK_SPEED` it bounds the step per tick."""
+    """Pseudo-time of one IK tick (s); with the joints' velocity limits it bounds the step per
+    tick (0.03 rad for an arm joint, 0.16 for an eye: the eyes lead a gaze)."""
     damping: float = 1e-3
     posture_cost: float = 1e-2
     max_ticks: int = 300
@@ -316,7 +311,7 @@ class IK:
         self.configuration = mink.Configuration(model, self.reduced.reduce(qpos))
         self.posture = mink.PostureTask(model, cost=self.options.posture_cost)
         self.posture.set_target_from_configuration(self.configuration)
-        speeds = {j: IK_SPEED[GROUP_OF[j]] for j in self.reduced.joints}
+        speeds = {j: group_limits(j).velocity for j in self.reduced.joints}
         self.limits: list[mink.Limit] = [
             mink.ConfigurationLimit(model),
             mink.VelocityLimit(model, speeds),

@@ -1,8 +1,8 @@
-"""Per-group velocity, acceleration and jerk limits for Leo's 65 hinges.
+"""Leo's 65 hinges' limits as arrays for the planners: ranges, velocity, acceleration, jerk.
 
-The limits shape every trajectory: the face moves fast (eyes fastest, for saccades), the neck
-moderately fast, arms and hands moderately, the heavy torso slowly. Arrays are in MuJoCo joint
-order (Leo's hinges are always the model's first 65 joints, qpos and qvel addresses 0..64).
+The values come from the one joint table (`description.joints`: the groups' kinematic limits,
+the MJCF's ranges). Arrays are in MuJoCo joint order (Leo's hinges are always the model's first
+65 joints, qpos and qvel addresses 0..64).
 """
 
 from collections.abc import Sequence
@@ -12,33 +12,12 @@ import mujoco
 import numpy as np
 
 from control.errors import LimitsError
-from description.joints import GROUP_OF, JOINT_NAMES
+from description.joints import GROUP_LIMITS, GROUP_OF, JOINT_NAMES, GroupLimits, group_limits
+
+__all__ = ["GROUP_LIMITS", "N_JOINTS", "GroupLimits", "Limits", "joint_limits", "leo_joint_names"]
 
 N_JOINTS = len(JOINT_NAMES)
 """Leo's actuated hinges."""
-
-
-@dataclass(frozen=True)
-class GroupLimits:
-    """Kinematic limits shared by the joints of one group (rad/s, rad/s^2, rad/s^3)."""
-
-    velocity: float
-    acceleration: float
-    jerk: float
-
-
-GROUP_LIMITS: dict[str, GroupLimits] = {
-    "eyes": GroupLimits(velocity=8.0, acceleration=200.0, jerk=8000.0),
-    "eyelids": GroupLimits(velocity=10.0, acceleration=300.0, jerk=12000.0),
-    "brows": GroupLimits(velocity=5.0, acceleration=100.0, jerk=3000.0),
-    "mouth": GroupLimits(velocity=5.0, acceleration=100.0, jerk=3000.0),
-    "ears": GroupLimits(velocity=5.0, acceleration=80.0, jerk=2000.0),
-    "neck": GroupLimits(velocity=2.5, acceleration=20.0, jerk=300.0),
-    "arms": GroupLimits(velocity=1.5, acceleration=8.0, jerk=80.0),
-    "hands": GroupLimits(velocity=3.0, acceleration=30.0, jerk=600.0),
-    "torso": GroupLimits(velocity=0.6, acceleration=2.0, jerk=15.0),
-}
-"""Limits by joint group (`description.joints.JOINT_GROUPS`)."""
 
 
 @dataclass(frozen=True)
@@ -118,7 +97,7 @@ def leo_joint_names(model: mujoco.MjModel) -> tuple[str, ...]:
 def joint_limits(model: mujoco.MjModel) -> Limits:
     """Limits of Leo's 65 hinges in MuJoCo joint order: the model's ranges, the group limits."""
     names = leo_joint_names(model)
-    groups = [GROUP_LIMITS[GROUP_OF[n]] for n in names]
+    groups = [group_limits(n) for n in names]
     return Limits(
         names=names,
         joints=np.arange(N_JOINTS),

@@ -1,4 +1,13 @@
-"""Leo's joint table: the 65 actuated hinges by group, as in the DESIGN."""
+"""Leo's joint table: the 65 actuated hinges by group, and the kinematic limits of each group.
+
+This is the one source of Leo's joint limits. Position ranges are each joint's `range` in
+`leo.xml` (per joint, as MuJoCo and Menagerie keep them); velocity, acceleration and jerk are
+per group here. `control.limits.joint_limits` joins the two for the planners: the IK bounds its
+steps by the velocities and ruckig uses all three; the URDF export writes the velocities.
+Effort limits are the actuators' `forcerange` in `leo.xml`.
+"""
+
+from dataclasses import dataclass
 
 SIDES = ("l", "r")
 
@@ -48,3 +57,37 @@ def arm_joints(side: str) -> tuple[str, ...]:
 def hand_joints(side: str) -> tuple[str, ...]:
     """The finger joints of one side ("l" or "r")."""
     return tuple(j for j in JOINT_GROUPS["hands"] if j.endswith(f"_{side}"))
+
+
+@dataclass(frozen=True)
+class GroupLimits:
+    """Kinematic limits shared by the joints of one group (rad/s, rad/s^2, rad/s^3)."""
+
+    velocity: float
+    acceleration: float
+    jerk: float
+
+
+GROUP_LIMITS: dict[str, GroupLimits] = {
+    "eyes": GroupLimits(velocity=8.0, acceleration=200.0, jerk=8000.0),
+    "eyelids": GroupLimits(velocity=10.0, acceleration=300.0, jerk=12000.0),
+    "brows": GroupLimits(velocity=5.0, acceleration=100.0, jerk=3000.0),
+    "mouth": GroupLimits(velocity=5.0, acceleration=100.0, jerk=3000.0),
+    "ears": GroupLimits(velocity=5.0, acceleration=80.0, jerk=2000.0),
+    "neck": GroupLimits(velocity=2.5, acceleration=20.0, jerk=300.0),
+    "arms": GroupLimits(velocity=1.5, acceleration=8.0, jerk=80.0),
+    "hands": GroupLimits(velocity=3.0, acceleration=30.0, jerk=600.0),
+    "torso": GroupLimits(velocity=0.6, acceleration=2.0, jerk=15.0),
+}
+"""Limits by joint group: the face moves fast (eyes fastest, for saccades: human saccades peak
+at 400-700 deg/s), the neck moderately, arms and hands moderately, the heavy torso slowly."""
+
+
+def group_limits(joint: str) -> GroupLimits:
+    """The kinematic limits of one of Leo's joints."""
+    return GROUP_LIMITS[GROUP_OF[joint]]
+
+
+def velocity_limits() -> dict[str, float]:
+    """Each joint's speed limit (rad/s), by name."""
+    return {j: group_limits(j).velocity for j in JOINT_NAMES}

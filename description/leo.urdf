@@ -168,7 +168,7 @@
     <parent link="base" />
     <child link="torso_yaw_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-0.6" upper="0.6" effort="30" velocity="10" />
+    <limit lower="-0.6" upper="0.6" effort="30" velocity="0.6" />
     <dynamics damping="2" friction="0" />
   </joint>
   <link name="torso_pitch_link">
@@ -190,7 +190,7 @@
     <parent link="torso_yaw_link" />
     <child link="torso_pitch_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.3" upper="0.5" effort="30" velocity="10" />
+    <limit lower="-0.3" upper="0.5" effort="30" velocity="0.6" />
     <dynamics damping="2" friction="0" />
   </joint>
   <link name="torso_roll_link">
@@ -237,7 +237,7 @@
     <parent link="torso_pitch_link" />
     <child link="torso_roll_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.3" upper="0.3" effort="30" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="30" velocity="0.6" />
     <dynamics damping="2" friction="0" />
   </joint>
   <link name="neck_yaw_link">
@@ -259,7 +259,7 @@
     <parent link="torso_roll_link" />
     <child link="neck_yaw_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-1.2" upper="1.2" effort="8" velocity="10" />
+    <limit lower="-1.2" upper="1.2" effort="8" velocity="2.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="neck_pitch_link">
@@ -295,7 +295,7 @@
     <parent link="neck_yaw_link" />
     <child link="neck_pitch_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.5" upper="0.6" effort="8" velocity="10" />
+    <limit lower="-0.5" upper="0.6" effort="8" velocity="2.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="neck_roll_link">
@@ -317,7 +317,7 @@
     <parent link="neck_pitch_link" />
     <child link="neck_roll_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="8" velocity="10" />
+    <limit lower="-0.4" upper="0.4" effort="8" velocity="2.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="head_pitch_link">
@@ -373,7 +373,7 @@
     <parent link="neck_roll_link" />
     <child link="head_pitch_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.5" upper="0.5" effort="8" velocity="10" />
+    <limit lower="-0.5" upper="0.5" effort="8" velocity="2.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="head_gaze" />
@@ -394,7 +394,7 @@
     <parent link="head_pitch_link" />
     <child link="eye_pan_l_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-0.7" upper="0.7" effort="0.3" velocity="10" />
+    <limit lower="-0.7" upper="0.7" effort="0.3" velocity="8" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="eye_tilt_l_link">
@@ -430,7 +430,7 @@
     <parent link="eye_pan_l_link" />
     <child link="eye_tilt_l_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.6" upper="0.6" effort="0.3" velocity="10" />
+    <limit lower="-0.6" upper="0.6" effort="0.3" velocity="8" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="gaze_l" />
@@ -451,7 +451,7 @@
     <parent link="head_pitch_link" />
     <child link="eye_pan_r_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-0.7" upper="0.7" effort="0.3" velocity="10" />
+    <limit lower="-0.7" upper="0.7" effort="0.3" velocity="8" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="eye_tilt_r_link">
@@ -487,7 +487,7 @@
     <parent link="eye_pan_r_link" />
     <child link="eye_tilt_r_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.6" upper="0.6" effort="0.3" velocity="10" />
+    <limit lower="-0.6" upper="0.6" effort="0.3" velocity="8" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="gaze_r" />
@@ -641,7 +641,7 @@
     <parent link="head_pitch_link" />
     <child link="brow_inner_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
+    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_inner_tip_l" />
@@ -683,7 +683,7 @@
     <parent link="head_pitch_link" />
     <child link="brow_outer_l_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
+    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_outer_tip_l" />
@@ -725,7 +725,7 @@
     <parent link="head_pitch_link" />
     <child link="brow_inner_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
+    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_inner_tip_r" />
@@ -767,7 +767,7 @@
     <parent link="head_pitch_link" />
     <child link="brow_outer_r_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="10" />
+    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_outer_tip_r" />
@@ -788,7 +788,7 @@
     <parent link="head_pitch_link" />
     <child link="ear_yaw_l_link" />
     <axis xyz="0 0 -1" />
-    <limit lower="-0.6" upper="0.6" effort="1" velocity="10" />
+    <limit lower="-0.6" upper="0.6" effort="1" velocity="5" />
     <dynamics damping="0.01" friction="0" />
   </joint>
   <link name="ear_pitch_l_link">
@@ -817,7 +817,7 @@
     <parent link="ear_yaw_l_link" />
     <child link="ear_pitch_l_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.9" upper="0.8" effort="1" velocity="10" />
+    <limit lower="-0.9" upper="0.8" effort="1" velocity="5" />
     <dynamics damping="0.01" friction="0" />
   </joint>
   <link name="ear_tip_l" />
@@ -838,7 +838,7 @@
     <parent link="head_pitch_link" />
     <child link="ear_yaw_r_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-0.6" upper="0.6" effort="1" velocity="10" />
+    <limit lower="-0.6" upper="0.6" effort="1" velocity="5" />
     <dynamics damping="0.01" friction="0" />
   </joint>
   <link name="ear_pitch_r_link">
@@ -867,7 +867,7 @@
     <parent link="ear_yaw_r_link" />
     <child link="ear_pitch_r_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.9" upper="0.8" effort="1" velocity="10" />
+    <limit lower="-0.9" upper="0.8" effort="1" velocity="5" />
     <dynamics damping="0.01" friction="0" />
   </joint>
   <link name="ear_tip_r" />
@@ -902,7 +902,7 @@
     <parent link="head_pitch_link" />
     <child link="snout_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.25" upper="0.25" effort="0.3" velocity="10" />
+    <limit lower="-0.25" upper="0.25" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="nose_tip" />
@@ -944,7 +944,7 @@
     <parent link="head_pitch_link" />
     <child link="lip_upper_l_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="lip_upper_c_link">
@@ -980,7 +980,7 @@
     <parent link="head_pitch_link" />
     <child link="lip_upper_c_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="lip_upper_mid" />
@@ -1022,7 +1022,7 @@
     <parent link="head_pitch_link" />
     <child link="lip_upper_r_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="corner_raise_l_link">
@@ -1037,7 +1037,7 @@
     <parent link="head_pitch_link" />
     <child link="corner_raise_l_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.35" upper="0.35" effort="0.3" velocity="10" />
+    <limit lower="-0.35" upper="0.35" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="corner_pull_l_link">
@@ -1073,7 +1073,7 @@
     <parent link="corner_raise_l_link" />
     <child link="corner_pull_l_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="mouth_corner_l" />
@@ -1094,7 +1094,7 @@
     <parent link="head_pitch_link" />
     <child link="corner_raise_r_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.35" upper="0.35" effort="0.3" velocity="10" />
+    <limit lower="-0.35" upper="0.35" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="corner_pull_r_link">
@@ -1130,7 +1130,7 @@
     <parent link="corner_raise_r_link" />
     <child link="corner_pull_r_link" />
     <axis xyz="0 0 -1" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="mouth_corner_r" />
@@ -1165,7 +1165,7 @@
     <parent link="head_pitch_link" />
     <child link="jaw_link" />
     <axis xyz="0 1 0" />
-    <limit lower="0" upper="0.45" effort="0.3" velocity="10" />
+    <limit lower="0" upper="0.45" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="lip_lower_l_link">
@@ -1201,7 +1201,7 @@
     <parent link="jaw_link" />
     <child link="lip_lower_l_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="lip_lower_c_link">
@@ -1237,7 +1237,7 @@
     <parent link="jaw_link" />
     <child link="lip_lower_c_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="lip_lower_mid" />
@@ -1279,7 +1279,7 @@
     <parent link="jaw_link" />
     <child link="lip_lower_r_link" />
     <axis xyz="0 1 0" />
-    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="10" />
+    <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0" />
   </joint>
   <link name="shoulder_pitch_l_link">
@@ -1301,7 +1301,7 @@
     <parent link="torso_roll_link" />
     <child link="shoulder_pitch_l_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-1" upper="2.6" effort="15" velocity="10" />
+    <limit lower="-1" upper="2.6" effort="15" velocity="1.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="shoulder_roll_l_link">
@@ -1316,7 +1316,7 @@
     <parent link="shoulder_pitch_l_link" />
     <child link="shoulder_roll_l_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.3" upper="1.6" effort="15" velocity="10" />
+    <limit lower="-0.3" upper="1.6" effort="15" velocity="1.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="shoulder_yaw_l_link">
@@ -1377,7 +1377,7 @@
     <parent link="shoulder_roll_l_link" />
     <child link="shoulder_yaw_l_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-1.2" upper="1.2" effort="15" velocity="10" />
+    <limit lower="-1.2" upper="1.2" effort="15" velocity="1.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="elbow_l_link">
@@ -1438,7 +1438,7 @@
     <parent link="shoulder_yaw_l_link" />
     <child link="elbow_l_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="0" upper="2.3" effort="8" velocity="10" />
+    <limit lower="0" upper="2.3" effort="8" velocity="1.5" />
     <dynamics damping="0.2" friction="0" />
   </joint>
   <link name="forearm_roll_l_link">
@@ -1481,7 +1481,7 @@
     <parent link="elbow_l_link" />
     <child link="forearm_roll_l_link" />
     <axis xyz="0 0 1" />
-    <limit lower="-1.5" upper="1.5" effort="3" velocity="10" />
+    <limit lower="-1.5" upper="1.5" effort="3" velocity="1.5" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="wrist_pitch_l_link">
@@ -1496,7 +1496,7 @@
     <parent link="forearm_roll_l_link" />
     <child link="wrist_pitch_l_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-1" upper="1" effort="3" velocity="10" />
+    <limit lower="-1" upper="1" effort="3" velocity="1.5" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="wrist_yaw_l_link">
@@ -1524,7 +1524,7 @@
     <parent link="wrist_pitch_l_link" />
     <child link="wrist_yaw_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.6" upper="0.6" effort="3" velocity="10" />
+    <limit lower="-0.6" upper="0.6" effort="3" velocity="1.5" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="palm_l" />
@@ -1566,7 +1566,7 @@
     <parent link="wrist_yaw_l_link" />
     <child link="thumb_abduct_l_link" />
     <axis xyz="0 0 -1" />
-    <limit lower="0" upper="1.2" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.2" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="thumb_flex_l_link">
@@ -1620,7 +1620,7 @@
     <parent link="thumb_abduct_l_link" />
     <child link="thumb_flex_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_flex_l_link">
@@ -1674,7 +1674,7 @@
     <parent link="wrist_yaw_l_link" />
     <child link="index_flex_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_curl_l_link">
@@ -1728,7 +1728,7 @@
     <parent link="index_flex_l_link" />
     <child link="index_curl_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_tip_l" />
@@ -1788,7 +1788,7 @@
     <parent link="wrist_yaw_l_link" />
     <child link="middle_flex_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="middle_curl_l_link">
@@ -1842,7 +1842,7 @@
     <parent link="middle_flex_l_link" />
     <child link="middle_curl_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="ring_flex_l_link">
@@ -1896,7 +1896,7 @@
     <parent link="wrist_yaw_l_link" />
     <child link="ring_flex_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="ring_curl_l_link">
@@ -1950,7 +1950,7 @@
     <parent link="ring_flex_l_link" />
     <child link="ring_curl_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="shoulder_pitch_r_link">
@@ -1972,7 +1972,7 @@
     <parent link="torso_roll_link" />
     <child link="shoulder_pitch_r_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-1" upper="2.6" effort="15" velocity="10" />
+    <limit lower="-1" upper="2.6" effort="15" velocity="1.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="shoulder_roll_r_link">
@@ -1987,7 +1987,7 @@
     <parent link="shoulder_pitch_r_link" />
     <child link="shoulder_roll_r_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.3" upper="1.6" effort="15" velocity="10" />
+    <limit lower="-0.3" upper="1.6" effort="15" velocity="1.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="shoulder_yaw_r_link">
@@ -2048,7 +2048,7 @@
     <parent link="shoulder_roll_r_link" />
     <child link="shoulder_yaw_r_link" />
     <axis xyz="0 0 -1" />
-    <limit lower="-1.2" upper="1.2" effort="15" velocity="10" />
+    <limit lower="-1.2" upper="1.2" effort="15" velocity="1.5" />
     <dynamics damping="0.3" friction="0" />
   </joint>
   <link name="elbow_r_link">
@@ -2109,7 +2109,7 @@
     <parent link="shoulder_yaw_r_link" />
     <child link="elbow_r_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="0" upper="2.3" effort="8" velocity="10" />
+    <limit lower="0" upper="2.3" effort="8" velocity="1.5" />
     <dynamics damping="0.2" friction="0" />
   </joint>
   <link name="forearm_roll_r_link">
@@ -2152,7 +2152,7 @@
     <parent link="elbow_r_link" />
     <child link="forearm_roll_r_link" />
     <axis xyz="0 0 -1" />
-    <limit lower="-1.5" upper="1.5" effort="3" velocity="10" />
+    <limit lower="-1.5" upper="1.5" effort="3" velocity="1.5" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="wrist_pitch_r_link">
@@ -2167,7 +2167,7 @@
     <parent link="forearm_roll_r_link" />
     <child link="wrist_pitch_r_link" />
     <axis xyz="0 -1 0" />
-    <limit lower="-1" upper="1" effort="3" velocity="10" />
+    <limit lower="-1" upper="1" effort="3" velocity="1.5" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="wrist_yaw_r_link">
@@ -2195,7 +2195,7 @@
     <parent link="wrist_pitch_r_link" />
     <child link="wrist_yaw_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.6" upper="0.6" effort="3" velocity="10" />
+    <limit lower="-0.6" upper="0.6" effort="3" velocity="1.5" />
     <dynamics damping="0.05" friction="0" />
   </joint>
   <link name="palm_r" />
@@ -2237,7 +2237,7 @@
     <parent link="wrist_yaw_r_link" />
     <child link="thumb_abduct_r_link" />
     <axis xyz="0 0 1" />
-    <limit lower="0" upper="1.2" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.2" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="thumb_flex_r_link">
@@ -2291,7 +2291,7 @@
     <parent link="thumb_abduct_r_link" />
     <child link="thumb_flex_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_flex_r_link">
@@ -2345,7 +2345,7 @@
     <parent link="wrist_yaw_r_link" />
     <child link="index_flex_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_curl_r_link">
@@ -2399,7 +2399,7 @@
     <parent link="index_flex_r_link" />
     <child link="index_curl_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="index_tip_r" />
@@ -2459,7 +2459,7 @@
     <parent link="wrist_yaw_r_link" />
     <child link="middle_flex_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="middle_curl_r_link">
@@ -2513,7 +2513,7 @@
     <parent link="middle_flex_r_link" />
     <child link="middle_curl_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="ring_flex_r_link">
@@ -2567,7 +2567,7 @@
     <parent link="wrist_yaw_r_link" />
     <child link="ring_flex_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="0" upper="1.4" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
   <link name="ring_curl_r_link">
@@ -2621,7 +2621,7 @@
     <parent link="ring_flex_r_link" />
     <child link="ring_curl_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="0" upper="1.5" effort="0.6" velocity="10" />
+    <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
     <dynamics damping="0.005" friction="0" />
   </joint>
 </robot>

@@ -19,6 +19,7 @@ approximated where URDF lacks a primitive: a capsule becomes a cylinder plus two
 
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Mapping
 from pathlib import Path
 
 import mujoco
@@ -26,6 +27,7 @@ import numpy as np
 import pinocchio as pin
 
 from description import LEO_URDF, LEO_XML
+from description.joints import velocity_limits
 
 DEFAULT_VELOCITY_LIMIT = 10.0
 """Joint speed limit in rad/s when neither the caller nor the model's `velocity_limit` numeric
@@ -92,8 +94,16 @@ def _joint_offsets(model: mujoco.MjModel) -> np.ndarray:
     return offsets
 
 
-def _velocity_limits(model: mujoco.MjModel, velocity_limit: float | None) -> np.ndarray:
+def _velocity_limits(
+    model: mujoco.MjModel, velocity_limit: float | Mapping[str, float] | None
+) -> np.ndarray:
     """Per joint speed limit: the argument, else the `velocity_limit` numeric, else the default."""
+    if isinstance(velocity_limit, Mapping):
+        names = [_name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(model.njnt)]
+        missing = [n for n in names if n not in velocity_limit]
+        if missing:
+            raise ValueError(f"no velocity limit for joints {missing}")
+        return np.array([float(velocity_limit[n]) for n in names])
     if velocity_limit is not None:
         return np.full(model.njnt, float(velocity_limit))
     numeric = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_NUMERIC, VELOCITY_NUMERIC)
@@ -296,13 +306,16 @@ def _check_names(robot: ET.Element) -> None:
             raise ValueError(f"duplicate {tag} names: {duplicates}")
 
 
-def urdf_from_model(model: mujoco.MjModel, velocity_limit: float | None = None) -> str:
+def urdf_from_model(
+    model: mujoco.MjModel, velocity_limit: float | Mapping[str, float] | None = None
+) -> str:
     """URDF text of a compiled fixed-base, hinge-only, primitive-geom MuJoCo model (deterministic).
 
     Args:
         model: compiled model; body 0 becomes the root link `world`.
-        velocity_limit: joint speed limit in rad/s for every joint; None reads the model's
-            `velocity_limit` numeric if it has one, else uses DEFAULT_VELOCITY_LIMIT.
+        velocity_limit: joint speed limit in rad/s, one for every joint or one per joint name;
+            None reads the model's `velocity_limit` numeric if it has one, else uses
+            DEFAULT_VELOCITY_LIMIT.
     """
     robot_name = model.names.split(b"\0", 1)[0].decode() or "robot"
     robot = ET.Element("robot", name=robot_name)
@@ -327,10 +340,10 @@ def urdf_from_model(model: mujoco.MjModel, velocity_limit: float | None = None) 
 
 
 def write_urdf(path: Path | str = LEO_URDF, xml: Path | str = LEO_XML) -> Path:
-    """Compile the MJCF at `xml` and write its URDF to `path`."""
+    """Compile the MJCF at `xml` and write its URDF to `path`, with Leo's joint speed limits."""
     model = mujoco.MjModel.from_xml_path(str(xml))
     path = Path(path)
-    path.write_text(urdf_from_model(model))
+    path.write_text(urdf_from_model(model, velocity_limits()))
     return path
 
 

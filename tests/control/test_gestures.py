@@ -242,9 +242,10 @@ def test_shake_lean_blink_and_hand_to_ear(
     assert abs(ready5.qpos[lid] - run.start[lid]) <= math.radians(1.0)
     _assert_tracked(run)
 
-    run = _run(runner5, ready5, [g.hand_to_ear(scene5, ready5.qpos, "r", hold=0.3)])
-    palm = run.log.joint_names.index("shoulder_pitch_r")
-    assert run.log.q[:, palm].max() > 1.2  # the arm came up
+    run = _run(runner5, ready5, [g.hand_to_ear(scene5, ready5.qpos, "r", hold=0.3)],
+               sites=("palm_r",))
+    rise = run.log.site_pos[:, 0, 2].max() - run.log.site_pos[0, 0, 2]
+    assert rise > 0.2, f"the palm rose {rise * 1000:.0f} mm"  # up beside the ear
     assert not run.log.contacts
     _assert_tracked(run)
 

@@ -13,6 +13,7 @@ import pytest
 import yourdfpy
 
 from description import LEO_URDF, LEO_XML
+from description.joints import velocity_limits
 from description.urdf import check_urdf, mat_to_rpy, urdf_from_model
 
 TOL = 1e-6
@@ -256,7 +257,7 @@ def test_synthetic_matches_mujoco(synthetic_model: mujoco.MjModel) -> None:
 
 
 def test_leo_urdf_is_up_to_date(leo_model: mujoco.MjModel) -> None:
-    assert LEO_URDF.read_text() == urdf_from_model(leo_model), (
+    assert LEO_URDF.read_text() == urdf_from_model(leo_model, velocity_limits()), (
         "description/leo.urdf is stale: run `python -m description.urdf`"
     )
 
