@@ -65,13 +65,13 @@ EXPRESSIONS: dict[str, dict[str, float]] = {
         "ear_yaw_l": 0.15, "ear_yaw_r": 0.15, "jaw": 0.12, "snout": 0.12, "lip_upper_c": 0.1,
     },
     "sad": {
-        "corner_raise_l": -0.32, "corner_raise_r": -0.32, "brow_inner_l": 0.35,
-        "brow_inner_r": 0.35, "brow_outer_l": -0.3, "brow_outer_r": -0.3, "lid_upper_l": 0.4,
+        "corner_raise_l": -0.32, "corner_raise_r": -0.32, "brow_inner_l": 0.4,
+        "brow_inner_r": 0.4, "brow_outer_l": -0.3, "brow_outer_r": -0.3, "lid_upper_l": 0.4,
         "lid_upper_r": 0.4, "ear_pitch_l": -0.6, "ear_pitch_r": -0.6, "ear_yaw_l": -0.25,
         "ear_yaw_r": -0.25, "lip_lower_c": 0.2, "lip_lower_l": 0.15, "lip_lower_r": 0.15,
     },
     "surprise": {
-        "brow_inner_l": 0.38, "brow_inner_r": 0.38, "brow_outer_l": 0.38, "brow_outer_r": 0.38,
+        "brow_inner_l": 0.45, "brow_inner_r": 0.45, "brow_outer_l": 0.45, "brow_outer_r": 0.45,
         "lid_upper_l": -0.25, "lid_upper_r": -0.25, "lid_lower_l": -0.2, "lid_lower_r": -0.2,
         "jaw": 0.35, "lip_upper_c": 0.15, "ear_pitch_l": 0.5, "ear_pitch_r": 0.5,
         "ear_yaw_l": 0.1, "ear_yaw_r": 0.1,
@@ -83,7 +83,7 @@ EXPRESSIONS: dict[str, dict[str, float]] = {
         "lid_upper_l": 0.25, "lid_upper_r": 0.1,
     },
     "attentive": {
-        "brow_inner_l": 0.3, "brow_inner_r": 0.3, "brow_outer_l": 0.3, "brow_outer_r": 0.3,
+        "brow_inner_l": 0.35, "brow_inner_r": 0.35, "brow_outer_l": 0.35, "brow_outer_r": 0.35,
         "lid_upper_l": -0.2, "lid_upper_r": -0.2, "ear_pitch_l": 0.7, "ear_pitch_r": 0.7,
         "ear_yaw_l": 0.3, "ear_yaw_r": 0.3, "jaw": 0.0,
     },

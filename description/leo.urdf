@@ -610,19 +610,19 @@
   </joint>
   <link name="brow_inner_l_link">
     <inertial>
-      <origin xyz="0 -0.009 0" rpy="-1.57079632679 0 0" />
-      <mass value="0.000351858377202" />
-      <inertia ixx="1.76150356724e-08" ixy="0" ixz="0" iyy="1.76150356724e-08" iyz="0" izz="2.68618738253e-09" />
+      <origin xyz="0 -0.011 0" rpy="-1.57079632679 0 0" />
+      <mass value="0.000412176956151" />
+      <inertia ixx="2.76078135849e-08" ixy="0" ixz="0" iyy="2.76078135849e-08" iyz="0" izz="3.16873601412e-09" />
     </inertial>
     <visual name="brow_inner_l">
-      <origin xyz="0 -0.009 0" rpy="-1.57079632679 0 0" />
+      <origin xyz="0 -0.011 0" rpy="-1.57079632679 0 0" />
       <geometry>
-        <cylinder radius="0.004" length="0.018" />
+        <cylinder radius="0.004" length="0.022" />
       </geometry>
       <material name="dark_fur" />
     </visual>
     <visual name="brow_inner_l">
-      <origin xyz="0 -0.018 0" rpy="-1.57079632679 0 0" />
+      <origin xyz="0 -0.022 0" rpy="-1.57079632679 0 0" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
@@ -641,37 +641,37 @@
     <parent link="head_pitch_link" />
     <child link="brow_inner_l_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
+    <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_inner_tip_l" />
   <joint name="brow_inner_l_link_to_brow_inner_tip_l" type="fixed">
-    <origin xyz="0 -0.018 0" rpy="0 0 0" />
+    <origin xyz="0 -0.022 0" rpy="0 0 0" />
     <parent link="brow_inner_l_link" />
     <child link="brow_inner_tip_l" />
   </joint>
   <link name="brow_outer_l_link">
     <inertial>
-      <origin xyz="-0.002 0.009 0" rpy="1.57079632679 0.218668945874 0.218668945874" />
-      <mass value="0.000358479682042" />
-      <inertia ixx="1.8565705529e-08" ixy="0" ixz="0" iyy="1.8565705529e-08" iyz="0" izz="2.73915782125e-09" />
+      <origin xyz="-0.0025 0.011 0" rpy="1.57079632679 0.223476601141 0.223476601141" />
+      <mass value="0.000420637064286" />
+      <inertia ixx="2.92619896777e-08" ixy="0" ixz="0" iyy="2.92619896777e-08" iyz="0" izz="3.2364168792e-09" />
     </inertial>
     <visual name="brow_outer_l">
-      <origin xyz="-0.002 0.009 0" rpy="1.57079632679 0.218668945874 0.218668945874" />
+      <origin xyz="-0.0025 0.011 0" rpy="1.57079632679 0.223476601141 0.223476601141" />
       <geometry>
-        <cylinder radius="0.004" length="0.0184390889146" />
+        <cylinder radius="0.004" length="0.0225610283454" />
       </geometry>
       <material name="dark_fur" />
     </visual>
     <visual name="brow_outer_l">
-      <origin xyz="-0.004 0.018 0" rpy="1.57079632679 0.218668945874 0.218668945874" />
+      <origin xyz="-0.005 0.022 0" rpy="1.57079632679 0.223476601141 0.223476601141" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
       <material name="dark_fur" />
     </visual>
     <visual name="brow_outer_l">
-      <origin xyz="0 0 0" rpy="1.57079632679 0.218668945874 0.218668945874" />
+      <origin xyz="0 0 0" rpy="1.57079632679 0.223476601141 0.223476601141" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
@@ -683,30 +683,30 @@
     <parent link="head_pitch_link" />
     <child link="brow_outer_l_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
+    <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_outer_tip_l" />
   <joint name="brow_outer_l_link_to_brow_outer_tip_l" type="fixed">
-    <origin xyz="-0.004 0.018 0" rpy="0 0 0" />
+    <origin xyz="-0.005 0.022 0" rpy="0 0 0" />
     <parent link="brow_outer_l_link" />
     <child link="brow_outer_tip_l" />
   </joint>
   <link name="brow_inner_r_link">
     <inertial>
-      <origin xyz="0 0.009 0" rpy="1.57079632679 0 0" />
-      <mass value="0.000351858377202" />
-      <inertia ixx="1.76150356724e-08" ixy="0" ixz="0" iyy="1.76150356724e-08" iyz="0" izz="2.68618738253e-09" />
+      <origin xyz="0 0.011 0" rpy="1.57079632679 0 0" />
+      <mass value="0.000412176956151" />
+      <inertia ixx="2.76078135849e-08" ixy="0" ixz="0" iyy="2.76078135849e-08" iyz="0" izz="3.16873601412e-09" />
     </inertial>
     <visual name="brow_inner_r">
-      <origin xyz="0 0.009 0" rpy="1.57079632679 0 0" />
+      <origin xyz="0 0.011 0" rpy="1.57079632679 0 0" />
       <geometry>
-        <cylinder radius="0.004" length="0.018" />
+        <cylinder radius="0.004" length="0.022" />
       </geometry>
       <material name="dark_fur" />
     </visual>
     <visual name="brow_inner_r">
-      <origin xyz="0 0.018 0" rpy="1.57079632679 0 0" />
+      <origin xyz="0 0.022 0" rpy="1.57079632679 0 0" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
@@ -725,37 +725,37 @@
     <parent link="head_pitch_link" />
     <child link="brow_inner_r_link" />
     <axis xyz="1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
+    <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_inner_tip_r" />
   <joint name="brow_inner_r_link_to_brow_inner_tip_r" type="fixed">
-    <origin xyz="0 0.018 0" rpy="0 0 0" />
+    <origin xyz="0 0.022 0" rpy="0 0 0" />
     <parent link="brow_inner_r_link" />
     <child link="brow_inner_tip_r" />
   </joint>
   <link name="brow_outer_r_link">
     <inertial>
-      <origin xyz="-0.002 -0.009 0" rpy="-1.57079632679 0.218668945874 -0.218668945874" />
-      <mass value="0.000358479682042" />
-      <inertia ixx="1.8565705529e-08" ixy="0" ixz="0" iyy="1.8565705529e-08" iyz="0" izz="2.73915782125e-09" />
+      <origin xyz="-0.0025 -0.011 0" rpy="-1.57079632679 0.223476601141 -0.223476601141" />
+      <mass value="0.000420637064286" />
+      <inertia ixx="2.92619896777e-08" ixy="0" ixz="0" iyy="2.92619896777e-08" iyz="0" izz="3.2364168792e-09" />
     </inertial>
     <visual name="brow_outer_r">
-      <origin xyz="-0.002 -0.009 0" rpy="-1.57079632679 0.218668945874 -0.218668945874" />
+      <origin xyz="-0.0025 -0.011 0" rpy="-1.57079632679 0.223476601141 -0.223476601141" />
       <geometry>
-        <cylinder radius="0.004" length="0.0184390889146" />
+        <cylinder radius="0.004" length="0.0225610283454" />
       </geometry>
       <material name="dark_fur" />
     </visual>
     <visual name="brow_outer_r">
-      <origin xyz="-0.004 -0.018 0" rpy="-1.57079632679 0.218668945874 -0.218668945874" />
+      <origin xyz="-0.005 -0.022 0" rpy="-1.57079632679 0.223476601141 -0.223476601141" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
       <material name="dark_fur" />
     </visual>
     <visual name="brow_outer_r">
-      <origin xyz="0 0 0" rpy="-1.57079632679 0.218668945874 -0.218668945874" />
+      <origin xyz="0 0 0" rpy="-1.57079632679 0.223476601141 -0.223476601141" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
@@ -767,12 +767,12 @@
     <parent link="head_pitch_link" />
     <child link="brow_outer_r_link" />
     <axis xyz="-1 0 0" />
-    <limit lower="-0.4" upper="0.4" effort="0.1" velocity="5" />
+    <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
     <dynamics damping="0.001" friction="0" />
   </joint>
   <link name="brow_outer_tip_r" />
   <joint name="brow_outer_r_link_to_brow_outer_tip_r" type="fixed">
-    <origin xyz="-0.004 -0.018 0" rpy="0 0 0" />
+    <origin xyz="-0.005 -0.022 0" rpy="0 0 0" />
     <parent link="brow_outer_r_link" />
     <child link="brow_outer_tip_r" />
   </joint>

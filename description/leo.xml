@@ -43,7 +43,7 @@
         <motor ctrlrange="-0.1 0.1" forcerange="-0.1 0.1"/>
       </default>
       <default class="brow">
-        <joint damping="0.001" armature="0.0001" range="-0.4 0.4"/>
+        <joint damping="0.001" armature="0.0001" range="-0.5 0.5"/>
         <motor ctrlrange="-0.1 0.1" forcerange="-0.1 0.1"/>
       </default>
       <default class="ear">
@@ -187,23 +187,23 @@
                          the segment's free end (its site). -->
                     <body name="brow_inner_l_link" pos="0.082 0.033 0.097">
                       <joint name="brow_inner_l" class="brow" axis="-1 0 0"/>
-                      <geom class="visual" name="brow_inner_l" type="capsule" size="0.004" fromto="0 0 0 0 -0.018 0" material="dark_fur"/>
-                      <site name="brow_inner_tip_l" pos="0 -0.018 0"/>
+                      <geom class="visual" name="brow_inner_l" type="capsule" size="0.004" fromto="0 0 0 0 -0.022 0" material="dark_fur"/>
+                      <site name="brow_inner_tip_l" pos="0 -0.022 0"/>
                     </body>
                     <body name="brow_outer_l_link" pos="0.082 0.033 0.097">
                       <joint name="brow_outer_l" class="brow" axis="1 0 0"/>
-                      <geom class="visual" name="brow_outer_l" type="capsule" size="0.004" fromto="0 0 0 -0.004 0.018 0" material="dark_fur"/>
-                      <site name="brow_outer_tip_l" pos="-0.004 0.018 0"/>
+                      <geom class="visual" name="brow_outer_l" type="capsule" size="0.004" fromto="0 0 0 -0.005 0.022 0" material="dark_fur"/>
+                      <site name="brow_outer_tip_l" pos="-0.005 0.022 0"/>
                     </body>
                     <body name="brow_inner_r_link" pos="0.082 -0.033 0.097">
                       <joint name="brow_inner_r" class="brow" axis="1 0 0"/>
-                      <geom class="visual" name="brow_inner_r" type="capsule" size="0.004" fromto="0 0 0 0 0.018 0" material="dark_fur"/>
-                      <site name="brow_inner_tip_r" pos="0 0.018 0"/>
+                      <geom class="visual" name="brow_inner_r" type="capsule" size="0.004" fromto="0 0 0 0 0.022 0" material="dark_fur"/>
+                      <site name="brow_inner_tip_r" pos="0 0.022 0"/>
                     </body>
                     <body name="brow_outer_r_link" pos="0.082 -0.033 0.097">
                       <joint name="brow_outer_r" class="brow" axis="-1 0 0"/>
-                      <geom class="visual" name="brow_outer_r" type="capsule" size="0.004" fromto="0 0 0 -0.004 -0.018 0" material="dark_fur"/>
-                      <site name="brow_outer_tip_r" pos="-0.004 -0.018 0"/>
+                      <geom class="visual" name="brow_outer_r" type="capsule" size="0.004" fromto="0 0 0 -0.005 -0.022 0" material="dark_fur"/>
+                      <site name="brow_outer_tip_r" pos="-0.005 -0.022 0"/>
                     </body>
                     <!-- Ears: very large. Positive yaw swings the tip forward, positive pitch
                          raises it (perk); negative values turn it back and down (droop). -->

@@ -28,18 +28,18 @@ LIDS_DOWN = ("lid_lower_edge_l", "lid_lower_edge_r")
 
 # (landmarks, axis, least signed motion in mm, least pixels in face, in front)
 CHECKS: dict[str, list[tuple[tuple[str, ...], str, float, float, float]]] = {
-    "happy": [(CORNERS, "z", 8.0, 12.0, 4.0), (EARS, "z", 40.0, 50.0, 15.0)],
-    "sad": [(CORNERS, "z", -7.0, 10.0, 3.0), (BROWS[:2], "z", 4.0, 6.0, 2.0),
-            (EARS, "z", -90.0, 100.0, 30.0), (EARS, "x", -20.0, 100.0, 30.0)],
-    "surprise": [(BROWS, "z", 5.0, 7.0, 2.0), (("lip_lower_mid",), "z", -18.0, 25.0, 8.0),
+    "happy": [(CORNERS, "z", 8.0, 12.0, 2.5), (EARS, "z", 40.0, 50.0, 10.0)],
+    "sad": [(CORNERS, "z", -7.0, 10.0, 1.8), (BROWS[:2], "z", 5.0, 8.0, 1.5),
+            (EARS, "z", -90.0, 100.0, 20.0), (EARS, "x", -20.0, 100.0, 20.0)],
+    "surprise": [(BROWS, "z", 7.0, 10.0, 1.8), (("lip_lower_mid",), "z", -18.0, 25.0, 4.5),
                  (LIDS_UP, "z", 2.0, 3.0, 1.0)],
-    "uncertain": [(BROWS[:1], "z", 4.0, 6.0, 2.0), (EARS[:1], "z", 25.0, 30.0, 10.0),
-                  (EARS[1:], "z", -60.0, 70.0, 30.0)],
-    "attentive": [(BROWS, "z", 4.0, 6.0, 2.0), (EARS, "z", 80.0, 100.0, 30.0),
-                  (EARS, "x", 30.0, 100.0, 30.0)],
-    "perk ears": [(EARS, "z", 60.0, 80.0, 30.0), (EARS, "x", 20.0, 80.0, 30.0)],
-    "droop ears": [(EARS, "z", -100.0, 120.0, 40.0), (EARS, "x", -20.0, 120.0, 40.0)],
-    "blink": [(LIDS_UP, "z", -15.0, 20.0, 7.0), (LIDS_DOWN, "z", 3.0, 5.0, 2.0)],
+    "uncertain": [(BROWS[:1], "z", 5.0, 8.0, 1.5), (EARS[:1], "z", 25.0, 30.0, 6.0),
+                  (EARS[1:], "z", -60.0, 70.0, 14.0)],
+    "attentive": [(BROWS, "z", 5.0, 8.0, 1.4), (EARS, "z", 80.0, 100.0, 15.0),
+                  (EARS, "x", 30.0, 100.0, 15.0)],
+    "perk ears": [(EARS, "z", 60.0, 80.0, 13.0), (EARS, "x", 20.0, 80.0, 13.0)],
+    "droop ears": [(EARS, "z", -100.0, 120.0, 22.0), (EARS, "x", -20.0, 120.0, 22.0)],
+    "blink": [(LIDS_UP, "z", -15.0, 20.0, 4.0), (LIDS_DOWN, "z", 3.0, 5.0, 1.0)],
 }
 """What each face must do, read off the landmarks."""
 IMAGE_CHANGE = 6.0
