@@ -25,6 +25,10 @@ from learning.hypothesis import Hypothesis
 from learning.task import Task
 from learning.world import World, snapshot
 
+MAX_NESTING = 64
+"""How deep lessons may nest ("Let's learn X" inside the lesson of Y, ...), and how deep a
+summary lists sub-tasks within sub-tasks."""
+
 
 @dataclass
 class _Lesson:
@@ -74,9 +78,20 @@ class TaskLearner:
         """"Let's learn X": open a lesson; for a known X what follows is a new example of it."""
         if any(lesson.name == name for lesson in self._lessons):
             raise TeachingError(f"already teaching {name!r}; a task cannot contain itself")
+        if len(self._lessons) >= MAX_NESTING:
+            raise TeachingError(f"cannot begin {name!r}: lessons nest at most {MAX_NESTING} "
+                                "deep; finish one first ('X is done')")
         self._attempt = None
         start = snapshot(world)
         self._lessons.append(_Lesson(name, start, [], start))
+
+    def abandon(self) -> list[str]:
+        """Drop every open lesson (a trial or session ends with "Let's learn X" never closed by
+        "X is done", or a refinement never confirmed): nothing of them is learned. Returns the
+        names dropped, innermost first, for the caller to say so."""
+        dropped = [lesson.name for lesson in reversed(self._lessons)]
+        self._lessons.clear()
+        return dropped
 
     def record_action(self, action: Action, before: World, after: World) -> None:
         """An action the teacher led the robot through, with the worlds before and after it."""
@@ -126,17 +141,26 @@ class TaskLearner:
         """A task for reports, with its sub-tasks' best hypotheses nested under
         ``best_hypothesis["subtasks"]``."""
         summary = self.task(name).summary()
-        summary["best_hypothesis"]["subtasks"] = self._subtasks(name, (name,))
+        summary["best_hypothesis"]["subtasks"] = self._subtasks(name)
         return summary
 
-    def _subtasks(self, name: str, lineage: tuple[str, ...]) -> list[dict]:
-        found = []
-        for sub in self.best(name)[0].subtasks:
-            hypothesis, confidence = self.best(sub)
-            nested = [] if sub in lineage else self._subtasks(sub, (*lineage, sub))
-            found.append(
-                {"name": sub, **hypothesis.describe(), "confidence": confidence, "subtasks": nested}
-            )
+    def _subtasks(self, name: str) -> list[dict]:
+        """The nested sub-task summaries, built with a stack (no recursion, any depth); a task
+        inside itself is listed without its sub-tasks again, and levels deeper than
+        ``MAX_NESTING`` are cut, marked ``"truncated": True``."""
+        found: list[dict] = []
+        stack = [(name, (name,), found)]
+        while stack:
+            task, lineage, into = stack.pop()
+            for sub in self.best(task)[0].subtasks:
+                hypothesis, confidence = self.best(sub)
+                entry = {"name": sub, **hypothesis.describe(), "confidence": confidence,
+                         "subtasks": []}
+                into.append(entry)
+                if len(lineage) >= MAX_NESTING:
+                    entry["truncated"] = True
+                elif sub not in lineage:
+                    stack.append((sub, (*lineage, sub), entry["subtasks"]))
         return found
 
     # -- execution and feedback -----------------------------------------------------------

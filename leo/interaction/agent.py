@@ -157,8 +157,7 @@ class Agent:
                 act = self.recognizer.hear(heard if heard is not None else utterance.text)
             except UtteranceError as error:
                 self.note(f"did not understand {error.utterance!r}: {error.reason}")
-                self.cue("hand to ear", g.hand_to_ear(self._model, self._qpos, "r"),
-                         g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN, sides=("l",)))
+                self.cue("hand to ear", *self._hand_to_ear())
                 self._relax()
                 heard = None
                 continue
@@ -167,6 +166,8 @@ class Agent:
             except LearningError as error:
                 self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
                 self.say(f"I can't: {error}")
+            except ControlError as error:  # a cue Leo cannot move into: the session goes on
+                self.note(f"could not move as the answer asked: {error}")
             break
         else:
             self.not_understood.append(utterance.text)
@@ -187,7 +188,10 @@ class Agent:
         assert name in CUES, name
         self._log(Event(self._body.time, "leo", "cue", name))
         if gestures:
-            self._body.perform(gestures)
+            try:
+                self._body.perform(gestures)
+            except ControlError as error:  # shown in the transcript; never ends the session
+                self.note(f"could not perform {name!r}: {error}")
 
     def _teacher_speaks(self, utterance: Utterance) -> None:
         self._log(Event(self._body.time, "teacher", "speech", utterance.text))
@@ -378,6 +382,28 @@ class Agent:
         """The home keyframe's values of some joints."""
         ready = self._model.key("home").qpos
         return {j: float(ready[self._model.joint(j).qposadr[0]]) for j in joints}
+
+    def _hand_to_ear(self) -> tuple[g.Gesture, ...]:
+        """The hand-to-ear cue from where Leo is: the right hand from its posture, else from
+        the ready posture, else the left hand likewise, else the lean alone, without an arm."""
+        ready = self._qpos.copy()
+        for joint in (*g.arm_joints("l"), *g.arm_joints("r")):
+            address = self._model.joint(joint).qposadr[0]
+            ready[address] = self._model.key("ready").qpos[address]
+        tries = (("r", self._qpos, ""), ("r", ready, "the right hand from the ready posture"),
+                 ("l", self._qpos, "the left hand"),
+                 ("l", ready, "the left hand from the ready posture"))
+        for side, qpos, fallback in tries:
+            try:
+                hand = g.hand_to_ear(self._model, qpos, side)
+            except ControlError:
+                continue
+            if fallback:
+                self.note(f"hand to ear with {fallback}")
+            other = "l" if side == "r" else "r"
+            return hand, g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN, sides=(other,))
+        self.note("hand to ear without the arm: neither hand can reach an ear")
+        return (g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN),)
 
     def _relax(self) -> None:
         self._body.perform([self._upright()])

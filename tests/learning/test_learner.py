@@ -1,6 +1,7 @@
 import pytest
 
 from learning import Action, GoalKind, TaskLearner, TeachingError, UnknownTaskError, label
+from learning.learner import MAX_NESTING
 
 
 def goal_of(learner, name):
@@ -215,3 +216,47 @@ def test_just_do_it_goal_kind_is_exposed(buttons):
     leo.end(world)
     assert leo.best("look")[0].goal.kind is GoalKind.JUST_DO_IT
     assert set(leo.tasks) == {"look"}
+
+
+def test_open_lessons_are_abandoned_and_named(buttons, press, teach):
+    leo = TaskLearner()
+    world = buttons("red:OFF", "green:OFF")
+    teach(leo, "red-on", world, ["button0"])
+    leo.begin("outer", world)
+    leo.begin("inner", world)
+    leo.record_action(Action("press", "button1"), world, press(world, "button1"))
+    assert leo.abandon() == ["inner", "outer"]
+    assert leo.teaching is None and set(leo.tasks) == {"red-on"}
+    leo.begin("outer", world)  # no "already teaching 'outer'" in the next trial
+    assert leo.teaching == "outer"
+    leo.execute("red-on", world)
+    leo.abandon()
+    leo.execute("red-on", world)
+    leo.not_quite(world)
+    assert leo.abandon() == ["red-on"] and not leo.refining
+    assert leo.task("red-on").examples == 1
+    assert leo.abandon() == []
+
+
+def test_nesting_is_bounded_and_deep_chains_summarise_without_recursion(buttons, press):
+    leo = TaskLearner()
+    world = buttons("red:OFF", "green:OFF")
+    for depth in range(MAX_NESTING):
+        leo.begin(f"t{depth}", world)
+    with pytest.raises(TeachingError, match=f"lessons nest at most {MAX_NESTING} deep"):
+        leo.begin("one-too-many", world)
+    leo.record_action(Action("press", "button0"), world, press(world, "button0"))
+    for _ in range(MAX_NESTING):
+        leo.end(press(world, "button0"))
+    # a chain of 1,100 tasks (deeper than Python's recursion limit), each the only step of the next, taught one after another
+    leo.begin("c0", world)
+    leo.record_action(Action("point", "button0"), world, world)
+    leo.end(world)
+    for n in range(1, 1100):
+        leo.begin(f"c{n}", world)
+        leo.record_subtask(f"c{n - 1}")
+        leo.end(world)
+    nested, depth = leo.summary("c1099")["best_hypothesis"]["subtasks"], 1
+    while nested and nested[0]["subtasks"]:
+        nested, depth = nested[0]["subtasks"], depth + 1
+    assert depth == MAX_NESTING and nested[0]["truncated"] is True
