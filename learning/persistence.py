@@ -117,7 +117,7 @@ SCHEMA = {
                             "required": ["executables", "goal", "coverage"],
                             "additionalProperties": False,
                             "properties": {
-                                "executables": {"type": "array", "minItems": 1,
+                                "executables": {"type": "array",
                                                 "items": _EXECUTABLE},
                                 "goal": _GOAL,
                                 "coverage": _COUNT,
@@ -186,7 +186,12 @@ def save_tasks(
         with filelock.FileLock(target.parent / f".{target.name}.lock", timeout=LOCK_TIMEOUT):
             saved = load_tasks(target, primitives) if target.exists() else []
             merged, result = _merge(list(tasks), saved, base, target)
-            atomic.write_bytes(target, _encode(merged))
+            document = _document(merged)
+            problem = validate(document)
+            if problem is not None:  # what is saved must load again
+                raise TaskFileError(target, f"refusing to write what could not be read: "
+                                            f"{problem}")
+            atomic.write_bytes(target, (json.dumps(document, indent=1) + "\n").encode("utf-8"))
     except filelock.Timeout:
         raise TaskFileError(
             target, f"locked by another writer for more than {LOCK_TIMEOUT:g} s") from None
@@ -230,9 +235,8 @@ def _same(a: Task, b: Task) -> bool:
     return a.examples == b.examples and dict(a.coverage) == dict(b.coverage)
 
 
-def _encode(tasks: Iterable[Task]) -> bytes:
-    document = {"format": FORMAT, "version": VERSION, "tasks": [_task_out(t) for t in tasks]}
-    return (json.dumps(document, indent=1) + "\n").encode("utf-8")
+def _document(tasks: Iterable[Task]) -> dict:
+    return {"format": FORMAT, "version": VERSION, "tasks": [_task_out(t) for t in tasks]}
 
 
 def _features_out(features: Features) -> dict:

@@ -98,11 +98,12 @@ def plan_outputs(
         for other in planned.values():
             if same_file(output.target, other.target):
                 raise PathError(f"{option} {path}: the same file as {other.option} {other.path}")
-        for reader, source in inputs.items():
-            if reader != option and same_file(output.target, atomic.resolve(source)):
-                raise PathError(f"{option} {path}: is the input {reader} {source}; "
-                                "writing it would destroy it")
         planned[option] = output
+    for output in planned.values():
+        for reader, source in inputs.items():
+            if reader != output.option and same_file(output.target, atomic.resolve(source)):
+                raise PathError(f"{output.option} {output.path}: is the input {reader} "
+                                f"{source}; writing it would destroy it")
     return planned
 
 

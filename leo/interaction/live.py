@@ -403,17 +403,28 @@ class LiveSession:
     def _close(self) -> dict:
         trial = self._open
         assert trial is not None
+        abandoned = self._learner.abandon()  # a lesson never said to be done is not learned
+        for name in abandoned:
+            self.agent.say(f"I stop learning {name}: nobody said it was done, so I keep "
+                           "nothing of it.")
         beliefs = self.world_beliefs()
+        judged = trial.goal is not None and trial.goal.selects(beliefs)
+        if trial.goal is not None and not judged:
+            where = ", ".join(f"{k}={v}" for k, v in sorted(trial.goal.where.items()))
+            self._event(Event(self.time, "system", "warning",
+                              f"the goal of {trial.task} selects no object here ({where}): "
+                              "it is not judged"))
         entry = {
             "index": trial.index,
             "task": trial.task,
             "buttons_before": trial.before,
             "buttons_after": self.buttons(),
             "leo_actions": [action.to_json() for action in self.agent.actions],
-            "goal_achieved": None if trial.goal is None else trial.goal.achieved(beliefs),
+            "goal_achieved": trial.goal.achieved(beliefs) if judged else None,
             "best_hypothesis": None,
             "confidence": None,
             "not_understood": list(self.agent.not_understood),
+            "abandoned_lessons": abandoned,
         }
         if trial.task is not None and self._learner.knows(trial.task):
             entry["best_hypothesis"] = self._learner.summary(trial.task)["best_hypothesis"]

@@ -125,6 +125,10 @@ class GoalSpec:
             if self.matches(belief) and belief.get("state") != self.state
         ]
 
+    def selects(self, beliefs: Sequence[Mapping[str, str]]) -> bool:
+        """Whether some object is one the goal is about (else it cannot be judged here)."""
+        return any(self.matches(belief) for belief in beliefs)
+
     def achieved(self, beliefs: Sequence[Mapping[str, str]]) -> bool:
         """Whether every object the goal is about is in its state."""
         return not self.remaining(beliefs)

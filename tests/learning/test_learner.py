@@ -248,7 +248,7 @@ def test_nesting_is_bounded_and_deep_chains_summarise_without_recursion(buttons,
     leo.record_action(Action("press", "button0"), world, press(world, "button0"))
     for _ in range(MAX_NESTING):
         leo.end(press(world, "button0"))
-    # a chain of 1,100 tasks (deeper than Python's recursion limit), each the only step of the next, taught one after another
+    # a chain of 1,100 tasks (deeper than Python's recursion limit), each the step of the next
     leo.begin("c0", world)
     leo.record_action(Action("point", "button0"), world, world)
     leo.end(world)
