@@ -98,7 +98,13 @@ def _teach(args: argparse.Namespace) -> int:
             stack.callback(video.close)
         log = (lambda line: None) if args.quiet else (video.print if video else print)
         session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
-        report = session.run()
+        try:
+            report = session.run()
+        except BaseException:  # a crash or Ctrl-C: what was learned so far is still kept
+            if tasks is not None and learner.tasks:
+                print(f"leo teach: stopped; learned tasks: {learner.save(tasks.target)}",
+                      file=sys.stderr)
+            raise
     if "--report" in outputs:
         outputs["--report"].write_json(report)
     if tasks is not None:

@@ -385,14 +385,13 @@ class Agent:
 
     def _hand_to_ear(self) -> tuple[g.Gesture, ...]:
         """The hand-to-ear cue from where Leo is: the right hand from its posture, else from
-        the ready posture, else the left hand likewise, else the lean alone, without an arm."""
-        ready = self._qpos.copy()
-        for joint in (*g.arm_joints("l"), *g.arm_joints("r")):
-            address = self._model.joint(joint).qposadr[0]
-            ready[address] = self._model.key("ready").qpos[address]
-        tries = (("r", self._qpos, ""), ("r", ready, "the right hand from the ready posture"),
+        the home posture, else the left hand likewise, else the lean alone, without an arm."""
+        home = self._qpos.copy()
+        for joint, value in self._ready((*g.arm_joints("l"), *g.arm_joints("r"))).items():
+            home[self._model.joint(joint).qposadr[0]] = value
+        tries = (("r", self._qpos, ""), ("r", home, "the right hand from the home posture"),
                  ("l", self._qpos, "the left hand"),
-                 ("l", ready, "the left hand from the ready posture"))
+                 ("l", home, "the left hand from the home posture"))
         for side, qpos, fallback in tries:
             try:
                 hand = g.hand_to_ear(self._model, qpos, side)

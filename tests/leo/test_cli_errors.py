@@ -116,6 +116,25 @@ def test_1_a_misheard_word_after_a_right_hand_press_does_not_end_the_lesson(
     assert trial["buttons_after"][2] == {"color": "blue", "state": "ON"}
 
 
+def test_1_a_session_that_stops_midway_keeps_what_was_learned(
+    tmp_path: Path, capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    lesson = tmp_path / "lesson.toml"
+    lesson.write_text(LESSON.format(heard="blue-on is done"))
+    tasks = tmp_path / "tasks.json"
+    run = cli.Session.run
+
+    def run_then_interrupt(session):
+        run(session)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli.Session, "run", run_then_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        main(["teach", str(lesson), "--tasks", str(tasks), "--quiet"])
+    assert "stopped; learned tasks:" in capsys.readouterr().err
+    assert list(TaskLearner.load(tasks).tasks) == ["blue-on"]
+
+
 # -- class 3: two sessions saving into one tasks file lose nothing --------------------------
 
 
