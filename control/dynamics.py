@@ -38,6 +38,11 @@ class Dynamics:
         self._pin_of_mj = np.array([self._pin_index(n, urdf_path) for n in names])
         self._mj_of_pin = np.argsort(self._pin_of_mj)
         self._identity = bool(np.all(self._pin_of_mj == np.arange(len(names))))
+        n, rows, cols = len(names), self._pin_of_mj[:, None], self._pin_of_mj[None, :]
+        # Flat indices that reorder a Pinocchio matrix to MuJoCo order (the mass matrix read
+        # from its upper triangle, the only one crba fills).
+        self._order = rows * n + cols
+        self._mass_order = np.minimum(rows, cols) * n + np.maximum(rows, cols)
         self.names = names
         self.armature = mj_model.dof_armature[: len(names)].copy()
         self.damping = mj_model.dof_damping[: len(names)].copy()
@@ -62,6 +67,17 @@ class Dynamics:
         mass = pin.crba(self.model, self.data, self._pin(q))
         mass = np.triu(mass) + np.triu(mass, 1).T
         return mass if self._identity else mass[np.ix_(self._pin_of_mj, self._pin_of_mj)]
+
+    def linearize(
+        self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """rnea at (q, qd, qdd) and its derivatives: torques, M, d tau/dq and d tau/dqd."""
+        pin.computeRNEADerivatives(self.model, self.data, self._pin(q), self._pin(qd),
+                                   self._pin(qdd))
+        data = self.data
+        tau = data.tau if self._identity else data.tau[self._pin_of_mj]
+        return (tau.copy(), data.M.take(self._mass_order), data.dtau_dq.take(self._order),
+                data.dtau_dv.take(self._order))
 
     def _pin(self, v: np.ndarray) -> np.ndarray:
         return v if self._identity else v[self._mj_of_pin]

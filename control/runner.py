@@ -125,6 +125,9 @@ class Runner:
         model: The scene (or Leo alone).
         tracker: The controller; by default a `Tracker` with default gains on `dynamics`.
         dynamics: Leo's dynamics for the default tracker (built from the model if omitted).
+        planned: Compute the reference and its inverse dynamics before each run and apply the
+            law linearised about it at each step (`Tracker.plan`, fast); False: the exact law
+            through Pinocchio at every step (`Tracker.tick`).
     """
 
     def __init__(
@@ -132,8 +135,10 @@ class Runner:
         model: mujoco.MjModel,
         tracker: Tracker | None = None,
         dynamics: Dynamics | None = None,
+        planned: bool = True,
     ) -> None:
         self.model = model
+        self.planned = planned
         self.tracker = tracker or Tracker(model, dynamics or Dynamics(model))
         self.joint_names = joint_limits(model).names
         leo = model.body("base").id
@@ -202,6 +207,8 @@ class Runner:
         on_step: StepCallback | None,
         sites: tuple[str, ...],
     ) -> RunLog:
+        if self.planned:
+            return self._execute_planned(data, reference, steps, on_step, sites)
         model, tracker = self.model, self.tracker
         site_ids = [model.site(s).id for s in sites]
         log = _Buffers(steps, len(sites), len(self.buttons))
@@ -209,18 +216,53 @@ class Runner:
         t0 = data.time
         for k in range(steps):
             q_ref, qd_ref, qdd_ref = reference.sample(data.time - t0)
-            tau = tracker.tick(data, q_ref, qd_ref, qdd_ref)
-            log.record(k, data, q_ref, qd_ref, qdd_ref, tau, self._plunger_qpos)
-            step_time = data.time
-            mujoco.mj_step(model, data)
-            if site_ids:  # mj_step leaves the kinematics of the state it started from
-                log.site_pos[k] = data.site_xpos[site_ids]
-                log.site_ref[k] = self._site_positions(q_ref, site_ids)
-            if data.ncon:
-                contacts.extend(self._contacts(data, step_time))
-            if on_step is not None:
-                on_step(model, data)
+            log.q_ref[k], log.qd_ref[k], log.qdd_ref[k] = q_ref, qd_ref, qdd_ref
+            log.tau[k] = tracker.tick(data, q_ref, qd_ref, qdd_ref)
+            log.record(k, data, self._plunger_qpos)
+            self._step(data, k, log, site_ids, contacts, on_step)
         return log.finish(self.joint_names, sites, self.buttons, contacts)
+
+    def _execute_planned(
+        self,
+        data: mujoco.MjData,
+        reference: Reference,
+        steps: int,
+        on_step: StepCallback | None,
+        sites: tuple[str, ...],
+    ) -> RunLog:
+        """The reference and its dynamics computed before the run; per step, the feedback."""
+        model, tracker = self.model, self.tracker
+        site_ids = [model.site(s).id for s in sites]
+        log = _Buffers(steps, len(sites), len(self.buttons))
+        log.q_ref, log.qd_ref, log.qdd_ref = reference.sample_many(
+            np.arange(steps) * model.opt.timestep
+        )
+        plan = tracker.plan(log.q_ref, log.qd_ref, log.qdd_ref)
+        contacts: list[Contact] = []
+        for k in range(steps):
+            log.tau[k] = tracker.tick_planned(data, plan, k)
+            log.record(k, data, self._plunger_qpos)
+            self._step(data, k, log, site_ids, contacts, on_step)
+        return log.finish(self.joint_names, sites, self.buttons, contacts)
+
+    def _step(
+        self,
+        data: mujoco.MjData,
+        k: int,
+        log: "_Buffers",
+        site_ids: list[int],
+        contacts: list[Contact],
+        on_step: StepCallback | None,
+    ) -> None:
+        step_time = data.time
+        mujoco.mj_step(self.model, data)
+        if site_ids:  # mj_step leaves the kinematics of the state it started from
+            log.site_pos[k] = data.site_xpos[site_ids]
+            log.site_ref[k] = self._site_positions(log.q_ref[k], site_ids)
+        if data.ncon:
+            contacts.extend(self._contacts(data, step_time))
+        if on_step is not None:
+            on_step(self.model, data)
 
     def _site_positions(self, q: np.ndarray, site_ids: list[int]) -> np.ndarray:
         scratch = self._scratch
@@ -264,24 +306,13 @@ class _Buffers:
         self.site_ref = np.zeros((steps, n_sites, 3))
         self.travel = np.zeros((steps, n_buttons))
 
-    def record(
-        self,
-        k: int,
-        data: mujoco.MjData,
-        q_ref: np.ndarray,
-        qd_ref: np.ndarray,
-        qdd_ref: np.ndarray,
-        tau: np.ndarray,
-        plunger_qpos: np.ndarray,
-    ) -> None:
+    def record(self, k: int, data: mujoco.MjData, plunger_qpos: np.ndarray) -> None:
+        """The state before step k."""
+        qpos = data.qpos
         self.time[k] = data.time
-        self.q_ref[k] = q_ref
-        self.qd_ref[k] = qd_ref
-        self.qdd_ref[k] = qdd_ref
-        self.q[k] = data.qpos[:N_JOINTS]
+        self.q[k] = qpos[:N_JOINTS]
         self.qd[k] = data.qvel[:N_JOINTS]
-        self.tau[k] = tau
-        self.travel[k] = -data.qpos[plunger_qpos]
+        self.travel[k] = -qpos[plunger_qpos]
 
     def finish(
         self,

@@ -5,6 +5,11 @@ commanded acceleration, plus the joint damping B that MuJoCo applies passively. 
 damping implicitly (the step solves (M + h B) qacc = f), so the h B a term makes the realised
 acceleration equal the commanded one, and the error dynamics are e'' + Kd e' + Kp e = 0 for every
 joint alike. The gains are therefore accelerations per unit error (1/s^2, 1/s), not torques.
+
+A whole run can be planned before it starts (`Tracker.plan`): the reference's inverse
+dynamics and inertia are computed once, vectorised over its steps, and each physics step then
+applies the law linearised about the reference (`Tracker.tick_planned`): one matrix-vector
+product on the error instead of an inverse dynamics through Python.
 """
 
 from dataclasses import dataclass
@@ -22,6 +27,25 @@ a button deflects the finger by a fraction of a degree; h * kd = 0.6 keeps the d
 well damped at the 2 ms step."""
 DAMPING_RATIO = 1.0
 """Default damping ratio of the error dynamics (critically damped)."""
+KNOT_STRIDE = 10
+"""Steps between two knots of a planned reference, where Pinocchio computes the inertia, the
+gravity and velocity torques and their derivatives."""
+
+
+@dataclass(frozen=True)
+class TorquePlan:
+    """The tracking law along one reference, affine in the state: tau = offset - K_q q - K_qd qd.
+
+    Attributes:
+        offset: Torque offset of each step (steps, 65).
+        gain_q, gain_qd: The gains K_q and K_qd of each knot (knots, 65, 65).
+        stride: Steps from one knot to the next: step k uses the gains of knot k // stride.
+    """
+
+    offset: np.ndarray
+    gain_q: np.ndarray
+    gain_qd: np.ndarray
+    stride: int
 
 
 @dataclass(frozen=True)
@@ -59,11 +83,13 @@ class Tracker:
         self.kp = self._gain(default.kp if kp is None else kp, "kp")
         self.kd = self._gain(default.kd if kd is None else kd, "kd")
         self.dynamics = dynamics
-        self._actuators, gear = _motors(mj_model)
+        self.actuators, gear = _motors(mj_model)
+        """The actuator of each of Leo's joints, MuJoCo joint order."""
         self._inv_gear = 1.0 / gear
-        self.lower, self.upper = _torque_bounds(mj_model, self._actuators, gear)
+        self.lower, self.upper = _torque_bounds(mj_model, self.actuators, gear)
         self._damping = mj_model.dof_damping[:N_JOINTS].copy()
         self._implicit_step = _implicit_damping_step(mj_model)
+        self._timestep = mj_model.opt.timestep
         self.tau = np.zeros(N_JOINTS)
         """The torques written by the last tick (Nm), MuJoCo joint order."""
 
@@ -84,8 +110,57 @@ class Tracker:
         self.tau = self.torques(
             data.qpos[:N_JOINTS], data.qvel[:N_JOINTS], q_ref, qd_ref, qdd_ref
         )
-        data.ctrl[self._actuators] = self.tau * self._inv_gear
+        data.ctrl[self.actuators] = self.tau * self._inv_gear
         return self.tau
+
+    def plan(self, q_ref: np.ndarray, qd_ref: np.ndarray, qdd_ref: np.ndarray) -> TorquePlan:
+        """The law linearised about a reference sampled at every step (rows), for a whole run.
+
+        About the reference, tau(q, qd) = tau_ref - K_q (q - q_ref) - K_qd (qd - qd_ref), with
+        K_q = (M + h B) Kp - dn/dq and K_qd = (M + h B) Kd - B - dn/dqd (n = rnea(q, qd, 0),
+        the gravity and velocity torques), taken at a knot every `KNOT_STRIDE` steps and held
+        to the next. Along the reference, tau_ref = M qdd_ref + n + B (qd_ref + h qdd_ref), with
+        n cubic (Hermite, from its values and rates at the knots) and M linear between knots.
+        """
+        steps = len(q_ref)
+        still = not (np.any(q_ref != q_ref[0]) or np.any(qd_ref) or np.any(qdd_ref))
+        stride = steps if still else KNOT_STRIDE
+        chunks = -(-steps // stride)
+        rows = np.minimum(np.arange(chunks * stride + 1), steps - 1)  # the last row repeated
+        q, qd, qdd = q_ref[rows], qd_ref[rows], qdd_ref[rows]
+        at = np.arange(0, chunks * stride + 1, stride)
+        zero = np.zeros(N_JOINTS)
+        knots = [self.dynamics.linearize(q[k], qd[k], zero) for k in at]
+        bias, mass, d_q, d_qd = (np.array(part) for part in zip(*knots, strict=True))
+        rate = _matvec(d_q, qd[at]) + _matvec(d_qd, qdd[at])
+        mass_h = mass[:-1] + np.diag(self._implicit_step * self._damping)
+        gain_q = mass_h * self.kp - d_q[:-1]
+        gain_qd = mass_h * self.kd - np.diag(self._damping) - d_qd[:-1]
+
+        def per_chunk(x: np.ndarray) -> np.ndarray:
+            return x[:-1].reshape(chunks, stride, x.shape[1])
+
+        s = (np.arange(stride) / stride)[None, :, None]
+        span = stride * self._timestep
+        moving = np.flatnonzero(np.any(qdd_ref, axis=0))  # M qdd needs only their columns
+        offset = (_hermite(s, bias[:-1, None], span * rate[:-1, None], bias[1:, None],
+                           span * rate[1:, None])
+                  + (1.0 - s) * (per_chunk(qdd[:, moving]) @ _transposed(mass[:-1, :, moving]))
+                  + s * (per_chunk(qdd[:, moving]) @ _transposed(mass[1:, :, moving]))
+                  + per_chunk(q) @ _transposed(gain_q)
+                  + per_chunk(qd) @ _transposed(gain_qd))
+        offset = offset.reshape(-1, N_JOINTS)[:steps]
+        offset += self._damping * (qd_ref + self._implicit_step * qdd_ref)
+        return TorquePlan(offset, gain_q, gain_qd, stride)
+
+    def tick_planned(self, data: mujoco.MjData, plan: TorquePlan, k: int) -> np.ndarray:
+        """Write data.ctrl for step k of a plan from the state; the torques (clipped)."""
+        c = k // plan.stride
+        tau = plan.offset[k] - plan.gain_q[c] @ data.qpos[:N_JOINTS]
+        tau -= plan.gain_qd[c] @ data.qvel[:N_JOINTS]
+        self.tau = np.clip(tau, self.lower, self.upper, out=tau)
+        data.ctrl[self.actuators] = tau * self._inv_gear
+        return tau
 
     @staticmethod
     def _gain(value: float | np.ndarray, what: str) -> np.ndarray:
@@ -93,6 +168,24 @@ class Tracker:
         if not np.all(np.isfinite(gain)) or np.any(gain < 0.0):
             raise TrackingError(f"{what} must be finite and non-negative, got {value}")
         return gain
+
+
+def _matvec(matrices: np.ndarray, vectors: np.ndarray) -> np.ndarray:
+    """Each matrix times its vector."""
+    return (matrices @ vectors[..., None])[..., 0]
+
+
+def _transposed(matrices: np.ndarray) -> np.ndarray:
+    """Each matrix transposed (to multiply row vectors from the right)."""
+    return matrices.transpose(0, 2, 1)
+
+
+def _hermite(s: np.ndarray, p0: np.ndarray, m0: np.ndarray, p1: np.ndarray,
+             m1: np.ndarray) -> np.ndarray:
+    """The cubic from p0 (slope m0) at s = 0 to p1 (slope m1) at s = 1, slopes per unit s."""
+    s2, s3 = s * s, s * s * s
+    return ((2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (3 * s2 - 2 * s3) * p1
+            + (s3 - s2) * m1)
 
 
 def _motors(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:

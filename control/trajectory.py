@@ -55,6 +55,23 @@ class Segment:
             qdd[self.moving] = a
         return q, qd, qdd
 
+    def sample_many(self, taus: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """States at many times into the segment, one row per time (as `sample` gives them)."""
+        n = len(self.q_from)
+        q = np.tile(self.q_to, (len(taus), 1))
+        qd = np.zeros((len(taus), n))
+        qdd = np.zeros((len(taus), n))
+        running = np.flatnonzero(taus < self.duration)
+        if len(running) == 0:
+            return q, qd, qdd
+        q[running] = self.q_from
+        if self.profile is not None:
+            at = self.profile.at_time
+            states = np.array([at(tau) for tau in np.maximum(taus[running], 0.0).tolist()])
+            rows = np.ix_(running, self.moving)
+            q[rows], qd[rows], qdd[rows] = states[:, 0], states[:, 1], states[:, 2]
+        return q, qd, qdd
+
 
 @dataclass(frozen=True)
 class JointTrajectory:
@@ -94,6 +111,21 @@ class JointTrajectory:
         i = max(bisect.bisect_right(self._starts, t) - 1, 0)
         segment = self.segments[i]
         return segment.sample(t - segment.start)
+
+    def sample_many(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """`sample` at many times at once, one row per time; times ascending."""
+        n = len(self.joints)
+        out = tuple(np.empty((len(times), n)) for _ in range(3))
+        which = np.maximum(np.searchsorted(self._starts, times, side="right") - 1, 0)
+        bounds = np.searchsorted(which, np.arange(len(self.segments) + 1))
+        for i, segment in enumerate(self.segments):
+            rows = slice(bounds[i], bounds[i + 1])
+            if rows.start == rows.stop:
+                continue
+            for array, part in zip(out, segment.sample_many(times[rows] - segment.start),
+                                   strict=True):
+                array[rows] = part
+        return out
 
     @cached_property
     def _starts(self) -> list[float]:
@@ -270,6 +302,21 @@ class Motion:
                 break
             j = part.trajectory.joints
             q[j], qd[j], qdd[j] = part.trajectory.sample(t - part.start)
+        return q, qd, qdd
+
+    def sample_many(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """`sample` at many times at once (ascending), one row per time: the whole reference of
+        a run computed before it starts, so the physics loop only reads it."""
+        q = np.tile(self.base, (len(times), 1))
+        qd = np.zeros((len(times), N_JOINTS))
+        qdd = np.zeros((len(times), N_JOINTS))
+        for part in self.parts:
+            first = int(np.searchsorted(times, part.start, side="left"))
+            if first == len(times):
+                break
+            j = part.trajectory.joints
+            rows = np.ix_(np.arange(first, len(times)), j)
+            q[rows], qd[rows], qdd[rows] = part.trajectory.sample_many(times[first:] - part.start)
         return q, qd, qdd
 
     @property
