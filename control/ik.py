@@ -10,9 +10,11 @@ model until every target is met, and maps the answer back to the full joint vect
 from __future__ import annotations
 
 import abc
+import copy
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from xml.etree import ElementTree
 
 import mink
 import mujoco
@@ -204,10 +206,17 @@ class ReducedModel:
             raise ValueError(f"not Leo's joints: {unknown}")
         self.joints = tuple(j for j in JOINT_NAMES if j in set(joints))
         self.scene_qposadr = np.array([scene.joint(j).qposadr[0] for j in self.joints])
-        spec = _leo_spec(strip_visuals)
-        _bake_frozen_joints(spec, scene, qpos, set(self.joints))
-        _add_obstacles(spec, scene, qpos)
-        self.model = spec.compile()
+        obstacles = obstacle_geoms(scene)
+        key = (self.joints, strip_visuals, _layout(scene, obstacles))
+        if key not in _COMPILED:
+            spec = _leo_spec_with(strip_visuals, set(self.joints))
+            _add_obstacles(spec, scene, obstacles)
+            model = spec.compile()
+            # Posed after compiling: their frames are their own, not their body's.
+            model.geom_sameframe[[model.geom(n).id for n in obstacles]] = 0
+            _COMPILED[key] = model
+        self.model = copy.copy(_COMPILED[key])
+        _pose(self.model, scene, qpos, obstacles, set(self.joints))
         self.qposadr = np.array([self.model.joint(j).qposadr[0] for j in self.joints])
 
     def reduce(self, qpos: np.ndarray) -> np.ndarray:
@@ -223,66 +232,113 @@ class ReducedModel:
         return out
 
 
-_LEO_SPECS: dict[bool, mujoco.MjSpec] = {}
+_LEO_XML: dict[bool, str] = {}
 
 
-def _leo_spec(strip_visuals: bool) -> mujoco.MjSpec:
-    """A fresh copy of Leo's spec without actuators or keyframes (and visual geoms), parsed once."""
-    if strip_visuals not in _LEO_SPECS:
-        spec = mujoco.MjSpec.from_file(str(LEO_XML))
+def _leo_xml(strip_visuals: bool) -> str:
+    """Leo's MJCF without actuators or keyframes (and visual geoms), edited once as XML."""
+    if strip_visuals not in _LEO_XML:
+        root = ElementTree.parse(LEO_XML).getroot()
+        for section in [*root.findall("actuator"), *root.findall("keyframe")]:
+            root.remove(section)
         # Without its visual geoms a body may have no mass; kinematics does not care.
-        spec.compiler.boundmass = 1e-6
-        spec.compiler.boundinertia = 1e-9
-        drop = [*spec.actuators, *spec.keys]
+        compiler = root.find("compiler")
+        compiler.set("boundmass", "1e-6")
+        compiler.set("boundinertia", "1e-9")
         if strip_visuals:
-            drop += [g for g in spec.geoms if g.group != COLLISION_GEOM_GROUP]
-        for element in drop:
-            spec.delete(element)
-        _LEO_SPECS[strip_visuals] = spec
-    return _LEO_SPECS[strip_visuals].copy()
+            # The compiled model gives each geom's group (defaults resolved); its geoms come
+            # body by body in tree order, each body's in document order.
+            groups = mujoco.MjModel.from_xml_path(str(LEO_XML)).geom_group
+            owned = [(body, geom) for body in _tree(root.find("worldbody"))
+                     for geom in body.findall("geom")]
+            if len(owned) != len(groups):
+                raise ValueError(f"{LEO_XML}: {len(owned)} geoms, the model has {len(groups)}")
+            for (body, geom), group in zip(owned, groups, strict=True):
+                if group != COLLISION_GEOM_GROUP:
+                    body.remove(geom)
+        _LEO_XML[strip_visuals] = ElementTree.tostring(root, encoding="unicode")
+    return _LEO_XML[strip_visuals]
 
 
-def _bake_frozen_joints(
-    spec: mujoco.MjSpec, scene: mujoco.MjModel, qpos: np.ndarray, free: set[str]
-) -> None:
-    """Delete every hinge not in `free`, turning its body by the joint's value in `qpos`."""
-    for joint in [j for j in spec.joints if j.name not in free]:
-        jnt = scene.joint(joint.name)
-        angle = float(qpos[jnt.qposadr[0]])
-        body = joint.parent
-        model_body = scene.body(jnt.bodyid[0])
-        turn = np.zeros(4)
-        mujoco.mju_axisAngle2Quat(turn, jnt.axis, angle)
-        pivot = jnt.pos
-        turned_pivot = np.zeros(3)
-        mujoco.mju_rotVecQuat(turned_pivot, pivot, turn)
-        offset = np.zeros(3)
-        mujoco.mju_rotVecQuat(offset, pivot - turned_pivot, model_body.quat)
-        quat = np.zeros(4)
-        mujoco.mju_mulQuat(quat, model_body.quat, turn)
-        body.pos = model_body.pos + offset
-        body.quat = quat
-        spec.delete(joint)
+def _tree(body: ElementTree.Element) -> Iterator[ElementTree.Element]:
+    """A body and the bodies below it, depth first."""
+    yield body
+    for child in body.findall("body"):
+        yield from _tree(child)
 
 
-def _add_obstacles(spec: mujoco.MjSpec, scene: mujoco.MjModel, qpos: np.ndarray) -> None:
-    """Copy the world's collision geoms of `scene`, posed at `qpos`, as static geoms."""
-    data = mujoco.MjData(scene)
-    data.qpos[:] = qpos
-    mujoco.mj_kinematics(scene, data)
-    for name in obstacle_geoms(scene):
+def _leo_spec_with(strip_visuals: bool, free: set[str]) -> mujoco.MjSpec:
+    """Leo's spec (see `_leo_xml`) with only the hinges in `free`."""
+    root = ElementTree.fromstring(_leo_xml(strip_visuals))
+    for body in _tree(root.find("worldbody")):
+        for joint in body.findall("joint"):
+            if joint.get("name") not in free:
+                body.remove(joint)
+    return mujoco.MjSpec.from_string(ElementTree.tostring(root, encoding="unicode"))
+
+
+_COMPILED: dict[tuple, mujoco.MjModel] = {}
+"""Reduced models compiled so far, by free joints, visuals stripped and obstacle layout: the
+posture of the frozen joints and the obstacles' poses are written into a copy (`_pose`)."""
+
+
+def _layout(scene: mujoco.MjModel, obstacles: Sequence[str]) -> tuple:
+    """What of the world's obstacles a compiled reduced model holds: names, shapes, sizes."""
+    return tuple((n, int(scene.geom(n).type[0]), tuple(scene.geom(n).size)) for n in obstacles)
+
+
+def _add_obstacles(spec: mujoco.MjSpec, scene: mujoco.MjModel, obstacles: Sequence[str]) -> None:
+    """Copy the world's collision geoms of `scene` as static geoms (posed by `_pose`)."""
+    for name in obstacles:
         geom = scene.geom(name)
-        quat = np.zeros(4)
-        mujoco.mju_mat2Quat(quat, data.geom(name).xmat)
         spec.worldbody.add_geom(
-            name=name, type=mujoco.mjtGeom(geom.type[0]), size=geom.size, pos=data.geom(name).xpos,
-            quat=quat, contype=2, conaffinity=1, group=COLLISION_GEOM_GROUP,
+            name=name, type=mujoco.mjtGeom(geom.type[0]), size=geom.size, contype=2,
+            conaffinity=1, group=COLLISION_GEOM_GROUP,
         )
     # mink keeps only geom pairs that pass the contype/conaffinity test; Leo's geoms do not
     # touch each other in the simulation, but the IK must see hand-to-body distances.
     for geom in spec.geoms:
         if geom.group == COLLISION_GEOM_GROUP and geom.contype == 1:
             geom.conaffinity = 3
+
+
+def _pose(
+    model: mujoco.MjModel, scene: mujoco.MjModel, qpos: np.ndarray, obstacles: Sequence[str],
+    free: set[str],
+) -> None:
+    """Turn the body of every frozen hinge by the joint's value in `qpos` (about the joint's
+    pivot), and put the obstacles where `scene` has them at `qpos`."""
+    frozen = [j for j in JOINT_NAMES if j not in free]
+    joints = np.array([scene.joint(j).id for j in frozen], dtype=int)
+    bodies = scene.jnt_bodyid[joints]
+    half = 0.5 * qpos[scene.jnt_qposadr[joints]][:, None]
+    turn = np.hstack([np.cos(half), np.sin(half) * scene.jnt_axis[joints]])
+    pivot = scene.jnt_pos[joints]
+    offset = _rotate(scene.body_quat[bodies], pivot - _rotate(turn, pivot))
+    own = np.array([model.body(scene.body(b).name).id for b in bodies], dtype=int)
+    model.body_pos[own] = scene.body_pos[bodies] + offset
+    model.body_quat[own] = _multiply(scene.body_quat[bodies], turn)
+    data = mujoco.MjData(scene)
+    data.qpos[:] = qpos
+    mujoco.mj_kinematics(scene, data)
+    for name in obstacles:
+        geom = model.geom(name)
+        geom.pos = data.geom(name).xpos
+        mujoco.mju_mat2Quat(geom.quat, data.geom(name).xmat)
+
+
+def _rotate(quat: np.ndarray, vec: np.ndarray) -> np.ndarray:
+    """Each vector turned by its unit quaternion (w, x, y, z), row by row."""
+    w, u = quat[:, :1], quat[:, 1:]
+    twice = 2.0 * np.cross(u, vec)
+    return vec + w * twice + np.cross(u, twice)
+
+
+def _multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Quaternion products a b, row by row."""
+    wa, ua, wb, ub = a[:, :1], a[:, 1:], b[:, :1], b[:, 1:]
+    w = wa * wb - np.sum(ua * ub, axis=1, keepdims=True)
+    return np.hstack([w, wa * ub + wb * ua + np.cross(ua, ub)])
 
 
 class IK:

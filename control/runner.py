@@ -392,6 +392,18 @@ def bench_tracker_tick(samples: int = 3000) -> list[float]:
     return _timed(lambda: hold(data), samples)
 
 
+def bench_planned_tick(samples: int = 3000) -> list[float]:
+    """One planned tracking tick (`Tracker.tick_planned`) along a full-body move from `ready`."""
+    model, data, _ = _holding_ready()
+    tracker = Tracker(model, Dynamics(model))
+    q0 = ready_pose(model)
+    move = plan(q0, [pose(model, SHOWCASE_POSES["arms_up_head_turned"]), q0], joint_limits(model))
+    steps = math.ceil(move.duration / model.opt.timestep)
+    torque_plan = tracker.plan(*move.sample_many(np.arange(steps) * model.opt.timestep))
+    ticks = iter(range(10**9))
+    return _timed(lambda: tracker.tick_planned(data, torque_plan, next(ticks) % steps), samples)
+
+
 def bench_mj_step(samples: int = 3000) -> list[float]:
     """One mj_step of the 3-button scene, Leo held in `home` by the tracker (untimed)."""
     model, data, hold = _holding_ready()

@@ -28,8 +28,9 @@ well damped at the 2 ms step."""
 DAMPING_RATIO = 1.0
 """Default damping ratio of the error dynamics (critically damped)."""
 KNOT_STRIDE = 10
-"""Steps between two knots of a planned reference, where Pinocchio computes the inertia, the
-gravity and velocity torques and their derivatives."""
+"""Steps between two knots of a planned reference (one knot if it stands still), where
+Pinocchio computes the inertia, the gravity and velocity torques and their derivatives: 20 ms,
+half the time the fastest heavy joints (the ears, the neck) take to change their acceleration."""
 
 
 @dataclass(frozen=True)

@@ -1,32 +1,49 @@
-"""`leo bench`: the performance table, medians and p95 over repeated samples.
+"""`leo bench`: the performance table, each figure beside the reference it is held to.
 
-Each row names what is timed, its median and 95th percentile, and the goal it is held to
-(from the issues): the IK per control tick against stock mink on all 65 joints, trajectory
-planning, the tracker tick against an mj_step, a press and the Fig. 2 session against real
-time, the learner's expansion at scale, and offscreen rendering.
+Every figure is measured in the same run as its reference, so the ratio says how near the
+machine's own limit (or a peer) the project gets, whatever else the machine is doing: the
+teaching loop against bare physics on the same scenes, the filmed session against the
+renderer's frame rate, the IK against mink's own `DofFreezingTask` and stock mink on the same
+tasks, the IK set-up against the session's time, the tracking tick against an mj_step, and the
+CLI against a bare interpreter start. Medians and 95th percentiles over repeated samples.
 """
 
+import subprocess
+import sys
 import tempfile
 import time
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+import mujoco
 import numpy as np
 
 from control import gestures, ik, runner
 from learning.bench import expansion_benchmark
 from leo.interaction.session import Session
-from leo.scenarios.format import ButtonSpec, load_scenario
+from leo.scenarios.format import ButtonSpec, Scenario, load_scenario
 from leo.sim.render import FrameRenderer
 from leo.sim.video import VideoRecorder
 from leo.sim.world import World
 
+SESSION_SCENARIO = "fig2-buttons-on"
+"""The session the loop figures are taken on (the paper's Fig. 2)."""
+QUICK_SCENARIO = "just-do-it"
+"""A short session for `--quick`."""
+VIDEO_SIZE = (640, 480)
+VIDEO_FPS = 30
+VIDEO_CAMERA = "room"
+QUICK_VIDEO = ((160, 120), 10)
+"""Video size and rate for `--quick`."""
+
 
 @dataclass(frozen=True)
 class Row:
-    """One line of the table: what, median and p95 (in ``unit``), and the goal held to."""
+    """One line of the table: what, median and p95 (in ``unit``), the goal held to, and, for a
+    figure held to a reference, the reference measured in the same run and the ratio."""
 
     name: str
     median: float
@@ -34,6 +51,9 @@ class Row:
     unit: str
     goal: str = ""
     met: bool | None = None
+    reference: str = ""
+    reference_value: float | None = None
+    ratio: float | None = None
 
 
 def _stats(samples: list[float], scale: float) -> tuple[float, float]:
@@ -46,39 +66,51 @@ def _timing(name: str, samples: list[float], goal: str = "", met: bool | None = 
     return Row(name, median, p95, "µs", goal, met)
 
 
+def _faster(name: str, samples: list[float], reference: str, peer: list[float],
+            goal: float | None = None) -> Row:
+    """A timing held to a peer's: the ratio is how many times faster it is."""
+    median, p95 = _stats(samples, 1e6)
+    ratio = float(np.median(peer) / np.median(samples))
+    return Row(name, median, p95, "µs", f"at least {goal:g}x" if goal else "",
+               None if goal is None else ratio >= goal, reference,
+               float(np.median(peer)) * 1e6, ratio)
+
+
 def ik_rows(samples: int = 800) -> list[Row]:
-    """IK per tick with each solver: the reduced model against stock mink on all 65 joints."""
+    """IK per tick with each solver: the reduced model against mink's DofFreezingTask on the
+    full model and against stock mink on all 65 joints (same tasks, solver and tolerances)."""
     rows = []
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # osqp: qpsolvers' dense-to-sparse notices
         for solver in ik.SOLVERS:
             reduced = ik.bench_ik(solver, samples)
+            frozen = ik.bench_ik_frozen(solver, samples)
             stock = ik.bench_ik_stock(solver, samples)
-            ratio = float(np.median(stock) / np.median(reduced))
-            if solver == ik.DEFAULT_SOLVER:
-                rows.append(_timing(f"IK tick, press tasks, {solver} (default)", reduced,
-                                    f"{ratio:.1f}x faster than stock (goal 2x)", ratio >= 2.0))
-            else:
-                rows.append(_timing(f"IK tick, press tasks, {solver}", reduced,
-                                    f"{ratio:.1f}x faster than stock"))
-            rows.append(_timing(f"IK tick, stock mink all 65 joints, {solver}", stock))
+            default = solver == ik.DEFAULT_SOLVER
+            label = f"{solver} (default)" if default else solver
+            rows.append(_faster(f"IK tick, press tasks, {label}", reduced,
+                                "mink DofFreezingTask (µs)", frozen, 2.0 if default else None))
+            rows.append(_faster(f"IK tick, press tasks, {label}", reduced,
+                                "stock mink, 65 joints (µs)", stock, 3.0 if default else None))
     return rows
 
 
-def control_rows() -> list[Row]:
-    """Trajectory planning, tracker tick against mj_step, and a press against real time."""
-    tick = runner.bench_tracker_tick()
-    step = runner.bench_mj_step()
-    cheaper = float(np.median(tick)) < float(np.median(step))
-    press = [gestures.bench_press() for _ in range(3)]
+def control_rows(samples: int = 3000, presses: int = 3) -> list[Row]:
+    """Trajectory planning, the tracking tick against an mj_step, a press against real time."""
+    step = runner.bench_mj_step(samples)
+    press = [gestures.bench_press() for _ in range(presses)]
     factors = [p["realtime_factor"] for p in press]
-    return [
-        _timing("trajectory plan, full body, 3 waypoints", runner.bench_trajectory_planning()),
-        _timing("tracking controller tick", tick, "cheaper than mj_step", cheaper),
-        _timing("mj_step, 3-button scene", step),
-        Row("press gesture, sim time / wall time", float(np.median(factors)), min(factors),
-            "x", "at least 10x", min(factors) >= 10.0),
-    ]
+    rows = [_timing("trajectory plan, full body, 3 waypoints", runner.bench_trajectory_planning())]
+    for name, tick in (("tracking tick, planned run", runner.bench_planned_tick(samples)),
+                       ("tracking tick, exact law (Pinocchio rnea)",
+                        runner.bench_tracker_tick(samples))):
+        median, p95 = _stats(tick, 1e6)
+        share = float(np.median(tick) / np.median(step))
+        rows.append(Row(name, median, p95, "µs", "", None, "mj_step, 3-button scene (µs)",
+                        float(np.median(step)) * 1e6, share))
+    rows.append(Row("press gesture, sim time / wall time", float(np.median(factors)),
+                    min(factors), "x", "at least 10x", min(factors) >= 10.0))
+    return rows
 
 
 def learner_rows() -> list[Row]:
@@ -93,10 +125,10 @@ def learner_rows() -> list[Row]:
     return rows
 
 
-def render_rows(frames: int = 120) -> list[Row]:
-    """Offscreen rendering of the front camera at 640x480 (captions excluded)."""
+def render_fps(frames: int = 120, size: tuple[int, int] = VIDEO_SIZE) -> list[float]:
+    """Seconds per offscreen frame of the video's camera (captions excluded)."""
     world = World((ButtonSpec("red", "OFF"), ButtonSpec("green", "ON"), ButtonSpec("blue", "OFF")))
-    renderer = FrameRenderer(world.model, "front", (640, 480))
+    renderer = FrameRenderer(world.model, VIDEO_CAMERA, size)
     renderer.render(world.data)
     samples = []
     for _ in range(frames):
@@ -104,46 +136,147 @@ def render_rows(frames: int = 120) -> list[Row]:
         renderer.render(world.data)
         samples.append(time.perf_counter() - start)
     renderer.close()
-    fps = 1.0 / float(np.median(samples))
-    return [Row("render 640x480, frames per second", fps, 1.0 / np.percentile(samples, 95),
-                "fps", "at least 40", fps >= 40.0)]
+    return samples
 
 
-def session_rows() -> list[Row]:
-    """The Fig. 2 session headless and with video, against real time."""
-    scenario = load_scenario("fig2-buttons-on")
-    headless = Session(scenario).run()
+def bare_physics(scenario: Scenario, report: dict) -> float:
+    """Wall seconds to step each trial's scene with zero control for the trial's sim time."""
+    starts = [e["time"] for e in report["transcript"] if e["kind"] == "trial"]
+    ends = [*starts[1:], report["sim_time_s"]]
+    wall = 0.0
+    for trial, start, end in zip(scenario.trials, starts, ends, strict=True):
+        world = World(trial.buttons)
+        steps = round((end - start) / world.model.opt.timestep)
+        begin = time.perf_counter()
+        mujoco.mj_step(world.model, world.data, nstep=steps)
+        wall += time.perf_counter() - begin
+    return wall
+
+
+@contextmanager
+def _ik_setup_clock() -> Iterator[list[float]]:
+    """Adds up the wall time spent building IK solvers (reduced model and mink set-up)."""
+    spent: list[float] = []
+    build = ik.IK.__init__
+
+    def timed(self, *args, **kwargs) -> None:
+        start = time.perf_counter()
+        build(self, *args, **kwargs)
+        spent.append(time.perf_counter() - start)
+
+    ik.IK.__init__ = timed
+    try:
+        yield spent
+    finally:
+        ik.IK.__init__ = build
+
+
+def session_rows(
+    scenario_name: str = SESSION_SCENARIO, size: tuple[int, int] = VIDEO_SIZE,
+    fps: int = VIDEO_FPS, frames: int = 120,
+) -> list[Row]:
+    """The session headless against bare physics, its IK set-up against its time, and the
+    session filmed against the renderer's limit (render fps / video fps)."""
+    scenario = load_scenario(scenario_name)
+    with _ik_setup_clock() as setup:
+        headless = Session(scenario).run()
+    bare = bare_physics(scenario, headless)
+    limit = 1.0 / float(np.median(render_fps(frames, size))) / fps
     with tempfile.TemporaryDirectory() as tmp:
-        video = VideoRecorder(Path(tmp) / "fig2.mp4", "front", (640, 480), 30, progress=False)
+        video = VideoRecorder(Path(tmp) / "session.mp4", VIDEO_CAMERA, size, fps,
+                              progress=False)
         try:
             filmed = Session(scenario, video=video).run()
         finally:
             video.close()
+    sim, wall = headless["sim_time_s"], headless["wall_time_s"]
+    loop, bare_rtf = sim / wall, sim / bare
+    share = 100.0 * sum(setup) / wall
+    film = filmed["sim_time_s"] / filmed["wall_time_s"]
+    shown = f"{size[0]}x{size[1]}@{fps}"
     return [
-        Row("Fig. 2 session headless, sim / wall", headless["real_time_factor"],
-            headless["real_time_factor"], "x", "at least 10x", headless["real_time_factor"] >= 10),
-        Row("Fig. 2 session with video 640x480@30, sim / wall", filmed["real_time_factor"],
-            filmed["real_time_factor"], "x", "at least 2x", filmed["real_time_factor"] >= 2),
+        Row(f"{scenario.name} headless, sim / wall", loop, loop, "x", "at least 0.7x bare",
+            loop / bare_rtf >= 0.7, "bare mj_step, same scenes, zero control (x)", bare_rtf,
+            loop / bare_rtf),
+        Row(f"{scenario.name} IK set-up, share of the session", share, share, "%",
+            "under 2 %", share < 2.0, f"session wall time (s), {len(setup)} IK set-ups", wall,
+            share / 100.0),
+        Row(f"{scenario.name} with video {shown}, sim / wall", film, film, "x",
+            "at least 0.9x the renderer", film / limit >= 0.9,
+            f"renderer's limit, render fps / {fps} (x)", limit, film / limit),
     ]
 
 
+CLI_COMMANDS: dict[str, tuple[str, ...]] = {
+    "leo --help": ("--help",),
+    "leo scenarios": ("scenarios",),
+    "leo teach with a bad argument": ("teach", "--fps", "0"),
+}
+"""Commands that must answer at once, and their arguments."""
+CLI_GOAL = 0.3
+"""Seconds those commands may take."""
+FIRST_LINE_GOAL = 1.0
+"""Seconds until `leo teach` prints its first transcript line."""
+
+
+def _wall(argv: list[str]) -> float:
+    start = time.perf_counter()
+    subprocess.run(argv, capture_output=True, check=False)
+    return time.perf_counter() - start
+
+
+def _first_line(argv: list[str]) -> float:
+    start = time.perf_counter()
+    with subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL) as process:
+        assert process.stdout is not None
+        process.stdout.readline()
+        elapsed = time.perf_counter() - start
+        process.kill()
+    return elapsed
+
+
+def cli_rows(samples: int = 5) -> list[Row]:
+    """Start-up of the `leo` command against a bare interpreter start (`python -c pass`)."""
+    leo = [sys.executable, "-m", "leo.cli"]
+    bare = [_wall([sys.executable, "-c", "pass"]) for _ in range(samples)]
+    reference = float(np.median(bare))
+    rows = []
+    timed = {name: [_wall([*leo, *args]) for _ in range(samples)]
+             for name, args in CLI_COMMANDS.items()}
+    timed["leo teach, first transcript line"] = [_first_line([*leo, "teach"])
+                                                 for _ in range(samples)]
+    for name, times in timed.items():
+        goal = FIRST_LINE_GOAL if name.startswith("leo teach,") else CLI_GOAL
+        median, p95 = _stats(times, 1.0)
+        rows.append(Row(name, median, p95, "s", f"under {goal:g} s", median < goal,
+                        "python -c pass (s)", reference, median / reference))
+    return rows
+
+
 SECTIONS: tuple[Callable[[], list[Row]], ...] = (
-    ik_rows, control_rows, learner_rows, render_rows, session_rows,
+    ik_rows, control_rows, learner_rows, session_rows, cli_rows,
 )
 
 
-def run() -> list[Row]:
-    """Every row of the table."""
-    return [row for section in SECTIONS for row in section()]
+def run(quick: bool = False) -> list[Row]:
+    """Every row of the table; `quick`: few samples and a short session (for tests)."""
+    if not quick:
+        return [row for section in SECTIONS for row in section()]
+    size, fps = QUICK_VIDEO
+    return [*ik_rows(30), *control_rows(100, presses=1),
+            *session_rows(QUICK_SCENARIO, size, fps, 10), *cli_rows(1)]
 
 
 def format_table(rows: list[Row]) -> str:
-    """The table as text, one row per line."""
-    lines = [f"{'what':<52} {'median':>10} {'p95':>10}  {'unit':<4}  goal (p95: the slowest 5 %)"]
+    """The table as text, one row per line; a ratio is shown beside its reference."""
+    lines = [f"{'what':<52} {'median':>9} {'p95':>9}  {'unit':<4}  {'reference':<46} "
+             f"{'value':>9} {'ratio':>7}  goal (p95: the slowest 5 %)"]
     for row in rows:
         mark = "" if row.met is None else (" ok" if row.met else " MISSED")
-        lines.append(f"{row.name:<52} {row.median:>10.2f} {row.p95:>10.2f}  {row.unit:<4}  "
-                     f"{row.goal}{mark}")
+        value = "" if row.reference_value is None else f"{row.reference_value:.2f}"
+        ratio = "" if row.ratio is None else f"{row.ratio:.2f}"
+        lines.append(f"{row.name:<52} {row.median:>9.2f} {row.p95:>9.2f}  {row.unit:<4}  "
+                     f"{row.reference:<46} {value:>9} {ratio:>7}  {row.goal}{mark}")
     return "\n".join(lines)
 
 
