@@ -172,7 +172,7 @@ def _qlearning(args: argparse.Namespace) -> int:
 
 def _bench(args: argparse.Namespace) -> int:
     outputs = plan_outputs({"--json": args.json})
-    rows = bench.run()
+    rows = bench.run(quick=args.quick)
     print(bench.format_table(rows))
     if args.json:
         outputs["--json"].write_json(bench.to_json(rows))
@@ -246,6 +246,8 @@ def build_parser() -> argparse.ArgumentParser:
     strip.set_defaults(run=_strip)
     perf = sub.add_parser("bench", help="the performance table")
     perf.add_argument("--json", help="write the table here")
+    perf.add_argument("--quick", action="store_true",
+                      help="few samples, a short session and a small video (a smoke test)")
     perf.set_defaults(run=_bench)
     sub.add_parser("describe", help="the joint table, actuators and URDF check").set_defaults(
         run=_describe
