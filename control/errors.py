@@ -47,3 +47,17 @@ class UnknownButtonError(ControlError, KeyError):
 
     def __str__(self) -> str:
         return str(self.args[0])
+
+
+class CollisionError(ControlError):
+    """A planned motion would bring two geoms into contact along its path; nothing has moved."""
+
+    def __init__(self, what: str, pair: tuple[str, str], time: float, distance: float) -> None:
+        self.what = what
+        self.pair = pair
+        self.time = time
+        self.distance = distance
+        super().__init__(
+            f"{what}: {pair[0]} would touch {pair[1]} {time:.3f} s into the motion "
+            f"(distance {distance * 1000:.1f} mm); refused before it ran"
+        )

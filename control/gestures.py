@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from control import ik
+from control.collision import check_path
 from control.errors import InvalidTargetError, UnknownButtonError
 from control.limits import N_JOINTS, joint_limits
 from control.runner import Runner
@@ -120,10 +121,12 @@ class Gesture:
     joints: tuple[str, ...]
     keyframes: tuple[Keyframe, ...]
     start: float = 0.0
+    allowed: tuple[tuple[str, str], ...] = ()
+    """Geom pairs that may touch on the way (a pressing fingertip and its cap)."""
 
     def at(self, start: float) -> Gesture:
         """The same gesture, started `start` seconds in."""
-        return Gesture(self.name, self.joints, self.keyframes, start)
+        return Gesture(self.name, self.joints, self.keyframes, start, self.allowed)
 
     def final(self) -> dict[str, float]:
         """Joint values at the end of the gesture."""
@@ -134,6 +137,9 @@ def motion(model: mujoco.MjModel, qpos: np.ndarray, gestures: Sequence[Gesture])
     """Time gestures with ruckig and run them in parallel on Leo's body held at `qpos`.
 
     Gestures on the same joints must follow each other (set their `start` with `Gesture.at`).
+    The whole path is checked at the control rate before it is returned: a motion that would
+    bring Leo into contact with the world or itself (other than a gesture's `allowed` pairs)
+    raises CollisionError.
     """
     limits = joint_limits(model)
     base = np.asarray(qpos[:N_JOINTS], dtype=float)
@@ -147,7 +153,11 @@ def motion(model: mujoco.MjModel, qpos: np.ndarray, gestures: Sequence[Gesture])
         )
         held[sub.joints] = trajectory.q_end
         parts.append(Part(trajectory, gesture.start))
-    return Motion(base, parts)
+    planned = Motion(base, parts)
+    allowed = [pair for gesture in gestures for pair in gesture.allowed]
+    what = " + ".join(gesture.name for gesture in gestures)
+    check_path(model, planned, qpos, allowed, what)
+    return planned
 
 
 def _joint_ids(model: mujoco.MjModel, joints: Sequence[str]) -> np.ndarray:
@@ -255,11 +265,13 @@ def _fist(side: str, qpos: np.ndarray, model: mujoco.MjModel, index: float = 0.0
 def _hand_avoidance(
     model: mujoco.MjModel, side: str, spare: str | None = None
 ) -> list[tuple[tuple[str, ...], tuple[str, ...]]]:
-    """Hand against the table, the buttons and the body; the index may touch button `spare`."""
+    """Hand against the table, the buttons, the body, the head, the ears and the other arm; the
+    index may touch button `spare`."""
     hand = ik.hand_geoms(model, side)
     world = ik.obstacle_geoms(model)
     others = tuple(g for g in world if spare is None or not g.startswith(spare))
-    pairs = [(hand, others), (hand, ik.body_geoms(model))]
+    other_arm = ik.arm_geoms(model, "r" if side == "l" else "l")
+    pairs = [(hand, others), (hand, (*ik.body_geoms(model), *other_arm))]
     if spare is not None:
         not_index = tuple(g for g in hand if not g.startswith("index"))
         pairs.append((not_index, tuple(g for g in world if g.startswith(spare))))
@@ -306,7 +318,8 @@ def press(
     ids = _joint_ids(model, hand)
     keyframes = [Keyframe(q[ids].copy(), hold) for q, hold in frames]
     back = Keyframe(np.asarray(q0, dtype=float)[ids], 0.0)
-    return Gesture("press", hand, (*keyframes, back))
+    allowed = () if button is None else ((f"index_tip_{side}_collision", f"button{button}_cap"),)
+    return Gesture("press", hand, (*keyframes, back), allowed=allowed)
 
 
 def _site_pos(model: mujoco.MjModel, qpos: np.ndarray, site: str) -> np.ndarray:

@@ -45,19 +45,28 @@ def hand_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
 
 
 def body_geoms(model: mujoco.MjModel) -> tuple[str, ...]:
-    """Names of the collision geoms of Leo's trunk: the chest and the head."""
-    return tuple(n for n in ("chest_collision", "head_collision") if _has_geom(model, n))
+    """Names of the collision geoms of Leo's trunk and head: the chest, the head, the ears."""
+    names = ("chest_collision", "head_collision", "ear_l_collision", "ear_r_collision")
+    return tuple(n for n in names if _has_geom(model, n))
+
+
+def arm_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
+    """Names of the collision geoms of one whole arm: upper arm, forearm and hand."""
+    root = (model.body(f"shoulder_yaw_{side}_link").id,)
+    return tuple(
+        model.geom(g).name
+        for g in range(model.ngeom)
+        if model.geom_group[g] == COLLISION_GEOM_GROUP and _descends(model, g, root)
+    )
 
 
 def obstacle_geoms(model: mujoco.MjModel) -> tuple[str, ...]:
-    """Names of the world's collision geoms (those Leo's collision geoms can touch)."""
+    """Names of the world's geoms that Leo can touch: the table top, button caps and housings."""
     leo_root = model.body("base").id
     return tuple(
         model.geom(g).name
         for g in range(model.ngeom)
-        if model.geom_group[g] == COLLISION_GEOM_GROUP
-        and model.geom_contype[g] & 2
-        and not _descends(model, g, (leo_root,))
+        if model.geom_contype[g] & 2 and not _descends(model, g, (leo_root,))
     )
 
 
@@ -295,11 +304,6 @@ def _add_obstacles(spec: mujoco.MjSpec, scene: mujoco.MjModel, obstacles: Sequen
             name=name, type=mujoco.mjtGeom(geom.type[0]), size=geom.size, contype=2,
             conaffinity=1, group=COLLISION_GEOM_GROUP,
         )
-    # mink keeps only geom pairs that pass the contype/conaffinity test; Leo's geoms do not
-    # touch each other in the simulation, but the IK must see hand-to-body distances.
-    for geom in spec.geoms:
-        if geom.group == COLLISION_GEOM_GROUP and geom.contype == 1:
-            geom.conaffinity = 3
 
 
 def _pose(

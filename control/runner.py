@@ -3,7 +3,7 @@
 Every physics step: sample the reference at the sim time, tick the tracker, mj_step, then call
 the caller's `on_step` (the world's button latch lives outside control and is driven from
 there). The log holds what tests and the world need: joint and task errors over time, torques,
-Leo's contacts with the world, and each button's plunger travel.
+Leo's contacts with the world and itself, and each button's plunger travel.
 """
 
 import math
@@ -37,7 +37,7 @@ class RunError(ControlError):
 
 @dataclass(frozen=True)
 class Contact:
-    """A contact between one of Leo's geoms and a geom of the world, during one step."""
+    """A contact of one of Leo's geoms with the world or with another of Leo's, during one step."""
 
     time: float
     leo_geom: str
@@ -61,7 +61,7 @@ class RunLog:
         site_ref: Where the reference configuration would put them (steps, sites, 3).
         buttons: Slot index of each button joint found in the scene.
         plunger_travel: Depth of each button's cap below its rest (steps, buttons), m.
-        contacts: Leo-world contacts, in time order.
+        contacts: Leo's contacts (with the world or itself), in time order.
     """
 
     joint_names: tuple[str, ...]
@@ -275,7 +275,7 @@ class Runner:
         for i in range(data.ncon):
             contact = data.contact[i]
             g1, g2 = int(contact.geom1), int(contact.geom2)
-            if self._is_leo_geom[g1] == self._is_leo_geom[g2]:
+            if not (self._is_leo_geom[g1] or self._is_leo_geom[g2]):
                 continue
             leo, other = (g1, g2) if self._is_leo_geom[g1] else (g2, g1)
             mujoco.mj_contactForce(self.model, data, i, self._force)

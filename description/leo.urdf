@@ -811,6 +811,24 @@
       </geometry>
       <material name="ear_inner" />
     </visual>
+    <collision name="ear_l_collision">
+      <origin xyz="0 0.0975 -0.005" rpy="1.57079632679 0 0" />
+      <geometry>
+        <cylinder radius="0.03" length="0.135" />
+      </geometry>
+    </collision>
+    <collision name="ear_l_collision">
+      <origin xyz="0 0.165 -0.005" rpy="1.57079632679 0 0" />
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+    </collision>
+    <collision name="ear_l_collision">
+      <origin xyz="0 0.03 -0.005" rpy="1.57079632679 0 0" />
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+    </collision>
   </link>
   <joint name="ear_pitch_l" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />
@@ -861,6 +879,24 @@
       </geometry>
       <material name="ear_inner" />
     </visual>
+    <collision name="ear_r_collision">
+      <origin xyz="0 -0.0975 -0.005" rpy="-1.57079632679 0 0" />
+      <geometry>
+        <cylinder radius="0.03" length="0.135" />
+      </geometry>
+    </collision>
+    <collision name="ear_r_collision">
+      <origin xyz="0 -0.165 -0.005" rpy="-1.57079632679 0 0" />
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+    </collision>
+    <collision name="ear_r_collision">
+      <origin xyz="0 -0.03 -0.005" rpy="-1.57079632679 0 0" />
+      <geometry>
+        <sphere radius="0.03" />
+      </geometry>
+    </collision>
   </link>
   <joint name="ear_pitch_r" type="revolute">
     <origin xyz="0 0 0" rpy="0 0 0" />

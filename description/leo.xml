@@ -7,8 +7,11 @@
        `<joint>_link` (the fixed root is `base`); the `home` keyframe is where Leo starts. Face
        sites (ear tips, brow tips, lid edges, mouth corners, lip middles, nose tip) are the
        landmarks that expression tests measure; the `face` camera follows the head. Visual
-       geoms are group 2 and collide with nothing; collision geoms are group 3 and touch only
-       the world (contype 1, conaffinity 2), never Leo itself. -->
+       geoms are group 2 and collide with nothing; collision geoms are group 3 (contype 1,
+       conaffinity 3) and touch the world (contype 2) and Leo's own other parts: hands and arms
+       meet the chest, the head, the ears and the other arm. As in Menagerie's H1, only
+       neighbours are excluded (`<contact>` below): bodies a joint chain links directly and the
+       parts of one hand. -->
   <compiler angle="radian" autolimits="true"/>
 
   <option timestep="0.002" integrator="implicitfast"/>
@@ -23,7 +26,7 @@
           material="fur"/>
       </default>
       <default class="collision">
-        <geom contype="1" conaffinity="2" group="3" condim="3" friction="1 0.02 0.001"
+        <geom contype="1" conaffinity="3" group="3" condim="3" friction="1 0.02 0.001"
           density="0" rgba="0.9 0.4 0.2 0.4" solref="0.004 1"/>
       </default>
       <default class="torso">
@@ -214,6 +217,7 @@
                         <joint name="ear_pitch_l" class="ear" axis="1 0 0" range="-0.9 0.8"/>
                         <geom class="visual" name="ear_l" size="0.016 0.1 0.04" pos="0 0.095 -0.005"/>
                         <geom class="visual" name="ear_inner_l" size="0.006 0.085 0.03" pos="0.011 0.095 -0.005" material="ear_inner"/>
+                        <geom class="collision" name="ear_l_collision" type="capsule" size="0.03" fromto="0 0.03 -0.005 0 0.165 -0.005"/>
                         <site name="ear_tip_l" pos="0 0.19 -0.005"/>
                       </body>
                     </body>
@@ -224,6 +228,7 @@
                         <joint name="ear_pitch_r" class="ear" axis="-1 0 0" range="-0.9 0.8"/>
                         <geom class="visual" name="ear_r" size="0.016 0.1 0.04" pos="0 -0.095 -0.005"/>
                         <geom class="visual" name="ear_inner_r" size="0.006 0.085 0.03" pos="0.011 -0.095 -0.005" material="ear_inner"/>
+                        <geom class="collision" name="ear_r_collision" type="capsule" size="0.03" fromto="0 -0.03 -0.005 0 -0.165 -0.005"/>
                         <site name="ear_tip_r" pos="0 -0.19 -0.005"/>
                       </body>
                     </body>
@@ -454,6 +459,64 @@
       </body>
     </body>
   </worldbody>
+
+  <contact>
+    <!-- Neighbours only: the links a joint chain (shoulder, neck, ears, wrist) joins, and
+         the parts of each hand. -->
+    <exclude body1="torso_roll_link" body2="head_pitch_link"/>
+    <exclude body1="head_pitch_link" body2="ear_pitch_l_link"/>
+    <exclude body1="head_pitch_link" body2="ear_pitch_r_link"/>
+    <exclude body1="torso_roll_link" body2="shoulder_yaw_l_link"/>
+    <exclude body1="elbow_l_link" body2="wrist_yaw_l_link"/>
+    <exclude body1="elbow_l_link" body2="thumb_flex_l_link"/>
+    <exclude body1="wrist_yaw_l_link" body2="thumb_flex_l_link"/>
+    <exclude body1="wrist_yaw_l_link" body2="index_curl_l_link"/>
+    <exclude body1="wrist_yaw_l_link" body2="middle_curl_l_link"/>
+    <exclude body1="wrist_yaw_l_link" body2="ring_curl_l_link"/>
+    <exclude body1="thumb_flex_l_link" body2="index_flex_l_link"/>
+    <exclude body1="thumb_flex_l_link" body2="index_curl_l_link"/>
+    <exclude body1="thumb_flex_l_link" body2="middle_flex_l_link"/>
+    <exclude body1="thumb_flex_l_link" body2="middle_curl_l_link"/>
+    <exclude body1="thumb_flex_l_link" body2="ring_flex_l_link"/>
+    <exclude body1="thumb_flex_l_link" body2="ring_curl_l_link"/>
+    <exclude body1="index_flex_l_link" body2="middle_flex_l_link"/>
+    <exclude body1="index_flex_l_link" body2="middle_curl_l_link"/>
+    <exclude body1="index_flex_l_link" body2="ring_flex_l_link"/>
+    <exclude body1="index_flex_l_link" body2="ring_curl_l_link"/>
+    <exclude body1="index_curl_l_link" body2="middle_flex_l_link"/>
+    <exclude body1="index_curl_l_link" body2="middle_curl_l_link"/>
+    <exclude body1="index_curl_l_link" body2="ring_flex_l_link"/>
+    <exclude body1="index_curl_l_link" body2="ring_curl_l_link"/>
+    <exclude body1="middle_flex_l_link" body2="ring_flex_l_link"/>
+    <exclude body1="middle_flex_l_link" body2="ring_curl_l_link"/>
+    <exclude body1="middle_curl_l_link" body2="ring_flex_l_link"/>
+    <exclude body1="middle_curl_l_link" body2="ring_curl_l_link"/>
+    <exclude body1="torso_roll_link" body2="shoulder_yaw_r_link"/>
+    <exclude body1="elbow_r_link" body2="wrist_yaw_r_link"/>
+    <exclude body1="elbow_r_link" body2="thumb_flex_r_link"/>
+    <exclude body1="wrist_yaw_r_link" body2="thumb_flex_r_link"/>
+    <exclude body1="wrist_yaw_r_link" body2="index_curl_r_link"/>
+    <exclude body1="wrist_yaw_r_link" body2="middle_curl_r_link"/>
+    <exclude body1="wrist_yaw_r_link" body2="ring_curl_r_link"/>
+    <exclude body1="thumb_flex_r_link" body2="index_flex_r_link"/>
+    <exclude body1="thumb_flex_r_link" body2="index_curl_r_link"/>
+    <exclude body1="thumb_flex_r_link" body2="middle_flex_r_link"/>
+    <exclude body1="thumb_flex_r_link" body2="middle_curl_r_link"/>
+    <exclude body1="thumb_flex_r_link" body2="ring_flex_r_link"/>
+    <exclude body1="thumb_flex_r_link" body2="ring_curl_r_link"/>
+    <exclude body1="index_flex_r_link" body2="middle_flex_r_link"/>
+    <exclude body1="index_flex_r_link" body2="middle_curl_r_link"/>
+    <exclude body1="index_flex_r_link" body2="ring_flex_r_link"/>
+    <exclude body1="index_flex_r_link" body2="ring_curl_r_link"/>
+    <exclude body1="index_curl_r_link" body2="middle_flex_r_link"/>
+    <exclude body1="index_curl_r_link" body2="middle_curl_r_link"/>
+    <exclude body1="index_curl_r_link" body2="ring_flex_r_link"/>
+    <exclude body1="index_curl_r_link" body2="ring_curl_r_link"/>
+    <exclude body1="middle_flex_r_link" body2="ring_flex_r_link"/>
+    <exclude body1="middle_flex_r_link" body2="ring_curl_r_link"/>
+    <exclude body1="middle_curl_r_link" body2="ring_flex_r_link"/>
+    <exclude body1="middle_curl_r_link" body2="ring_curl_r_link"/>
+  </contact>
 
   <actuator>
     <motor name="torso_yaw" joint="torso_yaw" class="torso"/>

@@ -95,7 +95,7 @@ def test_visual_and_collision_geoms_are_separate(model: mujoco.MjModel) -> None:
     assert np.all(visual | collision)
     assert np.all(model.geom_contype[visual] == 0) and np.all(model.geom_conaffinity[visual] == 0)
     assert np.all(model.geom_contype[collision] == 1)
-    assert np.all(model.geom_conaffinity[collision] == 2)
+    assert np.all(model.geom_conaffinity[collision] == 3)  # the world and Leo itself
     assert collision.sum() >= 20
 
 
