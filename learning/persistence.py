@@ -183,15 +183,12 @@ def save_tasks(
     target = atomic.resolve(path)
     base = base or {}
     try:
-        with filelock.FileLock(target.parent / f".{target.name}.lock", timeout=LOCK_TIMEOUT):
+        lock = target.parent / f".{target.name}.lock"
+        with filelock.FileLock(lock, timeout=LOCK_TIMEOUT, poll_interval=0.01):
             saved = load_tasks(target, primitives) if target.exists() else []
             merged, result = _merge(list(tasks), saved, base, target)
-            document = _document(merged)
-            problem = validate(document)
-            if problem is not None:  # what is saved must load again
-                raise TaskFileError(target, f"refusing to write what could not be read: "
-                                            f"{problem}")
-            atomic.write_bytes(target, (json.dumps(document, indent=1) + "\n").encode("utf-8"))
+            text = json.dumps(_document(merged), indent=1) + "\n"
+            atomic.write_bytes(target, text.encode("utf-8"))
     except filelock.Timeout:
         raise TaskFileError(
             target, f"locked by another writer for more than {LOCK_TIMEOUT:g} s") from None

@@ -24,6 +24,10 @@ from pathlib import Path
 from learning import atomic
 from leo.errors import UsageError
 
+_SPECIAL = ("/dev/", "/proc/")
+"""Folders of devices and process streams (``/dev/stdout`` may resolve to a regular file that a
+shell redirect opened; replacing it would lose what the process writes there)."""
+
 
 class PathError(UsageError):
     """An input or output path that cannot be used as asked."""
@@ -115,6 +119,9 @@ def check_output(option: str, path: Path | str, suffix: str | None = None) -> Ou
     if suffix is not None and given.suffix.lower() != suffix:
         raise PathError(f"{option} {given}: the file must end in {suffix}")
     target = atomic.resolve(given)
+    if any(str(p).startswith(_SPECIAL) for p in (given.absolute(), target)):
+        raise PathError(f"{option} {given}: is not a regular file (a device or a process's "
+                        "stream); refusing to replace it")
     try:
         mode = os.stat(target).st_mode
     except FileNotFoundError:

@@ -382,3 +382,13 @@ def test_a_save_killed_at_any_point_leaves_the_old_or_the_new_file(tmp_path, tau
         assert atomic.temporaries(path) == []
     assert _files(tmp_path) == ["tasks.json"]
     print(f"killed 20 saves, {leftovers} mid-write")
+
+
+def test_every_kind_of_task_the_learner_makes_loads_back(taught, tmp_path, buttons):
+    world = buttons("red:OFF", "green:OFF")
+    taught.begin("nothing", world)  # a lesson without a step
+    taught.end(world)
+    path = tmp_path / "tasks.json"
+    taught.save(path)
+    assert validate(json.loads(path.read_text()), {"press", "point", "look"}) is None
+    assert {t.name: t for t in load_tasks(path)} == dict(taught.tasks)

@@ -7,6 +7,7 @@ session to show their fix run physics, on short scenarios.
 
 import json
 import os
+import signal
 import stat
 from pathlib import Path
 
@@ -135,6 +136,29 @@ def test_1_a_session_that_stops_midway_keeps_what_was_learned(
     assert list(TaskLearner.load(tasks).tasks) == ["blue-on"]
 
 
+# -- class 2: every loop that fits text ends -------------------------------------------------
+
+
+@pytest.mark.parametrize("size", ["160x120", "32x16"])
+def test_2_a_small_video_ends(
+    tmp_path: Path, scenario: Path, capsys: pytest.CaptureFixture, size: str
+) -> None:
+    def hang(signum, frame):
+        raise TimeoutError(f"leo teach --size {size} did not end in 120 s")
+
+    video = tmp_path / "v.mp4"
+    previous = signal.signal(signal.SIGALRM, hang)
+    signal.alarm(120)
+    try:
+        assert main(["teach", str(scenario), "--video", str(video), "--size", size,
+                     "--fps", "5", "--quiet"]) == 0
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    assert video.stat().st_size > 0
+    assert f"video: {video} (" in capsys.readouterr().out
+
+
 # -- class 3: two sessions saving into one tasks file lose nothing --------------------------
 
 
@@ -187,6 +211,8 @@ def test_4_an_output_that_is_an_input_another_output_or_not_a_file_is_refused(
          f"--tasks {report}: the same file as --report"),
         (["teach", str(scenario), "--report", "/dev/null"],
          "--report /dev/null: is not a regular file"),
+        (["teach", str(scenario), "--report", "/dev/stdout"],
+         "--report /dev/stdout: is not a regular file"),
         (["teach", str(scenario), "--video", str(fifo.with_suffix(".mp4"))], None),
         (["teach", str(scenario), "--report", str(fifo)], "is not a regular file"),
         (["teach", str(scenario), "--report", str(tmp_path)], "is a folder, not a file"),
