@@ -6,7 +6,7 @@ STAMP := $(VENV)/.installed
 
 export MUJOCO_GL ?= egl
 
-.PHONY: demo test lint bench urdf clean
+.PHONY: demo test lint bench urdf docs clean
 
 $(STAMP): pyproject.toml
 	test -d $(VENV) || python3 -m venv $(VENV)
@@ -26,6 +26,14 @@ bench: $(STAMP)
 
 urdf: $(STAMP)
 	$(PY) -m description.urdf
+
+# The generated documentation: docs/cli.md and the README's transcript excerpt (tests fail when
+# they are stale), then the pictures: the Fig. 2 strip and Leo's faces.
+docs: $(STAMP)
+	$(PY) -m leo.docs
+	$(VENV)/bin/leo teach --quiet --no-goal-check --video out/fig2.mp4
+	$(VENV)/bin/leo strip out/fig2.mp4 --out docs/fig2-strip.png --times 5.5,20.5,30.5,44.5,55,70 --width 300
+	$(VENV)/bin/leo faces --out docs/faces.png
 
 clean:
 	rm -rf $(VENV) out

@@ -1,5 +1,9 @@
 """Learner in the loop, in physics: every built-in scenario, its report and its transcript."""
 
+import json
+from pathlib import Path
+
+import jsonschema
 import pytest
 
 from leo.interaction.agent import CUES
@@ -114,6 +118,22 @@ def test_every_builtin_scenario_runs_green(name: str) -> None:
     assert all(t["goal_achieved"] in (True, None) for t in result["trials"])
     assert result["sim_time_s"] > 0
     assert not [e for e in result["transcript"] if e["text"].startswith("I cannot")]
+
+
+SCHEMA = json.loads((Path(__file__).parents[3] / "docs" / "report.schema.json").read_text())
+
+
+@pytest.mark.parametrize("name", builtin_names())
+def test_every_builtin_report_matches_the_documented_schema(name: str) -> None:
+    jsonschema.validate(report(name), SCHEMA)  # docs/report.schema.json, told in docs/report.md
+
+
+def test_the_report_schema_refuses_what_it_does_not_document() -> None:
+    good = report("fig2-buttons-on")
+    for bad in ({**good, "extra": 1}, {k: v for k, v in good.items() if k != "tasks"},
+                {**good, "trials": [{**good["trials"][0], "goal_achieved": "yes"}]}):
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate(bad, SCHEMA)
 
 
 def test_on_then_off_learns_a_hierarchy_of_two_subtasks() -> None:

@@ -1,0 +1,94 @@
+"""The generated parts of the documentation: the `leo` command reference and the README's
+transcript excerpt, rebuilt from the code so that they cannot go stale (``make docs``; the tests
+fail when the checked-in copies differ).
+
+    python -m leo.docs            # rewrite docs/cli.md and the README's transcript excerpt
+"""
+
+import argparse
+import dataclasses
+import re
+import sys
+from functools import partial
+from pathlib import Path
+
+from leo.cli import build_parser
+from leo.interaction.session import Session
+from leo.scenarios.format import DEFAULT_SCENARIO, load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+CLI_REFERENCE = ROOT / "docs" / "cli.md"
+README = ROOT / "README.md"
+HELP_WIDTH = 100
+"""Columns of the help text in the reference (argparse would take the terminal's)."""
+EXCERPT_INTRO = "A transcript reads like this (from `leo teach`):\n\n```\n"
+"""The README's words just before the excerpt's code block."""
+
+
+class DocsError(Exception):
+    """The README has no transcript excerpt where one is expected."""
+
+
+def cli_reference() -> str:
+    """docs/cli.md: every subcommand's help, as `leo SUBCOMMAND --help` prints it."""
+    parser = build_parser()
+    subcommands = next(
+        a for a in parser._actions if isinstance(a, argparse._SubParsersAction)
+    )
+    lines = [
+        "# The `leo` command",
+        "",
+        "Generated from the argument parser by `python -m leo.docs` (`make docs`); a test fails",
+        "when this file is stale. Every command exits 0 on success and 2 on a bad argument, file",
+        "or setting (with one line on stderr naming it and the reason, before anything runs);",
+        "`leo teach` exits 3 when a trial missed its ground-truth goal (unless `--no-goal-check`).",
+        "",
+        "| command | what it does |",
+        "|---|---|",
+    ]
+    helps = {a.dest: a.help for a in subcommands._choices_actions}
+    lines += [f"| [`leo {name}`](#leo-{name}) | {helps.get(name, '')} |"
+              for name in subcommands.choices]
+    for name, sub in subcommands.choices.items():
+        sub.formatter_class = partial(argparse.HelpFormatter, width=HELP_WIDTH)
+        lines += ["", f"## leo {name}", "", "```", sub.format_help().rstrip(), "```"]
+    return "\n".join(lines) + "\n"
+
+
+def transcript_excerpt() -> str:
+    """The transcript of the default scenario's first trial, as `leo teach` prints it."""
+    scenario = load_scenario(DEFAULT_SCENARIO)
+    session = Session(dataclasses.replace(scenario, trials=scenario.trials[:1]))
+    session.run()
+    return "\n".join(str(event) for event in session.events) + "\n"
+
+
+def readme_excerpt(readme: str) -> str:
+    """The transcript excerpt the README shows now."""
+    return _excerpt_span(readme).group(1)
+
+
+def with_excerpt(readme: str, excerpt: str) -> str:
+    """The README with its transcript excerpt replaced."""
+    span = _excerpt_span(readme)
+    return readme[: span.start(1)] + excerpt + readme[span.end(1) :]
+
+
+def _excerpt_span(readme: str) -> re.Match:
+    found = re.search(re.escape(EXCERPT_INTRO) + r"(.*?)```", readme, re.S)
+    if found is None:
+        raise DocsError(f"README.md: no code block after {EXCERPT_INTRO.splitlines()[0]!r}")
+    return found
+
+
+def main() -> int:
+    CLI_REFERENCE.write_text(cli_reference(), encoding="utf-8")
+    print(f"wrote {CLI_REFERENCE.relative_to(ROOT)}")
+    README.write_text(with_excerpt(README.read_text(encoding="utf-8"), transcript_excerpt()),
+                      encoding="utf-8")
+    print(f"wrote {README.relative_to(ROOT)} (transcript excerpt)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
