@@ -31,6 +31,8 @@ from leo.sim import faces
 from leo.sim.render import CAMERAS, FrameRenderer, RenderError, check_camera, save_png
 from leo.sim.video import VideoError, VideoRecorder, contact_sheet, default_times
 from leo.sim.world import World
+from leo.studies import command as study_command
+from leo.studies import plot_command
 
 
 def describe() -> str:
@@ -261,6 +263,8 @@ def build_parser() -> argparse.ArgumentParser:
                       help=f"WIDTHxHEIGHT, {FRAME} (default: 640x480)")
     snap.set_defaults(run=_snapshot)
     faces.add_parser(sub)
+    study_command.add_parser(sub)
+    plot_command.add_parser(sub)
     return parser
 
 

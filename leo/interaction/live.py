@@ -425,10 +425,15 @@ class LiveSession:
             "confidence": None,
             "not_understood": list(self.agent.not_understood),
             "abandoned_lessons": abandoned,
+            "top_hypotheses": [],
         }
         if trial.task is not None and self._learner.knows(trial.task):
             entry["best_hypothesis"] = self._learner.summary(trial.task)["best_hypothesis"]
             entry["confidence"] = round(self._learner.best(trial.task)[1], 4)
+            entry["top_hypotheses"] = [  # for `leo plot`: the posterior after each trial
+                {"hypothesis": hypothesis, "posterior": round(p, 4)}
+                for hypothesis, p in self.beliefs(trial.task).top
+            ]
         self._trials.append(entry)
         self._event(Event(self.time, "system", "result", self._result_line(trial)))
         self._leo = trial.world.leo()

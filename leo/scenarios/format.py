@@ -225,34 +225,46 @@ def builtin_scenarios() -> list[Scenario]:
 def parse_scenario(text: str, file: str = "<string>") -> Scenario:
     """A scenario from TOML text; ``file`` names the source in error messages."""
     text = text.removeprefix("\ufeff")  # a UTF-8 byte-order mark, as some editors write
+    return TomlChecker(text, file).scenario(read_toml(text, file))
+
+
+def read_toml(text: str, file: str, error: type[ScenarioError] = ScenarioError) -> dict[str, Any]:
+    """A TOML document, or ``error`` with the file, line and column of the syntax error."""
     try:
-        document = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise _syntax_error(file, error) from None
-    return _Checker(text, file).scenario(document)
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as decode_error:
+        raise _syntax_error(file, decode_error, error) from None
 
 
-def _syntax_error(file: str, error: tomllib.TOMLDecodeError) -> ScenarioError:
+def _syntax_error(
+    file: str, decode_error: tomllib.TOMLDecodeError, error: type[ScenarioError]
+) -> ScenarioError:
     """TOML's own error, its "(at line L, column C)" moved into the file:line:column prefix."""
-    message = str(error)
+    message = str(decode_error)
     found = re.search(r"\s*\(at line (\d+), column (\d+)\)", message)
     if found is None:
-        return ScenarioError(file, f"TOML syntax error: {message}")
+        return error(file, f"TOML syntax error: {message}")
     reason = f"TOML syntax error: {message[: found.start()]}{message[found.end() :]}"
-    return ScenarioError(file, reason, line=int(found[1]), column=int(found[2]))
+    return error(file, reason, line=int(found[1]), column=int(found[2]))
 
 
-class _Checker:
-    """Turns a decoded TOML document into a :class:`Scenario`, or fails at the first bad field."""
+class TomlChecker:
+    """Turns a decoded TOML document into a :class:`Scenario`, or fails at the first bad field.
+
+    Its field checks (``keys``, ``string``, ``whole``, ``rate``, ...) serve the project's other
+    TOML files too: a subclass sets ``error`` to its own :class:`ScenarioError` subclass.
+    """
+
+    error: type[ScenarioError] = ScenarioError
 
     def __init__(self, text: str, file: str) -> None:
         self._text = text
         self._file = file
 
     def fail(self, path: FieldPath, reason: str) -> NoReturn:
-        """Raise the :class:`ScenarioError` of ``path``, with the line it is written on."""
+        """Raise the :attr:`error` of ``path``, with the line it is written on."""
         line = _Locator(self._text).line_of(path)
-        raise ScenarioError(self._file, reason, line=line, field=_field_name(path) or None)
+        raise self.error(self._file, reason, line=line, field=_field_name(path) or None)
 
     def scenario(self, document: dict[str, Any]) -> Scenario:
         """The whole file."""

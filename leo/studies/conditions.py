@@ -1,0 +1,64 @@
+"""The conditions table: learner modes and teacher strategies a study can name.
+
+A new learner mode or teacher strategy is one entry here: a name, a line of description, and
+how to make it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from learning import TaskLearner
+from leo.scenarios.format import Scenario
+from leo.scenarios.generator import Truth
+from leo.studies import teachers
+
+
+@dataclass(frozen=True)
+class LearnerMode:
+    """A learner a study can teach: ``make(questions)`` builds a fresh one."""
+
+    description: str
+    asks: bool
+    """Whether it can ask questions (``questions = true`` is dropped for one that cannot)."""
+    make: Callable[[bool], TaskLearner]
+
+
+@dataclass(frozen=True)
+class TeacherStrategy:
+    """A simulated teacher a study can name: ``make(scenario, truth, budget, rng)``."""
+
+    description: str
+    needs_truth: bool
+    """Whether it teaches from a ground truth (lessons without one are skipped for it)."""
+    make: Callable[..., teachers.Strategy]
+
+
+LEARNERS: dict[str, LearnerMode] = {
+    "default": LearnerMode("the learner beyond the paper (whole end state as evidence)", False,
+                           lambda questions: TaskLearner()),
+}
+"""The learner modes by name."""
+
+TEACHERS: dict[str, TeacherStrategy] = {
+    "scripted": TeacherStrategy("the lesson's own script (and the automatic judge)", False,
+                                teachers.Scripted),
+    "demonstrating": TeacherStrategy(
+        "demonstrates from the ground truth, then asks in new tables until two in a row", True,
+        teachers.Demonstrating),
+    "random-order": TeacherStrategy(
+        "demonstrating, pressing the buttons of a demonstration in a random order", True,
+        teachers.RandomOrder),
+    "disambiguating": TeacherStrategy(
+        "demonstrating, choosing each next table where Leo's hypotheses disagree", True,
+        teachers.Disambiguating),
+}
+"""The teacher strategies by name."""
+
+
+def truth_of(scenario: Scenario) -> Truth | None:
+    """The ground truth of a scenario's lesson: the goal of its last trial's task, if given."""
+    task = scenario.trials[-1].task
+    goal = scenario.goals.get(task) if task is not None else None
+    return None if goal is None else Truth(task, goal)

@@ -1,0 +1,114 @@
+"""`leo plot REPORT.json --out FILE.png [--task X]`: one session's learning, as a picture.
+
+Left, the confidence Leo had in each trial's task after the trial (below 0.5 it acts
+tentatively); right, the posterior of the most probable hypotheses of one task after each trial
+(the transparency of the paper: what Leo believes, and how sure it is).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from leo.errors import UsageError
+from leo.interaction.agent import describe_goal
+from leo.paths import check_input, plan_outputs
+
+
+class PlotError(UsageError):
+    """A report that cannot be plotted, or an output that cannot be written."""
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    """Register `leo plot`."""
+    parser = subparsers.add_parser(
+        "plot", help="a session report's confidence and hypotheses per trial, as a PNG")
+    parser.add_argument("report", help="a report written by leo teach --report")
+    parser.add_argument("--out", required=True, help="PNG file to write")
+    parser.add_argument("--task", help="the task whose hypotheses to show "
+                        "(default: the last trial's)")
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    report = read_report(check_input("report", args.report))
+    out = plan_outputs({"--out": args.out}, {"report": args.report}, {"--out": ".png"})["--out"]
+    task = args.task or next((t["task"] for t in reversed(report["trials"]) if t["task"]), None)
+    if task is None or not any(t["task"] == task for t in report["trials"]):
+        raise PlotError(f"--task {task}: no trial of {args.report} teaches it")
+    with out.staged() as temporary:
+        plot_report(report, task, temporary)
+    print(f"wrote {out}")
+    return 0
+
+
+def read_report(path: Path) -> dict:
+    """A session report, checked for what the plot needs."""
+    try:
+        report = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as error:
+        raise PlotError(f"{path}: cannot read it ({error})") from None
+    except json.JSONDecodeError as error:
+        raise PlotError(f"{path}:{error.lineno}: not JSON: {error.msg}") from None
+    trials = report.get("trials") if isinstance(report, dict) else None
+    if not isinstance(trials, list) or not trials:
+        raise PlotError(f"{path}: trials: a report has a list of one or more trials")
+    for number, trial in enumerate(trials):
+        for key in ("task", "confidence", "top_hypotheses"):
+            if not isinstance(trial, dict) or key not in trial:
+                raise PlotError(f"{path}: trials[{number}].{key}: missing "
+                                "(write the report with leo teach --report)")
+    return report
+
+
+def plot_report(report: dict, task: str, out: Path) -> Path:
+    """Draw the report's confidence per trial and ``task``'s top hypotheses per trial."""
+    trials = report["trials"]
+    figure, (left, right) = plt.subplots(1, 2, figsize=(13, 5),
+                                         gridspec_kw={"width_ratios": [1, 1.6]})
+    tasks = sorted({t["task"] for t in trials if t["task"] and t["confidence"] is not None})
+    for number, name in enumerate(tasks):
+        points = [(t["index"], t["confidence"]) for t in trials
+                  if t["task"] == name and t["confidence"] is not None]
+        xs, ys = zip(*points, strict=True)
+        left.plot(xs, ys, marker="o", label=name, color=f"C{number % 10}")
+    left.axhline(0.5, color="grey", linestyle="--", linewidth=1)
+    left.set(xlabel="trial", ylabel="confidence after the trial", ylim=(0, 1.02),
+             title="Confidence per trial (below 0.5: tentative)")
+    left.set_xticks([t["index"] for t in trials])
+    if tasks:
+        left.legend(fontsize=8)
+    _posterior_map(right, [t for t in trials if t["task"] == task], task)
+    figure.suptitle(f"{report.get('scenario', '')} (seed {report.get('seed', '?')})")
+    figure.tight_layout()
+    figure.savefig(out, dpi=110, format="png")
+    plt.close(figure)
+    return out
+
+
+def _posterior_map(axes: plt.Axes, trials: list[dict], task: str) -> None:
+    """Rows: every hypothesis that was among the top ones after some trial; columns: trials."""
+    names: list[str] = []
+    cells: dict[tuple[str, int], float] = {}
+    for column, trial in enumerate(trials):
+        for entry in trial["top_hypotheses"]:
+            name = f"[{entry['hypothesis']['executable']}] {describe_goal(entry['hypothesis'])}"
+            if name not in names:
+                names.append(name)
+            cells[name, column] = entry["posterior"]
+    grid = [[cells.get((name, column), float("nan")) for column in range(len(trials))]
+            for name in names]
+    image = axes.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
+    for (name, column), p in cells.items():
+        axes.text(column, names.index(name), f"{p:.2f}", ha="center", va="center",
+                  color="white" if p < 0.6 else "black", fontsize=8)
+    axes.set_xticks(range(len(trials)), [f"trial {t['index']}" for t in trials])
+    axes.set_yticks(range(len(names)), [name[:60] for name in names], fontsize=7)
+    axes.set_title(f"Posterior of the top hypotheses of {task} after each trial")
+    plt.colorbar(image, ax=axes, fraction=0.04, label="posterior")

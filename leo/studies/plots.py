@@ -1,0 +1,183 @@
+"""A study's results as pictures (matplotlib, Agg, PNG) and as a summary table.
+
+Turns to mastery per condition with 95 % intervals, the mastery rate against the fault rate and
+the speech failure rate (Wilson 95 % intervals), and the confidence per trial as learning curves.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from collections.abc import Callable, Iterable, Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+Z95 = 1.96
+"""The normal quantile of a two-sided 95 % interval."""
+
+
+def mean_interval(values: Sequence[float]) -> tuple[float, float, float] | None:
+    """The mean and its 95 % interval (normal approximation); None without values."""
+    if not values:
+        return None
+    mean = sum(values) / len(values)
+    if len(values) < 2:
+        return mean, mean, mean
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
+    half = Z95 * sd / math.sqrt(len(values))
+    return mean, mean - half, mean + half
+
+
+def rate_interval(successes: int, n: int) -> tuple[float, float, float] | None:
+    """A rate and its Wilson 95 % interval; None when n is 0."""
+    if n == 0:
+        return None
+    p = successes / n
+    centre = (p + Z95**2 / (2 * n)) / (1 + Z95**2 / n)
+    half = Z95 * math.sqrt(p * (1 - p) / n + Z95**2 / (4 * n**2)) / (1 + Z95**2 / n)
+    return p, max(0.0, centre - half), min(1.0, centre + half)
+
+
+def _by(rows: Iterable[dict], *keys: str) -> dict[tuple, list[dict]]:
+    groups: dict[tuple, list[dict]] = defaultdict(list)
+    for row in rows:
+        groups[tuple(row[key] for key in keys)].append(row)
+    return dict(sorted(groups.items(), key=lambda item: tuple(map(str, item[0]))))
+
+
+def _learner(row: dict) -> str:
+    """The condition without its fault rates: learner[+q]/teacher."""
+    return f"{row['learner']}{'+q' if row['questions'] else ''}/{row['teacher']}"
+
+
+def _judged(rows: Iterable[dict]) -> list[dict]:
+    """The sessions that ran and had a ground truth to judge mastery by."""
+    return [row for row in rows if row["failure"] is None and row["mastered"] is not None]
+
+
+def summary_table(sessions: Sequence[dict]) -> str:
+    """One line per condition: sessions, failures, mastery rate, turns to mastery and more."""
+    header = (f"{'condition':<40} {'cells':>5} {'failed':>6} {'mastered':>16} "
+              f"{'turns to mastery':>22} {'examples':>8} {'questions':>9}")
+    lines = [header]
+    for (condition,), rows in _by(sessions, "condition").items():
+        judged = _judged(rows)
+        mastered = [row for row in judged if row["mastered"]]
+        rate = rate_interval(len(mastered), len(judged))
+        turns = mean_interval([row["turns_to_mastery"] for row in mastered])
+        ran = [row for row in rows if row["failure"] is None]
+        examples = mean_interval([row["examples"] or 0 for row in ran])
+        asked = mean_interval([row["questions_asked"] or 0 for row in ran])
+        lines.append(
+            f"{condition:<40} {len(rows):>5} {len(rows) - len(ran):>6} "
+            f"{_rate(rate):>16} {_mean(turns):>22} "
+            f"{(examples or (0,))[0]:>8.2f} {(asked or (0,))[0]:>9.2f}")
+    return "\n".join(lines)
+
+
+def _rate(rate: tuple[float, float, float] | None) -> str:
+    if rate is None:
+        return "-"
+    return f"{100 * rate[0]:.0f} % [{100 * rate[1]:.0f}, {100 * rate[2]:.0f}]"
+
+
+def _mean(mean: tuple[float, float, float] | None) -> str:
+    if mean is None:
+        return "-"
+    return f"{mean[0]:.1f} [{mean[1]:.1f}, {mean[2]:.1f}]"
+
+
+def turns_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
+    """Teacher turns to mastery per condition (mean, 95 % interval), mastery rate on top."""
+    groups = _by(sessions, "condition")
+    figure, axes = plt.subplots(figsize=(max(6.0, 1.2 * len(groups) + 2), 4.5))
+    for x, rows in enumerate(groups.values()):
+        judged = _judged(rows)
+        mastered = [row["turns_to_mastery"] for row in judged if row["mastered"]]
+        turns = mean_interval(mastered)
+        if turns is None:
+            continue
+        mean, low, high = turns
+        axes.bar(x, mean, color=f"C{x % 10}", alpha=0.8)
+        axes.errorbar(x, mean, yerr=[[mean - low], [high - mean]], color="black", capsize=5)
+        axes.annotate(f"{100 * len(mastered) / len(judged):.0f} % mastered\nn={len(judged)}",
+                      (x, high), textcoords="offset points", xytext=(0, 6), ha="center",
+                      fontsize=8)
+    axes.set_xticks(range(len(groups)), [c for (c,) in groups], rotation=20, ha="right",
+                    fontsize=8)
+    axes.set_ylabel("teacher turns to mastery")
+    axes.set_title("Teacher turns to mastery (mean, 95 % interval; mastered sessions)")
+    axes.margins(y=0.25)
+    return _save(figure, out)
+
+
+def mastery_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
+    """Mastery rate against the fault rate and the speech failure rate, one line per
+    learner and teacher, with Wilson 95 % intervals."""
+    figure, panels = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    judged = _judged(sessions)
+    for axes, axis, label in ((panels[0], "fault_rate", "press fault rate"),
+                              (panels[1], "speech_failure_rate", "speech failure rate")):
+        lines = defaultdict(list)
+        for row in judged:
+            lines[_learner(row)].append(row)
+        for number, (name, rows) in enumerate(sorted(lines.items())):
+            points = []
+            for (x,), group in _by(rows, axis).items():
+                rate = rate_interval(sum(bool(row["mastered"]) for row in group), len(group))
+                points.append((x, *rate))
+            xs, ps, lows, highs = zip(*points, strict=True)
+            axes.errorbar(xs, ps, yerr=[[p - lo for p, lo in zip(ps, lows, strict=True)],
+                                        [hi - p for p, hi in zip(ps, highs, strict=True)]],
+                          marker="o", capsize=4, label=name, color=f"C{number % 10}")
+        axes.set_xlabel(label)
+        axes.set_ylim(-0.05, 1.05)
+        axes.grid(alpha=0.3)
+    panels[0].set_ylabel("mastery rate")
+    panels[0].legend(fontsize=8)
+    figure.suptitle("Mastery rate (Wilson 95 % intervals)")
+    return _save(figure, out)
+
+
+def confidence_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
+    """The learner's confidence in the task after each trial, mean per condition with its
+    95 % interval: the learning curves."""
+    condition = {(row["study"], row["cell"]): row["condition"] for row in sessions}
+    rows = [{**trial, "condition": condition[trial["study"], trial["cell"]]}
+            for trial in trials if trial["confidence"] is not None]
+    figure, axes = plt.subplots(figsize=(8, 4.5))
+    for number, ((name,), group) in enumerate(_by(rows, "condition").items()):
+        points = []
+        for (index,), at in _by(group, "trial").items():
+            points.append((index, *mean_interval([row["confidence"] for row in at])))
+        points.sort()
+        xs, means, lows, highs = zip(*points, strict=True)
+        axes.plot(xs, means, marker="o", label=name, color=f"C{number % 10}")
+        axes.fill_between(xs, lows, highs, alpha=0.15, color=f"C{number % 10}")
+    axes.axhline(0.5, color="grey", linestyle="--", linewidth=1)
+    axes.set_xlabel("trial")
+    axes.set_ylabel("confidence in the task")
+    axes.set_ylim(0, 1.02)
+    axes.set_title("Confidence per trial (mean, 95 % interval); below 0.5 Leo is tentative")
+    axes.legend(fontsize=8)
+    axes.grid(alpha=0.3)
+    return _save(figure, out)
+
+
+def _save(figure: plt.Figure, out: Path) -> Path:
+    figure.tight_layout()
+    figure.savefig(out, dpi=110, format="png")
+    plt.close(figure)
+    return out
+
+
+PLOTS: dict[str, Callable[[Sequence[dict], Sequence[dict], Path], Path]] = {
+    "turns-to-mastery.png": turns_plot,
+    "mastery-vs-faults.png": mastery_plot,
+    "confidence-per-trial.png": confidence_plot,
+}
+"""The plots of a study by file name, each drawn from the session and trial rows."""

@@ -1,0 +1,62 @@
+"""The results database: the documented schema, WAL, one transaction per cell, resumable."""
+
+import sqlite3
+from pathlib import Path
+
+import pytest
+
+from leo.studies.store import SCHEMA, SESSION_COLUMNS, TRIAL_COLUMNS, Store, StoreError
+
+DOCS = Path(__file__).parents[3] / "docs" / "studies.md"
+
+
+def session(cell: str, **values) -> dict:
+    base = {column: None for column in SESSION_COLUMNS}
+    base |= {"study": "s", "cell": cell, "lesson": "all-on-0", "family": "all-on",
+             "condition": "default/demonstrating/f0/s0", "learner": "default", "questions": 0,
+             "teacher": "demonstrating", "fault_rate": 0.0, "speech_failure_rate": 0.0,
+             "seed": 0}
+    return base | values
+
+
+def trial(cell: str, index: int) -> dict:
+    return {"study": "s", "cell": cell, "trial": index, "task": "buttons-on",
+            "kind": "request", "buttons": "red:OFF,green:ON", "turns": 2, "unaided": 1,
+            "leading_presses": 0, "questions": 0, "confidence": 0.5, "examples": 2,
+            "sim_time_s": 12.5 * index}
+
+
+def test_the_schema_is_the_documented_one(tmp_path) -> None:
+    assert SCHEMA.strip() in DOCS.read_text(encoding="utf-8")
+    store = Store(tmp_path / "r.sqlite")
+    store.close()
+    db = sqlite3.connect(tmp_path / "r.sqlite")
+    for table, columns in (("sessions", SESSION_COLUMNS), ("trials", TRIAL_COLUMNS)):
+        found = [row[1] for row in db.execute(f"PRAGMA table_info({table})")]
+        assert tuple(found) == columns
+        assert all(f"`{column}`" in DOCS.read_text(encoding="utf-8") for column in columns)
+    assert db.execute("PRAGMA journal_mode").fetchone() == ("wal",)
+
+
+def test_cells_are_written_whole_and_found_again(tmp_path) -> None:
+    store = Store(tmp_path / "r.sqlite")
+    store.write(session("a", mastered=1, turns_to_mastery=4), [trial("a", 1), trial("a", 2)])
+    store.write(session("b", failure="ValueError: boom (x.py:3)"), [])
+    with pytest.raises(sqlite3.IntegrityError):  # a trial row without its columns: nothing kept
+        store.write(session("c"), [trial("c", 1), {"study": "s", "cell": "c", "trial": 2}])
+    store.close()
+    again = Store(tmp_path / "r.sqlite")
+    assert again.done("s") == {"a", "b"} and again.done("other") == set()
+    rows = again.sessions("s")
+    assert [(r["cell"], r["mastered"], r["failure"]) for r in rows] == [
+        ("a", 1, None), ("b", None, "ValueError: boom (x.py:3)")]
+    assert [(t["cell"], t["trial"], t["sim_time_s"]) for t in again.trials("s")] == [
+        ("a", 1, 12.5), ("a", 2, 25.0)]
+
+
+def test_a_file_that_is_not_a_database_is_refused(tmp_path) -> None:
+    path = tmp_path / "notes.sqlite"
+    path.write_text("not a database, " * 100)
+    with pytest.raises(StoreError, match=f"--db {path}: cannot use it as a results database"):
+        Store(path)
+    assert path.read_text() == "not a database, " * 100
