@@ -28,6 +28,7 @@ from leo.scenarios.format import ButtonSpec, Scenario, load_scenario
 from leo.sim.render import FrameRenderer
 from leo.sim.video import VideoRecorder
 from leo.sim.world import World
+from leo.studies.bench import study_rows
 
 SESSION_SCENARIO = "fig2-buttons-on"
 """The session the loop figures are taken on (the paper's Fig. 2)."""
@@ -255,6 +256,7 @@ def cli_rows(samples: int = 5) -> list[Row]:
 
 SECTIONS: tuple[Callable[[], list[Row]], ...] = (
     ik_rows, control_rows, learner_rows, session_rows, cli_rows,
+    lambda: [Row(**row) for row in study_rows()],
 )
 
 

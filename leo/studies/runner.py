@@ -11,7 +11,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import sys
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 
@@ -53,9 +53,11 @@ def check_ray() -> None:
 
 
 def run_study(study: Study, store: Store, *, workers: int | None = None,
-              ray_address: str | None = None, progress: bool | None = None) -> RunSummary:
+              ray_address: str | None = None, progress: bool | None = None,
+              on_result: Callable[[dict], None] | None = None) -> RunSummary:
     """Run the cells of ``study`` not yet in ``store``; ``ray_address`` is a Ray cluster's
-    address, ``"local"`` for a local one of ``workers`` CPUs, or None for local processes."""
+    address, ``"local"`` for a local one of ``workers`` CPUs, or None for local processes.
+    ``on_result`` is called with each cell's result once it is stored."""
     workers = workers or default_workers()
     if workers < 1:
         raise RunnerError(f"--workers {workers}: at least one worker is needed")
@@ -74,6 +76,8 @@ def run_study(study: Study, store: Store, *, workers: int | None = None,
             store.write(result["session"], result["trials"])
             failed += result["session"]["failure"] is not None
             bar.update()
+            if on_result is not None:
+                on_result(result)
     return RunSummary(ran=len(todo), skipped=len(cells) - len(todo), failed=failed)
 
 
