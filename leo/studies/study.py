@@ -248,9 +248,12 @@ class _StudyChecker(TomlChecker):
         generated = table.get("generated", {})
         self.keys(generated, (*path, "generated"), FAMILIES)
         start = self.whole(table.get("generator_seed", 0), (*path, "generator_seed"), minimum=0)
-        for family, count in generated.items():
-            count = self.whole(count, (*path, "generated", family), minimum=1)
-            found += [LessonRef("generated", family, start + i) for i in range(count)]
+        counts = {family: self.whole(count, (*path, "generated", family), minimum=1)
+                  for family, count in generated.items()}
+        # Families interleaved, so that a study stopped early has some of each.
+        found += sorted((LessonRef("generated", family, start + i)
+                         for family, count in counts.items() for i in range(count)),
+                        key=lambda lesson: (lesson.seed, list(counts).index(lesson.name)))
         if not found:
             self.fail(path, "a study needs at least one lesson (builtin, files or generated)")
         return tuple(found)

@@ -25,7 +25,7 @@ fault_rate = [0.0, 0.25]
 def test_the_cells_are_the_product_where_the_teacher_applies() -> None:
     study = parse_study(GOOD, "tiny.toml")
     assert [lesson.label for lesson in study.lessons] == [
-        "fig2-buttons-on", "just-do-it", "all-on-10", "all-on-11", "label-on-10"]
+        "fig2-buttons-on", "just-do-it", "all-on-10", "label-on-10", "all-on-11"]
     assert study.seeds == (0, 1) and study.turn_budget == 25
     assert [c.name for c in study.conditions] == [
         "default/scripted/f0/s0", "default/scripted/f0.25/s0",
