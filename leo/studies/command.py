@@ -28,8 +28,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("study", help=f"a study file (TOML) or a built-in: "
                         f"{', '.join(builtin_studies())}")
     parser.add_argument("--workers", type=WORKERS, default=None,
-                        help=f"worker processes, or Ray CPUs for --ray local "
-                        f"(default: the cores, {default_workers()})")
+                        help=f"worker processes, or Ray CPUs for --ray local, {WORKERS} "
+                        "(default: the number of cores)")
     parser.add_argument("--ray", metavar="ADDRESS|local",
                         help="run on the Ray cluster at ADDRESS (HOST:6379), or start a local one")
     parser.add_argument("--db", help=f"results database (default: {DEFAULT_DB}/<study>.sqlite); "
