@@ -243,3 +243,16 @@ def test_a_bad_mujoco_gl_is_reported_in_one_line(backend: str, tmp_path: Path) -
     assert f"MUJOCO_GL={backend}" in result.stderr.replace("'", "")
     assert "set MUJOCO_GL=egl" in result.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+@pytest.mark.parametrize(("quiet", "shown"), [([], True), (["--quiet"], False)])
+def test_a_progress_bar_on_a_terminal_unless_quiet(
+    quiet: list[str], shown: bool, tmp_path: Path, capsys: pytest.CaptureFixture,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    scenario = tmp_path / "short.toml"
+    scenario.write_text(SHORT_SCENARIO)
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    assert main(["teach", str(scenario), "--video", str(tmp_path / "v.mp4"), "--size", "64x48",
+                 "--fps", "2", *quiet]) == 0
+    assert ("rendering" in capsys.readouterr().err) is shown
