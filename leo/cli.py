@@ -6,6 +6,7 @@ from collections.abc import Callable, Sequence
 from contextlib import ExitStack
 from pathlib import Path
 
+import imageio.v2 as imageio
 import mujoco
 from PIL import Image
 
@@ -142,9 +143,19 @@ def _layout(buttons: list[dict]) -> str:
     return ", ".join(f"{b['color']}:{b['state']}" for b in buttons)
 
 
+def _readable_video(path: str) -> None:
+    """Fail now, naming the file, if the video cannot be opened (not a video, cut short)."""
+    check_input("VIDEO", path)
+    try:
+        imageio.get_reader(path).close()
+    except (OSError, ValueError, RuntimeError) as error:
+        reason = str(error).splitlines()[0] if str(error) else type(error).__name__
+        raise UsageError(f"VIDEO {path}: not a video this build can read ({reason})") from None
+
+
 def _strip(args: argparse.Namespace) -> int:
-    check_input("VIDEO", args.video)
     _image_suffix("--out", args.out)
+    _readable_video(args.video)
     out = plan_outputs({"--out": args.out}, inputs={"VIDEO": args.video})["--out"]
     times = args.times if args.times is not None else default_times(Path(args.video))
     with out.staged() as temporary:

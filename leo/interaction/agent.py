@@ -29,6 +29,7 @@ import numpy as np
 
 from control import gestures as g
 from control.errors import ControlError
+from description.joints import JOINT_GROUPS
 from learning import Action, TaskLearner
 from learning.errors import LearningError
 from leo.interaction.dialog import (
@@ -157,7 +158,7 @@ class Agent:
                 act = self.recognizer.hear(heard if heard is not None else utterance.text)
             except UtteranceError as error:
                 self.note(f"did not understand {error.utterance!r}: {error.reason}")
-                self.cue("hand to ear", *self._hand_to_ear())
+                self._hand_to_ear()
                 self._relax()
                 heard = None
                 continue
@@ -383,26 +384,48 @@ class Agent:
         ready = self._model.key("home").qpos
         return {j: float(ready[self._model.joint(j).qposadr[0]]) for j in joints}
 
-    def _hand_to_ear(self) -> tuple[g.Gesture, ...]:
-        """The hand-to-ear cue from where Leo is: the right hand from its posture, else from
-        the home posture, else the left hand likewise, else the lean alone, without an arm."""
-        home = self._qpos.copy()
-        for joint, value in self._ready((*g.arm_joints("l"), *g.arm_joints("r"))).items():
-            home[self._model.joint(joint).qposadr[0]] = value
-        tries = (("r", self._qpos, ""), ("r", home, "the right hand from the home posture"),
-                 ("l", self._qpos, "the left hand"),
-                 ("l", home, "the left hand from the home posture"))
-        for side, qpos, fallback in tries:
+    def _hand_to_ear(self) -> None:
+        """The hand-to-ear cue, performed the first way Leo can plan and move through safely:
+        the right hand, then the left, each from the current posture, then with the head back
+        to the teacher (a head turned to a far button takes the ear out of reach), each with
+        the forward lean, then without it (a leaning hand may brush an outer button); else the
+        lean alone, without an arm. The way taken, if not the first, is noted."""
+        facing = self._ready(("torso_yaw", "torso_roll", *JOINT_GROUPS["neck"]))
+        arms = self._ready((*g.arm_joints("l"), *g.arm_joints("r")))
+
+        def way(side: str, turn: bool, lean: bool) -> Callable[[], list[g.Gesture]]:
+            def gestures() -> list[g.Gesture]:
+                qpos = self._qpos.copy()
+                for joint, value in ({**arms, **facing} if turn else {}).items():
+                    qpos[self._model.joint(joint).qposadr[0]] = value
+                other = "l" if side == "r" else "r"
+                found = [g.hand_to_ear(self._model, qpos, side)]
+                if lean:
+                    found.append(g.lean_forward(self._model, qpos, HAND_TO_EAR_LEAN, (other,)))
+                if turn:
+                    found.append(g.joint_gesture("faces the teacher", self._model, self._qpos,
+                                                 [facing]))
+                return found
+            return gestures
+
+        ways = [
+            (f"with the {'right' if side == 'r' else 'left'} hand"
+             + (", facing the teacher" if turn else "") + ("" if lean else ", not leaning"),
+             way(side, turn, lean))
+            for side in ("r", "l") for turn in (False, True) for lean in (True, False)
+        ]
+        ways.append(("without the arm: neither hand can reach an ear",
+                     lambda: [g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN)]))
+        self._log(Event(self._body.time, "leo", "cue", "hand to ear"))
+        for number, (how, gestures) in enumerate(ways):
             try:
-                hand = g.hand_to_ear(self._model, qpos, side)
+                self._body.perform(gestures())
             except ControlError:
                 continue
-            if fallback:
-                self.note(f"hand to ear with {fallback}")
-            other = "l" if side == "r" else "r"
-            return hand, g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN, sides=(other,))
-        self.note("hand to ear without the arm: neither hand can reach an ear")
-        return (g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN),)
+            if number:
+                self.note(f"hand to ear {how}")
+            return
+        self.note("could not perform 'hand to ear' in any way")
 
     def _relax(self) -> None:
         self._body.perform([self._upright()])

@@ -33,9 +33,9 @@ name = "lesson"
 seed = 0
 
 [[trials]]
-buttons = ["red:OFF", "green:OFF", "blue:OFF"]
-say = ["Let's learn blue-on", "Press the blue button",
-       {{ text = "blue-on is done", heard = "{heard}" }}]
+buttons = ["red:OFF", "green:OFF", "blue:OFF", "red:ON", "yellow:OFF"]
+say = ["Let's learn yellow-on", "Press the yellow button",
+       {{ text = "yellow-on is done", heard = "{heard}" }}]
 """
 
 OPEN_LESSONS = """\
@@ -110,18 +110,20 @@ def test_1_a_misheard_word_after_a_right_hand_press_does_not_end_the_lesson(
     assert main(["teach", str(lesson), "--tasks", str(tasks), "--report", str(report)]) == 0
     out = capsys.readouterr().out
     assert "did not understand 'Blorp'" in out and "[hand to ear]" in out
-    if not reachable:
+    if reachable:  # the far-right press leaves the head turned away: the head turns back
+        assert "hand to ear with the right hand, facing the teacher" in out
+    else:
         assert "hand to ear without the arm" in out
-    assert TaskLearner.load(tasks).task("blue-on").examples == 1  # the lesson was kept
+    assert TaskLearner.load(tasks).task("yellow-on").examples == 1  # the lesson was kept
     trial = json.loads(report.read_text())["trials"][0]
-    assert trial["buttons_after"][2] == {"color": "blue", "state": "ON"}
+    assert trial["buttons_after"][4] == {"color": "yellow", "state": "ON"}
 
 
 def test_1_a_session_that_stops_midway_keeps_what_was_learned(
     tmp_path: Path, capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     lesson = tmp_path / "lesson.toml"
-    lesson.write_text(LESSON.format(heard="blue-on is done"))
+    lesson.write_text(LESSON.format(heard="yellow-on is done"))
     tasks = tmp_path / "tasks.json"
     run = cli.Session.run
 
@@ -133,7 +135,7 @@ def test_1_a_session_that_stops_midway_keeps_what_was_learned(
     with pytest.raises(KeyboardInterrupt):
         main(["teach", str(lesson), "--tasks", str(tasks), "--quiet"])
     assert "stopped; learned tasks:" in capsys.readouterr().err
-    assert list(TaskLearner.load(tasks).tasks) == ["blue-on"]
+    assert list(TaskLearner.load(tasks).tasks) == ["yellow-on"]
 
 
 # -- class 2: every loop that fits text ends -------------------------------------------------
@@ -277,7 +279,7 @@ def test_6_numbers_out_of_range_exit_2_and_the_help_states_the_ranges(
     tmp_path: Path, capsys: pytest.CaptureFixture
 ) -> None:
     video = tmp_path / "v.mp4"
-    video.write_bytes(b"not read: the arguments are refused first")
+    video.write_bytes(b"not a video")
     out = tmp_path / "strip.png"
     out.write_bytes(b"an older strip")
     json_folder = tmp_path / "folder"
@@ -296,6 +298,8 @@ def test_6_numbers_out_of_range_exit_2_and_the_help_states_the_ranges(
         (["strip", str(video), "--out", str(out), "--times", ",".join(["1"] * 13)],
          "13 values, at most 12"),
         (["strip", str(video), "--out", str(video)], "not an image file name"),
+        (["strip", str(video), "--out", str(out)], f"VIDEO {video}: not a video this build"),
+        (["strip", str(tmp_path / "none.mp4"), "--out", str(out)], "none.mp4: no such file"),
         (["snapshot", "--out", str(out), "--size", "100000x100000"], "is out of range"),
     ]
     for args, message in cases:
