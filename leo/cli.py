@@ -15,7 +15,7 @@ from description.joints import JOINT_GROUPS
 from description.urdf import check_urdf
 from learning import TaskLearner, qlearning
 from learning.errors import TaskFileError
-from leo import bench
+from leo import bench, chat
 from leo.arguments import MAX_SEED, buttons_list, choice_of, floats_in, int_in, size_in
 from leo.errors import LeoError, UsageError
 from leo.interaction.agent import PRIMITIVES
@@ -242,6 +242,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help=f"exit 0 even if a trial misses its ground-truth goal "
                        f"(by default such a run exits {GOAL_MISSED})")
     teach.set_defaults(run=_teach)
+    chat.add_parser(sub)
     sub.add_parser("scenarios", help="the built-in scenarios").set_defaults(run=_scenarios)
     ql = sub.add_parser("qlearning", help="the paper's Table II beside ours")
     ql.add_argument("--runs", type=RUNS, default=25, help=f"runs per row, {RUNS} (default: 25)")

@@ -1,0 +1,247 @@
+"""`leo chat`: teach Leo from a terminal, one line per teacher turn, through the live session.
+
+The person types what the teacher says; ``@2 Press this`` says it while pointing at button 2
+(slots count from 0, Leo's left first, as in the transcript). Lines starting with ``:`` are
+commands (``:help`` lists them). The transcript is printed as Leo acts, sim time paced to the
+wall clock (``--fast``: as fast as it runs). With ``--tasks`` the learned tasks are loaded at the
+start and merged back into the file (locked, atomically) on ``:save``, ``:quit``, end of input
+and Ctrl-C, so nothing learned is lost.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+from collections.abc import Callable
+from contextlib import ExitStack
+
+from learning import TaskLearner
+from learning.errors import TaskFileError
+from leo.arguments import MAX_SEED, buttons_list, int_in
+from leo.errors import LeoError
+from leo.interaction.agent import PRIMITIVES, describe_goal
+from leo.interaction.live import LiveSession
+from leo.paths import Output, plan_outputs
+from leo.sim.video import VideoRecorder
+
+PROMPT = "teacher> "
+VIDEO = ("front", (640, 480), 30)
+"""Camera, size and frames per second of ``--video``."""
+BUTTONS = buttons_list()
+SEED = int_in(0, MAX_SEED)
+_POINTING = re.compile(r"@(\S*)\s*(.*)", re.DOTALL)
+
+HELP = """\
+Type what the teacher says, e.g.
+  Let's learn buttons-on        Press the red button        buttons-on is done
+  Do buttons-on                 Good!                        Not quite
+  @2 Press this                 (say it while pointing at button 2; buttons count from 0)
+Commands:
+  :buttons red:OFF,green:OFF,blue:ON   a new trial with these buttons (no list: show them)
+  :tasks                               what Leo knows, with confidences
+  :why [TASK]                          the top hypotheses and their posterior
+  :save                                merge the learned tasks into the --tasks file
+  :help                                this text
+  :quit                                save (with --tasks) and leave; so do Ctrl-D and Ctrl-C"""
+
+
+class ChatError(LeoError):
+    """A line or command the chat cannot use; the message says why."""
+
+
+def parse_line(line: str) -> tuple[int | None, str]:
+    """The pointed button (or None) and the words of a teacher's line (``@2 Press this``)."""
+    match = _POINTING.fullmatch(line.strip())
+    if match is None:
+        return None, line.strip()
+    slot, text = match.groups()
+    if not slot.isdigit():
+        raise ChatError(f"@{slot}: point with a button number, e.g. '@1 Press this'")
+    if not text.strip():
+        raise ChatError(f"@{slot}: say something while pointing, e.g. '@{slot} Press this'")
+    return int(slot), text.strip()
+
+
+class Chat:
+    """One terminal teaching session: each line the person types is one turn of the session.
+
+    Args:
+        live: The live session (its ``log`` prints the transcript).
+        tasks: The ``--tasks`` file to save into, if any.
+        write: Prints one line of output.
+    """
+
+    def __init__(
+        self, live: LiveSession, tasks: Output | None, write: Callable[[str], None]
+    ) -> None:
+        self.live = live
+        self.tasks = tasks
+        self.write = write
+        self._commands: dict[str, Callable[[str], bool]] = {
+            "buttons": self.buttons, "tasks": self.known, "why": self.why,
+            "save": self.save, "help": self.help, "quit": self.quit,
+        }
+
+    def handle(self, line: str) -> bool:
+        """Act on one line; False when the person wants to leave."""
+        line = line.strip()
+        if not line:
+            return True
+        try:
+            if line.startswith(":"):
+                name, _, rest = line[1:].partition(" ")
+                if name not in self._commands:
+                    raise ChatError(f":{name}: no such command (:help lists them)")
+                return self._commands[name](rest.strip())
+            point, text = parse_line(line)
+            self.live.say(text, point)
+        except LeoError as error:  # the live session's refusals included: nothing happened
+            self.write(f"error: {error}")
+        return True
+
+    def buttons(self, text: str) -> bool:
+        """``:buttons LIST`` starts a trial with these buttons; without one shows them."""
+        if text:
+            try:
+                buttons = BUTTONS(text)
+            except argparse.ArgumentTypeError as error:
+                raise ChatError(f":buttons {error}") from None
+            self.live.new_trial(buttons)
+        shown = ", ".join(f"@{i} {b['color']} {b['state']}"
+                          for i, b in enumerate(self.live.buttons()))
+        self.write(f"buttons: {shown}")
+        return True
+
+    def known(self, _: str) -> bool:
+        """``:tasks``: every learned task, its examples, confidence and best hypothesis."""
+        learner = self.live.learner
+        if not learner.tasks:
+            self.write("Leo knows no tasks yet.")
+        for name in learner.tasks:
+            beliefs = self.live.beliefs(name, top=0)
+            tentative = " (tentative)" if beliefs.confidence < 0.5 else ""
+            self.write(f"{name}: {learner.task(name).examples} examples, confidence "
+                       f"{beliefs.confidence:.2f}{tentative}: {_hypothesis(beliefs.best)}")
+        return True
+
+    def why(self, task: str) -> bool:
+        """``:why [TASK]``: the top hypotheses of a task (default: the one in focus)."""
+        beliefs = self.live.beliefs(task or None)
+        if beliefs.task is None:
+            raise ChatError(":why: no task in focus yet; name one, e.g. ':why buttons-on'")
+        if beliefs.best is None:
+            raise ChatError(f":why: Leo knows no task {beliefs.task!r} yet")
+        self.write(f"why {beliefs.task}: the top hypotheses and their posterior")
+        for hypothesis, posterior in beliefs.top:
+            bar = "#" * round(posterior * 20)
+            self.write(f"  {posterior:.2f} {bar:<20} {_hypothesis(hypothesis)}")
+        return True
+
+    def save(self, _: str = "") -> bool:
+        """``:save``: merge the learned tasks into the ``--tasks`` file."""
+        if self.tasks is None:
+            raise ChatError(":save: no --tasks file (start leo chat with --tasks FILE.json)")
+        try:
+            self.write(f"learned tasks: {self.live.learner.save(self.tasks.target)}")
+        except TaskFileError as error:
+            raise ChatError(f"not saved: {error}") from None
+        return True
+
+    def help(self, _: str) -> bool:
+        self.write(HELP)
+        return True
+
+    def quit(self, _: str) -> bool:
+        return False
+
+    def finish(self) -> int:
+        """Close the trial and save; 0, or 1 if the tasks could not be saved."""
+        if self.live.in_trial:
+            self.live.end_trial()
+        teaching = self.live.learner.teaching
+        if teaching is not None:
+            self.write(f"note: the lesson of {teaching} was not finished ('{teaching} is done'); "
+                       "that example is not kept")
+        if self.tasks is None:
+            return 0
+        try:
+            self.save()
+        except ChatError as error:
+            self.write(f"error: {error}")
+            return 1
+        return 0
+
+    def loop(self, read: Callable[[str], str]) -> None:
+        """Read and act on lines until :quit, end of input or Ctrl-C."""
+        try:
+            while self.handle(read(PROMPT)):
+                pass
+        except EOFError:
+            self.write("")
+        except KeyboardInterrupt:
+            self.write("\n(interrupted)")
+
+
+def _hypothesis(described: dict) -> str:
+    return f"[{described['executable']}] {describe_goal(described)}"
+
+
+def _print(line: str) -> None:
+    print(line, flush=True)
+
+
+def _line_editing() -> None:
+    """Readline line editing and history for input(), and Tab completion of the commands."""
+    import readline  # importing it switches input() to readline
+
+    words = [f":{name}" for name in ("buttons", "tasks", "why", "save", "help", "quit")]
+    readline.set_completer(
+        lambda text, state: ([w for w in words if w.startswith(text)] + [None])[state]
+    )
+    readline.set_completer_delims(" ")
+    readline.parse_and_bind("tab: complete")
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    """Register ``leo chat``."""
+    chat = subparsers.add_parser("chat", help="teach Leo yourself, typing in a terminal")
+    chat.add_argument("--buttons", type=BUTTONS, default="red:OFF,green:ON",
+                      help=f"the first trial's buttons, {BUTTONS} (default: red:OFF,green:ON)")
+    chat.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
+                      "merged back into it (locked, atomically) on :save, :quit and exit")
+    chat.add_argument("--seed", type=SEED, default=0, help=f"seed, {SEED} (default: 0)")
+    chat.add_argument("--video", help="film the session offscreen into this .mp4")
+    chat.add_argument("--fast", action="store_true",
+                      help="do not pace the simulation to the wall clock")
+    chat.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``leo chat``; returns the exit code."""
+    outputs = plan_outputs({"--tasks": args.tasks, "--video": args.video},
+                           inputs={"--tasks": args.tasks}, suffixes={"--video": ".mp4"})
+    tasks = outputs.get("--tasks")
+    learner = TaskLearner()
+    if tasks is not None and tasks.target.exists():
+        learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
+    _line_editing()
+    with ExitStack() as stack:
+        video = None
+        if "--video" in outputs:
+            temporary = stack.enter_context(outputs["--video"].staged())
+            video = VideoRecorder(temporary, *VIDEO, progress=False)
+            stack.callback(video.close)
+        live = LiveSession(learner=learner, seed=args.seed, name="leo chat", video=video,
+                           pace=None if args.fast else 1.0, log=lambda e: _print(str(e)))
+        chat = Chat(live, tasks, _print)
+        _print("leo chat: you are the teacher. Type what you say; :help lists the commands.")
+        if learner.tasks:
+            chat.known("")
+        live.new_trial(args.buttons)
+        chat.buttons("")
+        chat.loop(input)
+        code = chat.finish()
+    if video is not None:
+        _print(f"video: {args.video} ({video.frames} frames)")
+    return code
+

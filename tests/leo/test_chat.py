@@ -1,0 +1,150 @@
+"""`leo chat` in a pseudo-terminal (pexpect): teach, point, new trials, save, reload, Ctrl-C."""
+
+import json
+import os
+import sys
+from pathlib import Path
+
+import pexpect
+import pytest
+
+from leo.chat import PROMPT, Chat, ChatError, parse_line
+from leo.cli import main
+from leo.interaction.live import LiveSession
+from leo.scenarios.format import ButtonSpec
+
+TIMEOUT = 120
+
+
+def spawn(*args: str) -> pexpect.spawn:
+    env = {**os.environ, "TERM": "dumb", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+    child = pexpect.spawn(sys.executable, ["-m", "leo.cli", "chat", "--fast", *args],
+                          env=env, encoding="utf-8", timeout=TIMEOUT, dimensions=(50, 200))
+    child.expect_exact(PROMPT)
+    return child
+
+
+def say(child: pexpect.spawn, line: str) -> str:
+    """Type a line; the output up to the next prompt."""
+    child.sendline(line)
+    child.expect_exact(PROMPT)
+    return child.before
+
+
+def examples(path: Path) -> dict[str, int]:
+    return {t["name"]: t["examples"] for t in json.loads(path.read_text())["tasks"]}
+
+
+def test_teach_in_two_examples_then_do_it_on_three_buttons_and_reload(tmp_path) -> None:
+    tasks = tmp_path / "tasks.json"
+    child = spawn("--tasks", str(tasks), "--buttons", "red:OFF,green:ON")
+    assert "buttons: @0 red OFF, @1 green ON" in child.before
+    say(child, "Let's learn buttons-on")
+    out = say(child, "Press the red button")
+    assert "press button 0 (red)" in out and "button 0 is ON" in out
+    assert "[subtle nod]" in say(child, "buttons-on is done")
+    out = say(child, ":buttons red:OFF,green:OFF")
+    assert "confidence 0.16 (tentative)" in out and "trial 2: red:OFF, green:OFF" in out
+    say(child, "Let's learn buttons-on")
+    say(child, "Press the red button")
+    out = say(child, "@1 Press this")  # pointing: "this" is the green button
+    assert "[looks at object]" in out and "press button 1 (green)" in out
+    say(child, "buttons-on is done")
+    out = say(child, ":why")
+    assert "[press] {state=ON, type=button}" in out.splitlines()[2]  # the best, first
+    say(child, ":buttons red:OFF,green:OFF,blue:OFF")
+    out = say(child, "Do buttons-on")
+    pressed = [line.split("leo")[1].strip() for line in out.splitlines() if "press button" in line]
+    assert pressed == ["press button 0 (red)", "press button 1 (green)", "press button 2 (blue)"]
+    assert "[perks ears, leans forward]" in out
+    assert "buttons: @0 red ON, @1 green ON, @2 blue ON" in say(child, ":buttons")
+    assert "[nods]" in say(child, "Good!")
+    child.sendline(":quit")
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.exitstatus == 0
+    assert "learned tasks:" in child.before
+    assert examples(tasks) == {"buttons-on": 3}
+
+    again = spawn("--tasks", str(tasks), "--buttons", "green:OFF,red:OFF,blue:ON")
+    assert "buttons-on: 3 examples, confidence 0.25" in again.before
+    out = say(again, "Do buttons-on")
+    assert "press button 0 (green)" in out and "press button 1 (red)" in out
+    assert "press button 2" not in out  # blue is ON already
+    again.sendeof()  # end of input saves too
+    again.expect(pexpect.EOF)
+    again.close()
+    assert again.exitstatus == 0
+    assert examples(tasks) == {"buttons-on": 3}  # no feedback given: no new example
+
+
+def test_ctrl_c_saves_what_was_learned_and_exits_cleanly(tmp_path) -> None:
+    tasks = tmp_path / "tasks.json"
+    child = spawn("--tasks", str(tasks), "--buttons", "red:OFF,green:OFF")
+    for line in ("Let's learn red-on", "Press the red button", "red-on is done"):
+        say(child, line)
+    say(child, "Let's learn green-on")  # a lesson left open: reported, not saved
+    child.sendintr()
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.exitstatus == 0
+    assert "(interrupted)" in child.before
+    assert "the lesson of green-on was not finished" in child.before
+    assert examples(tasks) == {"red-on": 1}
+
+
+# -- in process ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("line", "parsed"), [
+    ("Press the red button", (None, "Press the red button")),
+    ("@2 Press this", (2, "Press this")),
+    ("  @0   This is button A ", (0, "This is button A")),
+])
+def test_parse_line(line: str, parsed: tuple) -> None:
+    assert parse_line(line) == parsed
+
+
+@pytest.mark.parametrize(("line", "message"), [
+    ("@x Press this", "@x: point with a button number"),
+    ("@-1 Press this", "@-1: point with a button number"),
+    ("@2", "@2: say something while pointing"),
+])
+def test_parse_line_refuses_a_bad_pointing(line: str, message: str) -> None:
+    with pytest.raises(ChatError, match=message):
+        parse_line(line)
+
+
+def test_refused_lines_say_why_and_change_nothing() -> None:
+    written: list[str] = []
+    live = LiveSession()
+    live.new_trial([ButtonSpec("red", "OFF"), ButtonSpec("green", "ON")])
+    chat = Chat(live, None, written.append)
+    before = (len(live.events), live.time)
+    for line in ("@7 Press this", "x" * 501, ":buttons red:OFF", ":buttons red:LIT,green:ON",
+                 ":frobnicate", ":save", ":why"):
+        assert chat.handle(line) is True
+    assert (len(live.events), live.time) == before
+    assert written == [
+        "error: point: 7 is not a button here (0 to 1)",
+        "error: text: 501 characters; at most 500",
+        "error: :buttons 'red:OFF': 1 buttons, a scene holds 2 to 5 of blue, green, orange, "
+        "purple, red, white, yellow",
+        "error: :buttons item 0 'red:LIT': unknown state 'LIT' (known: ON, OFF)",
+        "error: :frobnicate: no such command (:help lists them)",
+        "error: :save: no --tasks file (start leo chat with --tasks FILE.json)",
+        "error: :why: no task in focus yet; name one, e.g. ':why buttons-on'",
+    ]
+    assert chat.handle(":quit") is False
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--buttons", "red:OFF"], "argument --buttons"),
+    (["--video", "out.avi"], "--video out.avi: the file must end in .mp4"),
+    (["--seed", "-1"], "argument --seed"),
+])
+def test_bad_arguments_exit_2_before_anything_runs(tmp_path, capsys, args, message) -> None:
+    os.chdir(tmp_path)
+    assert main(["chat", *args]) == 2
+    assert message in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
