@@ -231,7 +231,8 @@ def run(args: argparse.Namespace) -> int:
             temporary = stack.enter_context(outputs["--video"].staged())
             video = VideoRecorder(temporary, *VIDEO, progress=False)
             stack.callback(video.close)
-        live = LiveSession(learner=learner, seed=args.seed, name="leo chat", video=video,
+        live = LiveSession(learner=learner, seed=args.seed, name="leo chat",
+                           description="taught live at a terminal", video=video,
                            pace=None if args.fast else 1.0, log=lambda e: _print(str(e)))
         chat = Chat(live, tasks, _print)
         _print("leo chat: you are the teacher. Type what you say; :help lists the commands.")

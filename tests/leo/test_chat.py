@@ -1,7 +1,9 @@
 """`leo chat` in a pseudo-terminal (pexpect): teach, point, new trials, save, reload, Ctrl-C."""
 
+import io
 import json
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -12,6 +14,7 @@ from leo.chat import PROMPT, Chat, ChatError, parse_line
 from leo.cli import main
 from leo.interaction.live import LiveSession
 from leo.scenarios.format import ButtonSpec
+from leo.sim.video import TITLE_SECONDS
 
 TIMEOUT = 120
 
@@ -148,3 +151,14 @@ def test_bad_arguments_exit_2_before_anything_runs(tmp_path, capsys, args, messa
     assert main(["chat", *args]) == 2
     assert message in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_video_films_the_session_from_piped_input(tmp_path, capsys, monkeypatch) -> None:
+    video = tmp_path / "chat.mp4"
+    monkeypatch.setattr(sys, "stdin", io.StringIO("Look at the red button\n"))
+    assert main(["chat", "--fast", "--video", str(video)]) == 0
+    out = capsys.readouterr().out
+    assert "look button 0 (red)" in out
+    sim = float(re.findall(r"^\s*([\d.]+) s  system   trial 1 done", out, re.MULTILINE)[0])
+    frames = int(re.search(r"video: .*chat\.mp4 \((\d+) frames\)", out)[1])
+    assert abs(frames - (TITLE_SECONDS + sim) * 30) <= 2 and video.stat().st_size > 10_000
