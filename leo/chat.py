@@ -25,7 +25,7 @@ from leo.paths import Output, plan_outputs
 from leo.sim.video import VideoRecorder
 
 PROMPT = "teacher> "
-VIDEO = ("front", (640, 480), 30)
+VIDEO = ("room", (640, 480), 30)
 """Camera, size and frames per second of ``--video``."""
 BUTTONS = buttons_list()
 SEED = int_in(0, MAX_SEED)
