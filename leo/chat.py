@@ -157,11 +157,7 @@ class Chat:
     def finish(self) -> int:
         """Close the trial and save; 0, or 1 if the tasks could not be saved."""
         if self.live.in_trial:
-            self.live.end_trial()
-        teaching = self.live.learner.teaching
-        if teaching is not None:
-            self.write(f"note: the lesson of {teaching} was not finished ('{teaching} is done'); "
-                       "that example is not kept")
+            self.live.end_trial()  # Leo says so if a lesson was left open: it is not kept
         if self.tasks is None:
             return 0
         try:

@@ -92,7 +92,7 @@ def test_ctrl_c_saves_what_was_learned_and_exits_cleanly(tmp_path) -> None:
     child.close()
     assert child.exitstatus == 0
     assert "(interrupted)" in child.before
-    assert "the lesson of green-on was not finished" in child.before
+    assert "I stop learning green-on" in child.before
     assert examples(tasks) == {"red-on": 1}
 
 
