@@ -11,9 +11,12 @@ and Ctrl-C, so nothing learned is lost.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import re
+import tempfile
 from collections.abc import Callable
 from contextlib import ExitStack
+from pathlib import Path
 
 from learning import TaskLearner
 from learning.errors import TaskFileError
@@ -22,6 +25,7 @@ from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES, describe_goal
 from leo.interaction.live import LiveSession
 from leo.paths import Output, plan_outputs
+from leo.scenarios.format import ButtonSpec
 from leo.sim.video import VideoRecorder
 
 PROMPT = "teacher> "
@@ -30,6 +34,15 @@ VIDEO = ("room", (640, 480), 30)
 BUTTONS = buttons_list()
 SEED = int_in(0, MAX_SEED)
 _POINTING = re.compile(r"@(\S*)\s*(.*)", re.DOTALL)
+BANNER = "leo chat: you are the teacher. Type what you say; :help lists the commands."
+DEMO = ("red:OFF,green:OFF", (
+    "Let's learn buttons-on", "Press the red button", "@1 Press this", "buttons-on is done",
+    ":why", ":buttons red:OFF,blue:OFF,green:ON", "Do buttons-on", "Good!", ":tasks", ":quit",
+))
+"""The session docs/live-session.md shows: the first trial's buttons and the lines typed."""
+DEMO_INTRO = ("A real session (`leo chat --fast --buttons red:OFF,green:OFF --tasks tasks.json`):"
+              "\n\n```\n")
+"""The page's words just before the demo's code block."""
 
 HELP = """\
 Type what the teacher says, e.g.
@@ -81,6 +94,14 @@ class Chat:
             "buttons": self.buttons, "tasks": self.known, "why": self.why,
             "save": self.save, "help": self.help, "quit": self.quit,
         }
+
+    def start(self, buttons: tuple[ButtonSpec, ...]) -> None:
+        """Greet, list what Leo knows, and open the first trial."""
+        self.write(BANNER)
+        if self.live.learner.tasks:
+            self.known("")
+        self.live.new_trial(buttons)
+        self.buttons("")
 
     def handle(self, line: str) -> bool:
         """Act on one line; False when the person wants to leave."""
@@ -142,7 +163,9 @@ class Chat:
         if self.tasks is None:
             raise ChatError(":save: no --tasks file (start leo chat with --tasks FILE.json)")
         try:
-            self.write(f"learned tasks: {self.live.learner.save(self.tasks.target)}")
+            result = self.live.learner.save(self.tasks.target)
+            shown = dataclasses.replace(result, path=self.tasks.path)  # the path as given
+            self.write(f"learned tasks: {shown}")
         except TaskFileError as error:
             raise ChatError(f"not saved: {error}") from None
         return True
@@ -176,6 +199,44 @@ class Chat:
             self.write("")
         except KeyboardInterrupt:
             self.write("\n(interrupted)")
+
+
+def demo_transcript() -> str:
+    """What ``leo chat --fast --buttons red:OFF,green:OFF --tasks tasks.json`` prints for the
+    lines of :data:`DEMO`, typed lines shown after the prompt as on a terminal."""
+    out: list[str] = []
+    lines = iter(DEMO[1])
+
+    def read(prompt: str) -> str:
+        line = next(lines)
+        out.append(prompt + line)
+        return line
+
+    with tempfile.TemporaryDirectory() as folder:
+        tasks = Output("--tasks", Path("tasks.json"), Path(folder) / "tasks.json")
+        chat = Chat(LiveSession(log=lambda event: out.append(str(event))), tasks, out.append)
+        chat.start(BUTTONS(DEMO[0]))
+        chat.loop(read)
+        chat.finish()
+    return "\n".join(out) + "\n"
+
+
+def with_demo(page: str, transcript: str) -> str:
+    """docs/live-session.md's text with the demo transcript replaced (``python -m leo.docs``)."""
+    span = _demo_span(page)
+    return page[: span.start(1)] + transcript + page[span.end(1) :]
+
+
+def shown_demo(page: str) -> str:
+    """The demo transcript docs/live-session.md shows now."""
+    return _demo_span(page).group(1)
+
+
+def _demo_span(page: str) -> re.Match:
+    found = re.search(re.escape(DEMO_INTRO) + r"(.*?)```", page, re.S)
+    if found is None:
+        raise ChatError(f"docs/live-session.md: no code block after {DEMO_INTRO.strip()!r}")
+    return found
 
 
 def _hypothesis(described: dict) -> str:
@@ -231,11 +292,7 @@ def run(args: argparse.Namespace) -> int:
                            description="taught live at a terminal", video=video,
                            pace=None if args.fast else 1.0, log=lambda e: _print(str(e)))
         chat = Chat(live, tasks, _print)
-        _print("leo chat: you are the teacher. Type what you say; :help lists the commands.")
-        if learner.tasks:
-            chat.known("")
-        live.new_trial(args.buttons)
-        chat.buttons("")
+        chat.start(args.buttons)
         chat.loop(input)
         code = chat.finish()
     if video is not None:

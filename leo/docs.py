@@ -2,7 +2,8 @@
 transcript excerpt, rebuilt from the code so that they cannot go stale (``make docs``; the tests
 fail when the checked-in copies differ).
 
-    python -m leo.docs            # rewrite docs/cli.md and the README's transcript excerpt
+    python -m leo.docs            # rewrite docs/cli.md, the README's transcript excerpt and
+                                  # the leo chat session of docs/live-session.md
 """
 
 import argparse
@@ -12,6 +13,7 @@ import sys
 from functools import partial
 from pathlib import Path
 
+from leo import chat
 from leo.cli import build_parser
 from leo.interaction.session import Session
 from leo.scenarios.format import DEFAULT_SCENARIO, load_scenario
@@ -19,6 +21,7 @@ from leo.scenarios.format import DEFAULT_SCENARIO, load_scenario
 ROOT = Path(__file__).resolve().parents[1]
 CLI_REFERENCE = ROOT / "docs" / "cli.md"
 README = ROOT / "README.md"
+LIVE_SESSION = ROOT / "docs" / "live-session.md"
 HELP_WIDTH = 100
 """Columns of the help text in the reference (argparse would take the terminal's)."""
 EXCERPT_INTRO = "A transcript reads like this (from `leo teach`):\n\n```\n"
@@ -87,6 +90,9 @@ def main() -> int:
     README.write_text(with_excerpt(README.read_text(encoding="utf-8"), transcript_excerpt()),
                       encoding="utf-8")
     print(f"wrote {README.relative_to(ROOT)} (transcript excerpt)")
+    page = LIVE_SESSION.read_text(encoding="utf-8")
+    LIVE_SESSION.write_text(chat.with_demo(page, chat.demo_transcript()), encoding="utf-8")
+    print(f"wrote {LIVE_SESSION.relative_to(ROOT)} (leo chat session)")
     return 0
 
 

@@ -11,7 +11,9 @@ from leo.cli import main
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 LESSONS = sorted((EXAMPLES / "lessons").glob("*.toml"))
-SCRIPTS = sorted(EXAMPLES.glob("*.py"))
+CHECKED_ELSEWHERE = {"live_session.py", "custom_teacher.py"}
+"""Run, with their numbers checked, by tests/test_live_examples.py."""
+SCRIPTS = sorted(p for p in EXAMPLES.glob("*.py") if p.name not in CHECKED_ELSEWHERE)
 
 
 def _said(report: dict, who: str, kind: str) -> list[str]:

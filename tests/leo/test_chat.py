@@ -10,7 +10,8 @@ from pathlib import Path
 import pexpect
 import pytest
 
-from leo.chat import PROMPT, Chat, ChatError, parse_line
+from leo import docs
+from leo.chat import PROMPT, Chat, ChatError, demo_transcript, parse_line, shown_demo
 from leo.cli import main
 from leo.interaction.live import LiveSession
 from leo.scenarios.format import ButtonSpec
@@ -162,3 +163,11 @@ def test_video_films_the_session_from_piped_input(tmp_path, capsys, monkeypatch)
     sim = float(re.findall(r"^\s*([\d.]+) s  system   trial 1 done", out, re.MULTILINE)[0])
     frames = int(re.search(r"video: .*chat\.mp4 \((\d+) frames\)", out)[1])
     assert abs(frames - (TITLE_SECONDS + sim) * 30) <= 2 and video.stat().st_size > 10_000
+
+
+def test_the_docs_session_is_what_leo_chat_prints() -> None:
+    transcript = demo_transcript()
+    assert shown_demo(docs.LIVE_SESSION.read_text(encoding="utf-8")) == transcript, (
+        "docs/live-session.md's leo chat session is stale: run `make docs`")
+    assert "press button 1 (blue)" in transcript  # Leo did it on the new table
+    assert transcript.endswith("learned tasks: tasks.json (1 tasks)\n")
