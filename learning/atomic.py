@@ -18,10 +18,9 @@ import os
 import re
 import secrets
 import stat
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import BinaryIO
 
 NEW_FILE_MODE = 0o666
 """Permission bits asked for a new file; the process umask takes its share off them."""
@@ -34,13 +33,8 @@ def resolve(path: Path | str) -> Path:
 
 def write_bytes(path: Path | str, data: bytes) -> Path:
     """Replace the file at ``path`` (its link target, for a link) with ``data``; returns it."""
-    return write_with(path, lambda handle: handle.write(data))
-
-
-def write_with(path: Path | str, write: Callable[[BinaryIO], object]) -> Path:
-    """Replace the file at ``path`` with what ``write`` writes to the binary handle it gets."""
-    with staged(path) as temporary, open(temporary, "wb") as handle:
-        write(handle)
+    with staged(path) as temporary:
+        temporary.write_bytes(data)
     return resolve(path)
 
 
