@@ -5,6 +5,7 @@ import json
 import os
 import re
 import sys
+import time
 from pathlib import Path
 
 import pexpect
@@ -33,6 +34,18 @@ def say(child: pexpect.spawn, line: str) -> str:
     child.sendline(line)
     child.expect_exact(PROMPT)
     return child.before
+
+
+def interrupt(child: pexpect.spawn) -> None:
+    """Ctrl-C at the prompt. CPython's readline checks for signals only when its select() is
+    interrupted, so a SIGINT that lands after the prompt is printed but before select() starts
+    waits for the next key; a person is never that quick, a loaded test machine can be. A
+    second Ctrl-C then interrupts the wait (both raise one KeyboardInterrupt)."""
+    time.sleep(0.2)
+    child.sendintr()
+    if child.expect_exact(["(interrupted)", pexpect.TIMEOUT], timeout=10) == 1:
+        child.sendintr()
+        child.expect_exact("(interrupted)")
 
 
 def examples(path: Path) -> dict[str, int]:
@@ -88,11 +101,10 @@ def test_ctrl_c_saves_what_was_learned_and_exits_cleanly(tmp_path) -> None:
     for line in ("Let's learn red-on", "Press the red button", "red-on is done"):
         say(child, line)
     say(child, "Let's learn green-on")  # a lesson left open: reported, not saved
-    child.sendintr()
+    interrupt(child)
     child.expect(pexpect.EOF)
     child.close()
     assert child.exitstatus == 0
-    assert "(interrupted)" in child.before
     assert "I stop learning green-on" in child.before
     assert examples(tasks) == {"red-on": 1}
 
