@@ -34,6 +34,7 @@ from leo.sim.video import VideoError, VideoRecorder, contact_sheet, default_time
 from leo.sim.world import World
 from leo.studies import command as study_command
 from leo.studies import plot_command
+from leo.web import serve
 
 
 def describe() -> str:
@@ -277,6 +278,7 @@ def build_parser() -> argparse.ArgumentParser:
     faces.add_parser(sub)
     study_command.add_parser(sub)
     plot_command.add_parser(sub)
+    serve.add_parser(sub)
     return parser
 
 

@@ -1,0 +1,72 @@
+"""A MuJoCo model's visible geoms as one low-poly, vertex-coloured mesh per body, for the browser.
+
+mjviser draws a capsule with 4,096 triangles (trimesh's default), which puts Leo's scene at
+about 230,000: a GPU does not mind, but a browser without one (a headless test, a machine like
+this one) then draws about one frame a second. The same shapes at 80 to 320 triangles each
+keep the scene near 25,000, which a software renderer draws at interactive rates. Colours are
+the geom's material colour (or its own), flat; textures are left out.
+"""
+
+from collections.abc import Iterable
+
+import mujoco
+import numpy as np
+import trimesh
+
+SPHERE_SUBDIVISIONS = 2
+CAPSULE_COUNT = (12, 8)
+CYLINDER_SECTIONS = 16
+PLANE_THICKNESS = 0.002
+"""A plane becomes a slab this thick (m), its top at the plane."""
+
+_GEOM = mujoco.mjtGeom
+
+
+def geom_mesh(model: mujoco.MjModel, geom: int) -> trimesh.Trimesh:
+    """One geom as a mesh in its body's frame, in its colour."""
+    kind, size = model.geom_type[geom], model.geom_size[geom]
+    if kind == _GEOM.mjGEOM_SPHERE:
+        mesh = trimesh.creation.icosphere(SPHERE_SUBDIVISIONS, radius=size[0])
+    elif kind == _GEOM.mjGEOM_ELLIPSOID:
+        mesh = trimesh.creation.icosphere(SPHERE_SUBDIVISIONS)
+        mesh.apply_scale(size)
+    elif kind == _GEOM.mjGEOM_CAPSULE:
+        mesh = trimesh.creation.capsule(2 * size[1], size[0], count=CAPSULE_COUNT)
+    elif kind == _GEOM.mjGEOM_CYLINDER:
+        mesh = trimesh.creation.cylinder(size[0], 2 * size[1], sections=CYLINDER_SECTIONS)
+    elif kind == _GEOM.mjGEOM_BOX:
+        mesh = trimesh.creation.box(2 * size)
+    elif kind == _GEOM.mjGEOM_PLANE:
+        mesh = trimesh.creation.box((2 * size[0], 2 * size[1], PLANE_THICKNESS))
+        mesh.apply_translation((0, 0, -PLANE_THICKNESS / 2))
+    elif kind == _GEOM.mjGEOM_MESH:
+        mesh = _model_mesh(model, int(model.geom_dataid[geom]))
+    else:
+        raise ValueError(f"geom {model.geom(geom).name!r}: type {kind} is not drawn")
+    pose = trimesh.transformations.quaternion_matrix(model.geom_quat[geom])
+    pose[:3, 3] = model.geom_pos[geom]
+    mesh.apply_transform(pose)
+    mesh.visual.vertex_colors = np.tile(geom_color(model, geom), (len(mesh.vertices), 1))
+    return mesh
+
+
+def geom_color(model: mujoco.MjModel, geom: int) -> np.ndarray:
+    """The geom's RGBA as bytes: its material's colour if it has one, else its own."""
+    material = model.geom_matid[geom]
+    rgba = model.mat_rgba[material] if material >= 0 else model.geom_rgba[geom]
+    return np.round(255 * np.clip(rgba, 0, 1)).astype(np.uint8)
+
+
+def body_meshes(model: mujoco.MjModel, geoms: Iterable[int]) -> dict[int, trimesh.Trimesh]:
+    """The given geoms merged into one mesh per body (in the body's frame)."""
+    parts: dict[int, list[trimesh.Trimesh]] = {}
+    for geom in geoms:
+        parts.setdefault(int(model.geom_bodyid[geom]), []).append(geom_mesh(model, geom))
+    return {body: trimesh.util.concatenate(meshes) for body, meshes in parts.items()}
+
+
+def _model_mesh(model: mujoco.MjModel, mesh: int) -> trimesh.Trimesh:
+    start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+    first, faces = model.mesh_faceadr[mesh], model.mesh_facenum[mesh]
+    return trimesh.Trimesh(model.mesh_vert[start:start + count].copy(),
+                           model.mesh_face[first:first + faces].copy(), process=False)

@@ -1,0 +1,181 @@
+"""One tab's live 3D scene: the world's bodies in the browser, the LEDs by their latch, picking.
+
+The server sends each body's mesh once (:mod:`leo.web.meshes`) and then only the poses of the
+bodies that moved; the browser draws them with three.js, so a person orbits the view without the
+server rendering a pixel. LEDs are drawn apart, in their button's colour while lit. Pose updates
+come from the physics thread through :meth:`SceneView.on_step`, at most ``fps`` per second of
+wall time. A click is a ray; :meth:`SceneView.pick` casts it into the scene as last shown.
+"""
+
+import copy
+import threading
+import time
+
+import mujoco
+import numpy as np
+import viser
+
+from description.scene import COLORS
+from leo.sim.world import World
+from leo.web.meshes import body_meshes, geom_color
+
+FPS = 30.0
+"""Pose updates sent to the browser per second of wall time (at most)."""
+VISIBLE_GROUPS = np.array([1, 1, 1, 0, 0, 0], dtype=np.uint8)
+"""The geom groups the view shows (visual geoms; collision geoms are group 3), also for picks."""
+HIDDEN_GROUP = 5
+FLOOR = "floor"
+MOVED = 1e-5
+"""A body whose position or orientation changed less than this since it was last sent stays."""
+LED_RADIUS = 0.0105
+"""Slightly larger than the model's LED, so the drawn one covers the spot exactly."""
+LED_OFF = (30, 30, 30)
+
+# Where the view starts: near the front camera, looking at the middle of the table.
+CAMERA_POSITION = (0.95, -0.7, 1.25)
+CAMERA_LOOK_AT = (0.12, 0.0, 0.78)
+
+
+def led_color(color: str, on: bool) -> tuple[int, int, int]:
+    """The drawn LED's colour: the button's own colour when lit, dark grey when not."""
+    if not on:
+        return LED_OFF
+    return tuple(round(255 * c) for c in COLORS[color])
+
+
+class SceneView:
+    """The scene one client sees, fed from one session's physics.
+
+    Args:
+        client: The browser tab (its own scene; other tabs see their own).
+        fps: Pose updates per second of wall time (at most).
+    """
+
+    def __init__(self, client: viser.ClientHandle, fps: float = FPS) -> None:
+        self.client = client
+        self.fps = fps
+        self.frames = 0
+        self.world: World | None = None
+        self._bodies: dict[int, viser.GlbHandle] = {}
+        self._leds: list[viser.IcosphereHandle] = []
+        self._lock = threading.Lock()
+        self._last = 0.0
+        client.scene.set_up_direction("+z")
+        client.scene.configure_default_lights(cast_shadow=False)
+        client.camera.position = CAMERA_POSITION
+        client.camera.look_at = CAMERA_LOOK_AT
+
+    def show(self, world: World) -> None:
+        """Build the scene of a (new) world and draw its state now."""
+        with self._lock:
+            self._clear()
+            self.world = world
+            self._pick_model = _pick_model(world)
+            self._pick_data = mujoco.MjData(self._pick_model)
+            model, data = world.model, world.data
+            geoms = [g for g in range(model.ngeom) if self._pick_model.geom_group[g] < 3
+                     and geom_color(model, g)[3] > 0]
+            with self.client.atomic():
+                for body, mesh in body_meshes(model, geoms).items():
+                    self._bodies[body] = self.client.scene.add_mesh_trimesh(
+                        f"/world/{model.body(body).name or body}", mesh,
+                        position=data.xpos[body], wxyz=data.xquat[body],
+                        cast_shadow=False, receive_shadow=False)
+                self._leds = [
+                    self.client.scene.add_icosphere(
+                        f"/leds/{i}", radius=LED_RADIUS, subdivisions=2,
+                        color=led_color(button.color, world.is_on(i)),
+                        position=data.geom_xpos[model.geom(f"button{i}_led").id],
+                        cast_shadow=False, receive_shadow=False)
+                    for i, button in enumerate(world.buttons)
+                ]
+            self._moving = np.array([b for b in self._bodies if _moves(model, b)], dtype=int)
+            self._sent_pos = data.xpos[self._moving].copy()
+            self._sent_quat = data.xquat[self._moving].copy()
+            self._shown_leds = [world.is_on(i) for i in range(world.n_buttons)]
+            self._push(data)
+
+    def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """After a physics step: send what moved if a frame is due."""
+        world = self.world
+        if world is None or model is not world.model:
+            return
+        now = time.perf_counter()
+        if now - self._last < 1.0 / self.fps:
+            return
+        self._last = now
+        with self._lock:
+            self._push(data)
+
+    def pick(self, origin: np.ndarray, direction: np.ndarray) -> int | None:
+        """The slot of the button the ray first hits in the scene as last shown, if any."""
+        with self._lock:
+            if self.world is None:
+                return None
+            model, data = self._pick_model, self._pick_data
+            mujoco.mj_kinematics(model, data)
+            geom = np.zeros(1, dtype=np.int32)
+            unit = np.asarray(direction, float) / np.linalg.norm(direction)
+            distance = mujoco.mj_ray(model, data, np.asarray(origin, float), unit,
+                                     VISIBLE_GROUPS, 1, -1, geom)
+            return _button_of(model, int(geom[0])) if distance >= 0 else None
+
+    def close(self) -> None:
+        """Remove this view's nodes from the client's scene."""
+        with self._lock:
+            self._clear()
+            self.world = None
+
+    def _push(self, data: mujoco.MjData) -> None:
+        """Send the poses that changed and any LED that did; remember the state for picks."""
+        world = self.world
+        self._pick_data.qpos[:] = data.qpos
+        self._pick_data.mocap_pos[:] = data.mocap_pos
+        self._pick_data.mocap_quat[:] = data.mocap_quat
+        pos, quat = data.xpos[self._moving], data.xquat[self._moving]
+        moved = (np.abs(pos - self._sent_pos).max(axis=1) > MOVED) | (
+            np.abs(quat - self._sent_quat).max(axis=1) > MOVED)
+        with self.client.atomic():
+            for k in np.flatnonzero(moved):
+                handle = self._bodies[int(self._moving[k])]
+                handle.position, handle.wxyz = pos[k], quat[k]
+            for i, led in enumerate(self._leds):
+                on = world.is_on(i)
+                if on != self._shown_leds[i]:
+                    led.color = led_color(world.buttons[i].color, on)
+                    self._shown_leds[i] = on
+        self.client.flush()
+        self._sent_pos[moved], self._sent_quat[moved] = pos[moved], quat[moved]
+        self.frames += 1
+
+    def _clear(self) -> None:
+        for handle in [*self._bodies.values(), *self._leds]:
+            handle.remove()
+        self._bodies, self._leds = {}, []
+
+
+def _moves(model: mujoco.MjModel, body: int) -> bool:
+    """Whether a body can move: on a joint, or a mocap body (the teacher's head and arm)."""
+    return bool(model.body_weldid[body] != 0 or model.body_mocapid[body] >= 0)
+
+
+def _pick_model(world: World) -> mujoco.MjModel:
+    """A copy of the world's model as the view shows it: the LEDs (drawn apart), the walls and
+    the ceiling (left out, so that the camera can orbit outside the room) in a hidden group."""
+    model = copy.copy(world.model)
+    for i in range(world.n_buttons):
+        model.geom_group[model.geom(f"button{i}_led").id] = HIDDEN_GROUP
+    for geom in range(model.ngeom):
+        plane = model.geom_type[geom] == mujoco.mjtGeom.mjGEOM_PLANE
+        if plane and model.geom(geom).name != FLOOR:
+            model.geom_group[geom] = HIDDEN_GROUP
+    return model
+
+
+def _button_of(model: mujoco.MjModel, geom: int) -> int | None:
+    """The slot whose button (housing, cap or LED) a geom belongs to, if any."""
+    name = model.geom(geom).name
+    if not name.startswith("button"):
+        return None
+    slot, _, _ = name.removeprefix("button").partition("_")
+    return int(slot) if slot.isdigit() else None

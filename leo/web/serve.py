@@ -1,0 +1,84 @@
+"""``leo serve [--host 127.0.0.1] [--port 8000] [--tasks FILE.json]``: teach Leo from a web page.
+
+Every argument is checked before the server starts: the host must resolve, the port must be
+free, and a task file that exists must load. A host other than the loopback is allowed, and
+announced loudly: anyone who can reach it can teach and save into the task file.
+"""
+
+import argparse
+import errno
+import ipaddress
+import socket
+import sys
+import threading
+
+from leo.arguments import int_in
+from leo.errors import UsageError
+from leo.paths import plan_outputs
+
+PORT = int_in(0, 65535)
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> None:
+    """Register ``leo serve``."""
+    serve = subparsers.add_parser("serve", help="a local web page to teach Leo live")
+    serve.add_argument("--host", default="127.0.0.1",
+                       help="address to listen on (default: 127.0.0.1, this machine only)")
+    serve.add_argument("--port", type=PORT, default=8000,
+                       help=f"port, {PORT} (0: any free port; default: 8000)")
+    serve.add_argument("--tasks", help="learned tasks: every session starts from this JSON if it "
+                       "exists and merges what it learns back into it (locked, atomically)")
+    serve.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Check the arguments, then serve until Ctrl-C."""
+    from learning import TaskLearner
+    from leo.interaction.agent import PRIMITIVES
+    from leo.web.server import LeoServer
+
+    check_port(args.host, args.port)
+    tasks = None
+    if args.tasks is not None:
+        tasks = plan_outputs({"--tasks": args.tasks}, inputs={"--tasks": args.tasks})["--tasks"]
+        if tasks.target.exists():
+            TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
+    if not is_loopback(args.host):
+        print(f"\n  WARNING: leo serve listens on {args.host}, not only on this machine: anyone "
+              "who can reach it\n  can teach Leo here and save into the task file. "
+              "Use --host 127.0.0.1 to keep it local.\n", file=sys.stderr)
+    server = LeoServer(args.host, args.port, tasks.target if tasks is not None else None)
+    print(f"leo serve: http://{args.host}:{server.port}/ (Ctrl-C stops)", flush=True)
+    try:
+        threading.Event().wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.stop()
+    return 0
+
+
+def is_loopback(host: str) -> bool:
+    """Whether every address the host name resolves to is this machine's loopback."""
+    try:
+        infos = socket.getaddrinfo(host, None)
+    except socket.gaierror:
+        return False
+    return all(ipaddress.ip_address(info[4][0]).is_loopback for info in infos)
+
+
+def check_port(host: str, port: int) -> None:
+    """Refuse a host that does not resolve or a port that is taken, before anything starts."""
+    try:
+        family, kind, proto, _, address = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)[0]
+    except socket.gaierror as error:
+        raise UsageError(f"--host {host}: cannot listen there ({error.strerror})") from None
+    with socket.socket(family, kind, proto) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            probe.bind(address)
+        except OSError as error:
+            reason = "the port is in use" if error.errno == errno.EADDRINUSE else error.strerror
+            option = "--port" if error.errno == errno.EADDRINUSE else "--host"
+            shown = port if option == "--port" else host
+            raise UsageError(f"{option} {shown}: cannot listen there ({reason})") from None

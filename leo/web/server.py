@@ -1,0 +1,109 @@
+"""The web server of ``leo serve``: one teaching session per browser tab, at most four at once.
+
+viser serves the page (its three.js client, built into the package: nothing is fetched at run
+time) and carries every message over one websocket per tab. A tab that connects while four
+sessions run is told to wait and gets the first slot that frees; a tab that closes, or whose
+session crashed, frees its slot. Nothing the page sends names a file: the only file the server
+touches is the ``tasks`` file it was started with.
+"""
+
+import html
+import threading
+import traceback
+from pathlib import Path
+
+import viser
+
+from leo.errors import LeoError
+from leo.web.tab import Tab
+
+MAX_SESSIONS = 4
+"""Teaching sessions at once: each runs physics paced to the wall clock on this 2-core machine."""
+WAIT = ("<b>All {n} teaching sessions are in use.</b> This tab waits and starts as soon as one "
+        "of them closes.")
+
+
+class LeoServer:
+    """Serves the teaching page and keeps one :class:`~leo.web.tab.Tab` per connected tab.
+
+    Args:
+        host: The address to listen on (127.0.0.1: this machine only).
+        port: The port (0: any free port; viser moves up from a busy one).
+        tasks: The task file every session starts from and saves into, if any.
+        max_sessions: Sessions at once; later tabs wait.
+    """
+
+    def __init__(
+        self,
+        host: str = "127.0.0.1",
+        port: int = 8000,
+        tasks: Path | None = None,
+        max_sessions: int = MAX_SESSIONS,
+    ) -> None:
+        self.tasks = tasks
+        self.max_sessions = max_sessions
+        self.tabs: dict[int, Tab] = {}
+        self.waiting: dict[int, tuple[viser.ClientHandle, viser.GuiHtmlHandle]] = {}
+        self._lock = threading.Lock()
+        self._started = 0
+        self.viser = viser.ViserServer(host=host, port=port, label="Leo", verbose=False)
+        self.viser.gui.configure_theme(show_share_button=False, control_width="large")
+        self.viser.on_client_connect(self._connect)
+        self.viser.on_client_disconnect(self._disconnect)
+
+    @property
+    def port(self) -> int:
+        """The port the server listens on."""
+        return self.viser.get_port()
+
+    def stop(self) -> None:
+        """Close every session (saving its tasks) and stop serving."""
+        with self._lock:
+            tabs = list(self.tabs.values())
+            self.tabs.clear()
+        for tab in tabs:
+            tab.close()
+        self.viser.stop()
+
+    def _connect(self, client: viser.ClientHandle) -> None:
+        with self._lock:
+            if len(self.tabs) >= self.max_sessions:
+                notice = client.gui.add_html(WAIT.format(n=self.max_sessions))
+                self.waiting[client.client_id] = (client, notice)
+                return
+            self._open(client)
+
+    def _disconnect(self, client: viser.ClientHandle) -> None:
+        with self._lock:
+            self.waiting.pop(client.client_id, None)
+            tab = self.tabs.pop(client.client_id, None)
+            if tab is not None:
+                tab.close()
+            self._admit()
+
+    def _crashed(self, tab: Tab) -> None:
+        """A session crashed: its tab keeps the message, its slot goes to a waiting tab."""
+        with self._lock:
+            if self.tabs.get(tab.client.client_id) is tab:
+                del self.tabs[tab.client.client_id]
+                tab.close()
+                self._admit()
+
+    def _admit(self) -> None:
+        """Give free slots to the tabs waiting longest (the lock is held)."""
+        while self.waiting and len(self.tabs) < self.max_sessions:
+            client_id = next(iter(self.waiting))
+            client, notice = self.waiting.pop(client_id)
+            notice.remove()
+            self._open(client)
+
+    def _open(self, client: viser.ClientHandle) -> None:
+        """Start a session for a tab (the lock is held); a failure stays in that tab."""
+        self._started += 1
+        try:
+            self.tabs[client.client_id] = Tab(client, self._started, self.tasks, self._crashed)
+        except LeoError as error:
+            client.gui.add_html(f"<b>This session could not start:</b> {html.escape(str(error))}")
+        except Exception:  # a crash while starting one session must not stop the server
+            traceback.print_exc()
+            client.gui.add_html("<b>This session could not start</b> (see the server's log).")

@@ -1,0 +1,269 @@
+"""One browser tab's teaching session: its own world, Leo, learner, scene and panel.
+
+The page's input is checked here, in the thread that received it, before anything is queued:
+an utterance of more than 500 characters, a click that is not a ray or hits no button, a slot
+that is not a button of this trial, a bad button list: each gets an error on the page and
+changes nothing. Accepted input becomes a turn of the :class:`~leo.interaction.live.LiveSession`
+run on this tab's own worker thread, so the physics of one tab never blocks the page or another
+tab. A :class:`~leo.errors.LeoError` from a turn is shown on the page and the session goes on;
+any other exception is a crash of this session only: it is shown and logged, and the tab is
+closed so its slot frees. Closing a tab stops its physics at the next step.
+"""
+
+import argparse
+import json
+import math
+import re
+import tempfile
+import threading
+import traceback
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import viser
+
+from learning import TaskLearner
+from learning.persistence import save_tasks
+from leo.arguments import buttons_list
+from leo.errors import LeoError
+from leo.interaction.agent import PRIMITIVES
+from leo.interaction.live import MAX_TEXT, LiveSession
+from leo.web.panel import DEFAULT_BUTTONS, Handlers, Panel
+from leo.web.scene import SceneView
+
+PACE = 1.0
+"""Sim time runs at wall time: a person watches Leo act as it would in a room."""
+MAX_QUEUED = 4
+"""The most turns a tab may have waiting behind the one Leo is acting out."""
+POINTED = re.compile(r"@(\d+)\s+(.*)", re.DOTALL)
+"""An utterance with its pointing typed in, as in leo chat: "@1 Press this"."""
+
+
+class PageError(LeoError):
+    """Input from the page that is refused; the message says what and why."""
+
+
+class TabClosed(Exception):  # noqa: N818 (a signal, not an error: the tab went away)
+    """Raised into the physics of a tab that closed, to stop its turn at the next step."""
+
+
+class Tab:
+    """One tab's session, driven by the page.
+
+    Args:
+        client: The tab.
+        number: The session's number, shown on the page.
+        tasks: The task file to start from and save to, if the server has one.
+        on_crash: Called (from the worker) when the session crashed, to free its slot.
+    """
+
+    def __init__(
+        self,
+        client: viser.ClientHandle,
+        number: int,
+        tasks: Path | None = None,
+        on_crash: Callable[["Tab"], None] = lambda tab: None,
+    ) -> None:
+        self.client = client
+        self.number = number
+        self.tasks = tasks
+        self.crashed: str | None = None
+        self.last_error: str | None = None
+        self._on_crash = on_crash
+        self._closed = threading.Event()
+        self._queued = 0
+        self._queue_lock = threading.Lock()
+        self._point: int | None = None
+        self._worker = ThreadPoolExecutor(1, thread_name_prefix=f"leo-tab-{number}")
+        self.view = SceneView(client)
+        self.panel = Panel(client.gui, Handlers(
+            say=self.say, new_trial=self.new_trial, download_report=self.download_report,
+            download_tasks=self.download_tasks,
+            save_tasks=self.save_tasks if tasks is not None else None))
+        client.scene.on_click()(lambda event: self.click(event.ray_origin, event.ray_direction))
+        learner = TaskLearner()
+        if tasks is not None and tasks.exists():
+            learner = TaskLearner.load(tasks, primitives=set(PRIMITIVES.values()))
+        self.session = LiveSession(learner=learner, name="leo serve", on_step=self._on_step,
+                                   pace=PACE)
+        self.new_trial(DEFAULT_BUTTONS)
+
+    # -- the page's input ---------------------------------------------------------------------
+
+    def say(self, text: object) -> None:
+        """The teacher's words; "@N words" points at slot N, else at the button last clicked."""
+        if not self._accept(lambda: _checked_text(text)):
+            return
+        point = self._point
+        match = POINTED.fullmatch(text.strip())
+        if match is not None:
+            point, text = int(match.group(1)), match.group(2)
+        world = self.session.world
+        if point is not None and (world is None or point >= world.n_buttons):
+            shown = f"0 to {world.n_buttons - 1}" if world is not None else "none yet"
+            self._refuse(f"@{point}: there is no button {point} here ({shown})")
+            return
+        self._point = None
+        self.panel.pointing("Click a button in the scene to point.")
+        self._submit(f"say {text!r}", lambda: self.session.say(text, point))
+
+    def new_trial(self, text: object) -> None:
+        """A new trial with the buttons of "red:OFF,green:ON"."""
+        buttons = self._accept(lambda: _checked_buttons(text))
+        if buttons:
+            self._point = None
+            self._submit(f"new trial {text}", lambda: self.session.new_trial(buttons))
+
+    def click(self, origin: object, direction: object) -> None:
+        """A click in the scene: the button its ray hits becomes what the teacher points at."""
+        ray = self._accept(lambda: _checked_ray(origin, direction))
+        if not ray:
+            return
+        slot = self.view.pick(*ray)
+        if slot is None:
+            self._refuse("the click hit no button; click on a button's cap to point at it")
+            return
+        self._point = slot
+        color = self.session.world.buttons[slot].color
+        self.panel.error(None)
+        self.panel.pointing(f"Pointing at button {slot} ({color}): say e.g. “Press this”.")
+
+    def download_report(self) -> None:
+        """Send the session's report JSON to the tab (after the turn in progress)."""
+        self._submit("download the report", lambda: self._send(
+            "leo-report.json", json.dumps(self.session.report(), indent=1).encode()))
+
+    def download_tasks(self) -> None:
+        """Send the learned tasks, in the task-file format, to the tab."""
+        self._submit("download the tasks", lambda: self._send(
+            "leo-tasks.json", _tasks_file(self.session.learner)))
+
+    def save_tasks(self) -> None:
+        """Merge the learned tasks into the server's task file (locked, atomically)."""
+        self._submit("save the tasks", lambda: self._saved(self.session.learner.save(self.tasks)))
+
+    # -- the session's life ---------------------------------------------------------------------
+
+    def close(self) -> None:
+        """The tab went away: stop its physics at the next step, save, free the worker."""
+        self._closed.set()
+        self._worker.submit(self._finish)
+        self._worker.shutdown(wait=False)
+
+    def wait(self) -> None:
+        """Block until every queued turn has run (for tests and shutdown)."""
+        self._worker.submit(lambda: None).result()
+
+    def _finish(self) -> None:
+        if self.tasks is not None and self.crashed is None:
+            try:
+                self.session.learner.save(self.tasks)
+            except LeoError as error:
+                print(f"leo serve: session {self.number}: tasks not saved: {error}")
+        self.view.close()
+
+    def _on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        if self._closed.is_set():
+            raise TabClosed
+        if self.view.world is not self.session.world:
+            self.view.show(self.session.world)
+        self.view.on_step(model, data)
+
+    def _submit(self, what: str, action: Callable[[], object]) -> None:
+        with self._queue_lock:
+            if self._queued > MAX_QUEUED:
+                self._refuse(f"Leo is still busy with {self._queued} things; wait a moment")
+                return
+            self._queued += 1
+        self.panel.error(None)
+        self._status(busy=True)
+        self._worker.submit(self._run, what, action)
+
+    def _run(self, what: str, action: Callable[[], object]) -> None:
+        try:
+            if self._closed.is_set() or self.crashed is not None:
+                return
+            action()
+        except TabClosed:
+            return
+        except LeoError as error:
+            self._refuse(f"{what}: {error}")
+        except Exception as error:  # a crash of this session, never of the server
+            self.crashed = f"{type(error).__name__}: {error}"
+            traceback.print_exc()
+            self._refuse(f"This session crashed ({self.crashed}). Reload the page for a new one.")
+            self._on_crash(self)
+            return
+        finally:
+            with self._queue_lock:
+                self._queued -= 1
+        self.panel.show(self.session.events, self.session.beliefs())
+        self._status(busy=False)
+
+    def _status(self, busy: bool) -> None:
+        state = "Leo is acting…" if busy and self._queued else "your turn"
+        self.panel.status(f"Session {self.number} · trial {self.session.trial_index} · "
+                          f"sim {self.session.time:.1f} s · {state}")
+
+    def _accept(self, check: Callable[[], object]) -> object:
+        """Run an input check; on a PageError show it and return None."""
+        if self.crashed is not None:
+            self._refuse(f"This session crashed ({self.crashed}). Reload the page for a new one.")
+            return None
+        try:
+            return check()
+        except PageError as error:
+            self._refuse(str(error))
+            return None
+
+    def _refuse(self, message: str) -> None:
+        self.last_error = message
+        self.panel.error(message)
+
+    def _send(self, filename: str, content: bytes) -> None:
+        self.client.send_file_download(filename, content, save_immediately=True)
+
+    def _saved(self, result) -> None:
+        self.client.add_notification("Tasks saved", str(result), auto_close_seconds=6.0)
+
+
+def _checked_text(text: object) -> str:
+    if not isinstance(text, str):
+        raise PageError(f"the words must be text, got {type(text).__name__}")
+    if not text.strip():
+        raise PageError("say something first: the text box is empty")
+    if len(text) > MAX_TEXT:
+        raise PageError(f"that is {len(text)} characters; at most {MAX_TEXT}, please")
+    return text
+
+
+def _checked_buttons(text: object):
+    if not isinstance(text, str) or len(text) > MAX_TEXT:
+        raise PageError("buttons: expected a short list like red:OFF,green:ON")
+    try:
+        return buttons_list()(text)
+    except argparse.ArgumentTypeError as error:
+        raise PageError(f"buttons: {error}") from None
+
+
+def _checked_ray(origin: object, direction: object) -> tuple[np.ndarray, np.ndarray]:
+    try:
+        ray = np.array(origin, dtype=float), np.array(direction, dtype=float)
+    except (TypeError, ValueError):
+        raise PageError("a click must be a ray of two 3-vectors") from None
+    if any(v.shape != (3,) or not np.isfinite(v).all() for v in ray):
+        raise PageError("a click must be a ray of two finite 3-vectors")
+    if math.isclose(float(np.linalg.norm(ray[1])), 0.0):
+        raise PageError("a click's ray has no direction")
+    return ray
+
+
+def _tasks_file(learner: TaskLearner) -> bytes:
+    """The learner's tasks as a task file's bytes, written by the one task-file writer."""
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "tasks.json"
+        save_tasks(list(learner.tasks.values()), path)
+        return path.read_bytes()

@@ -1,0 +1,114 @@
+"""The server against bad input on the wire, without a browser: each gets its error, the server
+stays up, and nothing in a session changes."""
+
+import numpy as np
+import pytest
+
+from leo.web.server import LeoServer
+from leo.web.tab import Tab
+
+READY = "your turn"
+
+
+def only_tab(server: LeoServer) -> Tab:
+    (tab,) = server.tabs.values()
+    return tab
+
+
+def ready(peer):
+    peer.wait_for(lambda: peer.said("trial 1: red:OFF, green:ON") and peer.said(READY))
+    return peer
+
+
+def snapshot(tab: Tab) -> tuple:
+    tab.wait()
+    session = tab.session
+    return len(session.events), session.trial_index, session.buttons(), tab._point
+
+
+def test_long_text_unknown_buttons_and_bad_clicks_change_nothing(server, connect):
+    peer = ready(connect())
+    tab = only_tab(server)
+    before = snapshot(tab)
+    refusals = [
+        (lambda: peer.type_and_click("x" * 501), "501 characters; at most 500"),
+        (lambda: peer.type_and_click("   "), "the text box is empty"),
+        (lambda: peer.type_and_click("@7 Press this"), "there is no button 7 here (0 to 1)"),
+        (lambda: peer.type_and_click("red:OFF,mauve:ON", "Buttons", "New trial"),
+         "unknown colour 'mauve'"),
+        (lambda: peer.type_and_click("red:OFF", "Buttons", "New trial"),
+         "1 buttons, a scene holds 2 to 5"),
+        (lambda: click(peer, (0.95, -0.7, 1.25), (0.0, 0.0, 1.0)), "the click hit no button"),
+        (lambda: click(peer, (np.nan, 0.0, 1.0), (0.0, 0.0, -1.0)),
+         "a click must be a ray of two finite 3-vectors"),
+        (lambda: click(peer, (0.0, 0.0), (0.0, 0.0, -1.0)),
+         "a click must be a ray of two finite 3-vectors"),
+    ]
+    for send, error in refusals:
+        send()
+        peer.hears(error, timeout=20)
+        assert tab.last_error is not None and error in tab.last_error
+        assert snapshot(tab) == before
+    assert server.tabs and tab.crashed is None
+
+
+def test_a_click_on_a_cap_points_at_it_and_the_words_go_with_it(server, connect):
+    peer = ready(connect())
+    tab = only_tab(server)
+    world = tab.session.world
+    cap = world.data.geom_xpos[world.model.geom("button1_cap").id]
+    click(peer, (cap + [0.0, 0.0, 0.3]).tolist(), (0.0, 0.0, -1.0))
+    peer.hears("Pointing at button 1 (green)")
+    assert tab._point == 1
+    peer.type_and_click("Look at this")
+    peer.hears("look button 1 (green)", timeout=40)
+    assert tab._point is None
+
+
+@pytest.mark.parametrize("frame", ["{bad json", b"\x93\xc1garbage", b"\x81\xa4type\xa4Nope"],
+                         ids=["text-frame", "not-msgpack", "unknown-message"])
+def test_a_malformed_frame_closes_only_its_own_connection(server, connect, frame):
+    good = ready(connect())
+    bad = ready(connect())
+    assert len(server.tabs) == 2
+    bad.send_raw(frame)
+    bad.wait_for(lambda: bad.closed is not None, timeout=20)
+    assert bad.closed == 1011  # viser's answer to a frame it cannot decode: internal error
+    good.wait_for(lambda: len(server.tabs) == 1, timeout=20)
+    good.type_and_click("Let's learn buttons-on")
+    good.hears("perks ears", timeout=40)
+    ready(connect())
+    assert len(server.tabs) == 2
+
+
+def test_a_fifth_tab_waits_for_a_free_session(server, connect):
+    peers = [ready(connect()) for _ in range(4)]
+    fifth = connect()
+    fifth.hears("All 4 teaching sessions are in use")
+    assert len(server.tabs) == 4 and len(server.waiting) == 1
+    peers[0].close()
+    fifth.hears("Session 5 · trial 1", timeout=40)
+    assert len(server.tabs) == 4 and not server.waiting
+
+
+def test_a_crash_in_one_session_frees_it_and_spares_the_others(server, connect, monkeypatch):
+    first = ready(connect())
+    (victim,) = server.tabs.values()
+    other = ready(connect())
+
+    def crash(*args, **kwargs):
+        raise RuntimeError("simulated fault")
+
+    monkeypatch.setattr(victim.session, "say", crash)
+    first.type_and_click("Let's learn buttons-on")
+    first.hears("This session crashed (RuntimeError: simulated fault)")
+    other.wait_for(lambda: len(server.tabs) == 1)
+    other.type_and_click("Let's learn buttons-on")
+    other.hears("perks ears", timeout=40)
+    first.type_and_click("Good!")
+    assert victim.crashed is not None and len(server.tabs) == 1
+
+
+def click(peer, origin, direction) -> None:
+    peer.send({"type": "ScenePointerMessage", "event_type": "click", "ray_origin": origin,
+               "ray_direction": direction, "screen_pos": ((0.5, 0.5),), "modifier": None})
