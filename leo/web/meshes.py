@@ -1,4 +1,5 @@
-"""A MuJoCo model's visible geoms as one low-poly, vertex-coloured mesh per body, for the browser.
+"""A MuJoCo model's geoms as low-poly meshes in their body's frame, with their colours, for the
+browser.
 
 mjviser draws a capsule with 4,096 triangles (trimesh's default), which puts Leo's scene at
 about 230,000: a GPU does not mind, but a browser without one (a headless test, a machine like
@@ -6,8 +7,6 @@ this one) then draws about one frame a second. The same shapes at 80 to 320 tria
 keep the scene near 25,000, which a software renderer draws at interactive rates. Colours are
 the geom's material colour (or its own), flat; textures are left out.
 """
-
-from collections.abc import Iterable
 
 import mujoco
 import numpy as np
@@ -23,7 +22,7 @@ _GEOM = mujoco.mjtGeom
 
 
 def geom_mesh(model: mujoco.MjModel, geom: int) -> trimesh.Trimesh:
-    """One geom as a mesh in its body's frame, in its colour."""
+    """One geom as a mesh in its body's frame."""
     kind, size = model.geom_type[geom], model.geom_size[geom]
     if kind == _GEOM.mjGEOM_SPHERE:
         mesh = trimesh.creation.icosphere(SPHERE_SUBDIVISIONS, radius=size[0])
@@ -45,9 +44,7 @@ def geom_mesh(model: mujoco.MjModel, geom: int) -> trimesh.Trimesh:
         raise ValueError(f"geom {model.geom(geom).name!r}: type {kind} is not drawn")
     pose = trimesh.transformations.quaternion_matrix(model.geom_quat[geom])
     pose[:3, 3] = model.geom_pos[geom]
-    mesh.apply_transform(pose)
-    mesh.visual.vertex_colors = np.tile(geom_color(model, geom), (len(mesh.vertices), 1))
-    return mesh
+    return mesh.apply_transform(pose)
 
 
 def geom_color(model: mujoco.MjModel, geom: int) -> np.ndarray:
@@ -55,14 +52,6 @@ def geom_color(model: mujoco.MjModel, geom: int) -> np.ndarray:
     material = model.geom_matid[geom]
     rgba = model.mat_rgba[material] if material >= 0 else model.geom_rgba[geom]
     return np.round(255 * np.clip(rgba, 0, 1)).astype(np.uint8)
-
-
-def body_meshes(model: mujoco.MjModel, geoms: Iterable[int]) -> dict[int, trimesh.Trimesh]:
-    """The given geoms merged into one mesh per body (in the body's frame)."""
-    parts: dict[int, list[trimesh.Trimesh]] = {}
-    for geom in geoms:
-        parts.setdefault(int(model.geom_bodyid[geom]), []).append(geom_mesh(model, geom))
-    return {body: trimesh.util.concatenate(meshes) for body, meshes in parts.items()}
 
 
 def _model_mesh(model: mujoco.MjModel, mesh: int) -> trimesh.Trimesh:

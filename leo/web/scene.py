@@ -1,10 +1,12 @@
 """One tab's live 3D scene: the world's bodies in the browser, the LEDs by their latch, picking.
 
-The server sends each body's mesh once (:mod:`leo.web.meshes`) and then only the poses of the
-bodies that moved; the browser draws them with three.js, so a person orbits the view without the
-server rendering a pixel. LEDs are drawn apart, in their button's colour while lit. Pose updates
-come from the physics thread through :meth:`SceneView.on_step`, at most ``fps`` per second of
-wall time. A click is a ray; :meth:`SceneView.pick` casts it into the scene as last shown.
+The server sends each geom's mesh once (:mod:`leo.web.meshes`), under a frame per body, and
+then only the poses of the bodies that moved; the browser draws them with three.js, so a person
+orbits the view without the server rendering a pixel. The lights are plain (no image-based
+environment, which a browser without a GPU takes seconds a frame to draw), and nothing casts
+shadows. LEDs are drawn apart, in their button's colour while lit. Pose updates come from the
+physics thread through :meth:`SceneView.on_step`, at most ``fps`` per second of wall time. A
+click is a ray; :meth:`SceneView.pick` casts it into the scene as last shown.
 """
 
 import copy
@@ -17,7 +19,7 @@ import viser
 
 from description.scene import COLORS
 from leo.sim.world import World
-from leo.web.meshes import body_meshes, geom_color
+from leo.web.meshes import geom_color, geom_mesh
 
 FPS = 30.0
 """Pose updates sent to the browser per second of wall time (at most)."""
@@ -30,6 +32,9 @@ MOVED = 1e-5
 LED_RADIUS = 0.0105
 """Slightly larger than the model's LED, so the drawn one covers the spot exactly."""
 LED_OFF = (30, 30, 30)
+
+KEY_LIGHT = (0.6, -0.6, 2.2)
+"""Where the scene's key light is (as in the MJCF), shining towards the origin."""
 
 # Where the view starts: near the front camera, looking at the middle of the table.
 CAMERA_POSITION = (0.95, -0.7, 1.25)
@@ -56,12 +61,17 @@ class SceneView:
         self.fps = fps
         self.frames = 0
         self.world: World | None = None
-        self._bodies: dict[int, viser.GlbHandle] = {}
+        self._bodies: dict[int, viser.FrameHandle] = {}
         self._leds: list[viser.IcosphereHandle] = []
         self._lock = threading.Lock()
         self._last = 0.0
         client.scene.set_up_direction("+z")
-        client.scene.configure_default_lights(cast_shadow=False)
+        client.scene.configure_environment_map(hdri=None)
+        client.scene.configure_default_lights(enabled=False)
+        client.scene.add_light_hemisphere("/lights/sky", sky_color=(255, 255, 255),
+                                          ground_color=(110, 100, 90), intensity=2.2)
+        client.scene.add_light_directional("/lights/key", intensity=1.6,
+                                           position=KEY_LIGHT)
         client.camera.position = CAMERA_POSITION
         client.camera.look_at = CAMERA_LOOK_AT
 
@@ -76,11 +86,8 @@ class SceneView:
             geoms = [g for g in range(model.ngeom) if self._pick_model.geom_group[g] < 3
                      and geom_color(model, g)[3] > 0]
             with self.client.atomic():
-                for body, mesh in body_meshes(model, geoms).items():
-                    self._bodies[body] = self.client.scene.add_mesh_trimesh(
-                        f"/world/{model.body(body).name or body}", mesh,
-                        position=data.xpos[body], wxyz=data.xquat[body],
-                        cast_shadow=False, receive_shadow=False)
+                for geom in geoms:
+                    self._add_geom(model, data, geom)
                 self._leds = [
                     self.client.scene.add_icosphere(
                         f"/leds/{i}", radius=LED_RADIUS, subdivisions=2,
@@ -94,6 +101,20 @@ class SceneView:
             self._sent_quat = data.xquat[self._moving].copy()
             self._shown_leds = [world.is_on(i) for i in range(world.n_buttons)]
             self._push(data)
+
+    def _add_geom(self, model: mujoco.MjModel, data: mujoco.MjData, geom: int) -> None:
+        """A geom's mesh under its body's frame (made with the body's first geom)."""
+        body = int(model.geom_bodyid[geom])
+        name = f"/world/{model.body(body).name or body}"
+        if body not in self._bodies:
+            self._bodies[body] = self.client.scene.add_frame(
+                name, show_axes=False, position=data.xpos[body], wxyz=data.xquat[body])
+        mesh, rgba = geom_mesh(model, geom), geom_color(model, geom)
+        self.client.scene.add_mesh_simple(
+            f"{name}/{model.geom(geom).name or geom}", mesh.vertices, mesh.faces,
+            color=tuple(int(c) for c in rgba[:3]),
+            opacity=None if rgba[3] == 255 else rgba[3] / 255,
+            cast_shadow=False, receive_shadow=False)
 
     def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """After a physics step: send what moved if a frame is due."""

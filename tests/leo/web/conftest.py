@@ -108,13 +108,20 @@ def server() -> Iterator[LeoServer]:
 
 
 @pytest.fixture
-def connect(server: LeoServer) -> Iterator[Callable[[], Peer]]:
+def peer_to() -> Iterator[Callable[[int], Peer]]:
+    """Opens peers to a port; closes them after the test."""
     peers: list[Peer] = []
 
-    def open_peer() -> Peer:
-        peers.append(Peer(server.port))
+    def open_peer(port: int) -> Peer:
+        peers.append(Peer(port))
         return peers[-1]
 
     yield open_peer
     for peer in peers:
         peer.close()
+
+
+@pytest.fixture
+def connect(server: LeoServer, peer_to) -> Callable[[], Peer]:
+    """Opens a peer to the test's server."""
+    return lambda: peer_to(server.port)

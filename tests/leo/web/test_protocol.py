@@ -57,7 +57,7 @@ def test_a_click_on_a_cap_points_at_it_and_the_words_go_with_it(server, connect)
     tab = only_tab(server)
     world = tab.session.world
     cap = world.data.geom_xpos[world.model.geom("button1_cap").id]
-    click(peer, (cap + [0.0, 0.0, 0.3]).tolist(), (0.0, 0.0, -1.0))
+    click(peer, np.add(cap, (0.0, 0.0, 0.3)).tolist(), (0.0, 0.0, -1.0))
     peer.hears("Pointing at button 1 (green)")
     assert tab._point == 1
     peer.type_and_click("Look at this")

@@ -1,0 +1,100 @@
+"""``leo serve`` in a real browser: Debian's Chromium, headless with software WebGL, driven by
+Playwright. A person's lesson: "Let's learn buttons-on", a click on the red button in the 3D
+view, "Press this", "buttons-on is done"; then the transcript, the red LED in the simulation and
+the hypothesis bars are checked, and the page's screenshot is saved."""
+
+import os
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import viser.transforms as vtf
+
+from leo.web.server import LeoServer
+
+CHROMIUM = Path("/usr/bin/chromium")
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync",
+        "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
+WIDTH, HEIGHT = 1280, 800
+SCREENSHOT = Path(__file__).parents[3] / "docs" / "serve.png"
+TURN = 90_000
+"""How long one turn may take on a busy 2-core machine (ms); a press is about 5 s of sim."""
+
+
+@pytest.fixture
+def chromium() -> Path:
+    if CHROMIUM.exists():
+        return CHROMIUM
+    if os.environ.get("CI") == "true":
+        pytest.fail(f"{CHROMIUM} is missing under CI: .ci/run installs Debian's chromium")
+    pytest.skip(f"{CHROMIUM} is not installed (Debian: apt-get install chromium)")
+
+
+@pytest.fixture
+def server():
+    server = LeoServer(port=0)
+    yield server
+    server.stop()
+
+
+def test_a_person_teaches_buttons_on_in_the_browser(chromium, server, tmp_path):
+    from playwright.sync_api import expect, sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch_persistent_context(
+            tmp_path / "profile", executable_path=str(chromium), args=ARGS, headless=True,
+            viewport={"width": WIDTH, "height": HEIGHT})
+        try:
+            page = browser.new_page()
+            page.goto(f"http://127.0.0.1:{server.port}/")
+            transcript = page.locator(".leo-transcript")
+            expect(transcript).to_contain_text("trial 1: red:OFF, green:ON", timeout=TURN)
+            (tab,) = server.tabs.values()
+
+            say(page, tab, "Let's learn buttons-on")
+            expect(transcript).to_contain_text("[subtle nod]", timeout=TURN)
+            page.mouse.click(*on_screen(tab, "button0_cap"))
+            expect(page.get_by_text("Pointing at button 0 (red)")).to_be_visible(timeout=TURN)
+            say(page, tab, "Press this")
+            expect(transcript).to_contain_text("button 0 is ON", timeout=TURN)
+            say(page, tab, "buttons-on is done")
+            expect(page.locator(".leo-bar")).to_have_count(5, timeout=TURN)
+
+            assert "press button 0 (red)" in transcript.inner_text()
+            assert tab.session.world.is_on(0)
+            assert tab.session.buttons() == [{"color": "red", "state": "ON"},
+                                             {"color": "green", "state": "ON"}]
+            posteriors = [float(bar.get_attribute("data-posterior"))
+                          for bar in page.locator(".leo-bar").all()]
+            assert posteriors == sorted(posteriors, reverse=True) and 0 < sum(posteriors) <= 1
+            expect(page.locator(".leo-confidence")).to_have_text(
+                f"{tab.session.beliefs().confidence:.2f}")
+            page.screenshot(path=tmp_path / "serve.png")
+        finally:
+            browser.close()
+    if os.environ.get("LEO_SCREENSHOT") == "docs":
+        shutil.copy(tmp_path / "serve.png", SCREENSHOT)
+
+
+def say(page, tab, text: str) -> None:
+    """Type the words into the page's text box, wait until the server has them, click Say."""
+    field = page.locator("div.mantine-Flex-root",
+                         has=page.locator("label:text-is('Teacher says')")).locator("input")
+    field.fill(text)
+    deadline = time.monotonic() + 30
+    while tab.panel.words.value != text:
+        assert time.monotonic() < deadline, f"the server never saw {text!r} typed"
+        time.sleep(0.05)
+    page.get_by_role("button", name="Say", exact=True).click()
+
+
+def on_screen(tab, geom: str) -> tuple[float, float]:
+    """Where the top of a geom is in the page, through the tab's camera (OpenCV convention)."""
+    world, camera = tab.session.world, tab.client.camera
+    point = np.add(world.data.geom_xpos[world.model.geom(geom).id], (0.0, 0.0, 0.005))
+    local = vtf.SO3(np.asarray(camera.wxyz)).as_matrix().T @ (point - camera.position)
+    focal = (HEIGHT / 2) / np.tan(camera.fov / 2)
+    return WIDTH / 2 + focal * local[0] / local[2], HEIGHT / 2 + focal * local[1] / local[2]
