@@ -1,12 +1,13 @@
-"""One tab's live 3D scene: the world's bodies in the browser, the LEDs by their latch, picking.
+"""One tab's live 3D scene: the world's bodies in the browser, the buttons' lamps, picking.
 
 The server sends each geom's mesh once (:mod:`leo.web.meshes`), under a frame per body, and
 then only the poses of the bodies that moved; the browser draws them with three.js, so a person
-orbits the view without the server rendering a pixel. The lights are plain (no image-based
-environment, which a browser without a GPU takes seconds a frame to draw), and nothing casts
-shadows. LEDs are drawn apart, in their button's colour while lit. Pose updates come from the
-physics thread through :meth:`SceneView.on_step`, at most ``fps`` per second of wall time. A
-click is a ray; :meth:`SceneView.pick` casts it into the scene as last shown.
+orbits the view without the server rendering a pixel. A geom whose material the world switches
+(a lit button's cap and LED ring) is recoloured when it changes. The lights are plain (no
+image-based environment, which a browser without a GPU takes seconds a frame to draw), and
+nothing casts shadows. Pose updates come from the physics thread through
+:meth:`SceneView.on_step`, at most ``fps`` per second of wall time. A click is a ray;
+:meth:`SceneView.pick` casts it into the scene as last shown.
 """
 
 import copy
@@ -17,7 +18,6 @@ import mujoco
 import numpy as np
 import viser
 
-from description.scene import COLORS
 from leo.sim.world import World
 from leo.web.meshes import geom_color, geom_mesh
 
@@ -29,9 +29,6 @@ HIDDEN_GROUP = 5
 FLOOR = "floor"
 MOVED = 1e-5
 """A body whose position or orientation changed less than this since it was last sent stays."""
-LED_RADIUS = 0.0105
-"""Slightly larger than the model's LED, so the drawn one covers the spot exactly."""
-LED_OFF = (30, 30, 30)
 
 KEY_LIGHT = (0.6, -0.6, 2.2)
 """Where the scene's key light is (as in the MJCF), shining towards the origin."""
@@ -39,13 +36,6 @@ KEY_LIGHT = (0.6, -0.6, 2.2)
 # Where the view starts: near the front camera, looking at the middle of the table.
 CAMERA_POSITION = (0.95, -0.7, 1.25)
 CAMERA_LOOK_AT = (0.12, 0.0, 0.78)
-
-
-def led_color(color: str, on: bool) -> tuple[int, int, int]:
-    """The drawn LED's colour: the button's own colour when lit, dark grey when not."""
-    if not on:
-        return LED_OFF
-    return tuple(round(255 * c) for c in COLORS[color])
 
 
 class SceneView:
@@ -62,7 +52,7 @@ class SceneView:
         self.frames = 0
         self.world: World | None = None
         self._bodies: dict[int, viser.FrameHandle] = {}
-        self._leds: list[viser.IcosphereHandle] = []
+        self._geoms: dict[int, viser.MeshHandle] = {}
         self._lock = threading.Lock()
         self._last = 0.0
         client.scene.set_up_direction("+z")
@@ -80,7 +70,7 @@ class SceneView:
         with self._lock:
             self._clear()
             self.world = world
-            self._pick_model = _pick_model(world)
+            self._pick_model = pick_model(world)
             self._pick_data = mujoco.MjData(self._pick_model)
             model, data = world.model, world.data
             geoms = [g for g in range(model.ngeom) if self._pick_model.geom_group[g] < 3
@@ -88,18 +78,10 @@ class SceneView:
             with self.client.atomic():
                 for geom in geoms:
                     self._add_geom(model, data, geom)
-                self._leds = [
-                    self.client.scene.add_icosphere(
-                        f"/leds/{i}", radius=LED_RADIUS, subdivisions=2,
-                        color=led_color(button.color, world.is_on(i)),
-                        position=data.geom_xpos[model.geom(f"button{i}_led").id],
-                        cast_shadow=False, receive_shadow=False)
-                    for i, button in enumerate(world.buttons)
-                ]
             self._moving = np.array([b for b in self._bodies if _moves(model, b)], dtype=int)
             self._sent_pos = data.xpos[self._moving].copy()
             self._sent_quat = data.xquat[self._moving].copy()
-            self._shown_leds = [world.is_on(i) for i in range(world.n_buttons)]
+            self._materials = model.geom_matid.copy()
             self._push(data)
 
     def _add_geom(self, model: mujoco.MjModel, data: mujoco.MjData, geom: int) -> None:
@@ -110,7 +92,7 @@ class SceneView:
             self._bodies[body] = self.client.scene.add_frame(
                 name, show_axes=False, position=data.xpos[body], wxyz=data.xquat[body])
         mesh, rgba = geom_mesh(model, geom), geom_color(model, geom)
-        self.client.scene.add_mesh_simple(
+        self._geoms[geom] = self.client.scene.add_mesh_simple(
             f"{name}/{model.geom(geom).name or geom}", mesh.vertices, mesh.faces,
             color=tuple(int(c) for c in rgba[:3]),
             opacity=None if rgba[3] == 255 else rgba[3] / 255,
@@ -133,13 +115,7 @@ class SceneView:
         with self._lock:
             if self.world is None:
                 return None
-            model, data = self._pick_model, self._pick_data
-            mujoco.mj_kinematics(model, data)
-            geom = np.zeros(1, dtype=np.int32)
-            unit = np.asarray(direction, float) / np.linalg.norm(direction)
-            distance = mujoco.mj_ray(model, data, np.asarray(origin, float), unit,
-                                     VISIBLE_GROUPS, 1, -1, geom)
-            return _button_of(model, int(geom[0])) if distance >= 0 else None
+            return pick_button(self._pick_model, self._pick_data, origin, direction)
 
     def close(self) -> None:
         """Remove this view's nodes from the client's scene."""
@@ -148,8 +124,9 @@ class SceneView:
             self.world = None
 
     def _push(self, data: mujoco.MjData) -> None:
-        """Send the poses that changed and any LED that did; remember the state for picks."""
-        world = self.world
+        """Send the poses and the materials that changed (a lit button's lamps); remember the
+        state for picks."""
+        model = self.world.model
         self._pick_data.qpos[:] = data.qpos
         self._pick_data.mocap_pos[:] = data.mocap_pos
         self._pick_data.mocap_quat[:] = data.mocap_quat
@@ -160,19 +137,18 @@ class SceneView:
             for k in np.flatnonzero(moved):
                 handle = self._bodies[int(self._moving[k])]
                 handle.position, handle.wxyz = pos[k], quat[k]
-            for i, led in enumerate(self._leds):
-                on = world.is_on(i)
-                if on != self._shown_leds[i]:
-                    led.color = led_color(world.buttons[i].color, on)
-                    self._shown_leds[i] = on
+            for geom in np.flatnonzero(model.geom_matid != self._materials):
+                if geom in self._geoms:
+                    self._geoms[geom].color = tuple(int(c) for c in geom_color(model, geom)[:3])
+                self._materials[geom] = model.geom_matid[geom]
         self.client.flush()
         self._sent_pos[moved], self._sent_quat[moved] = pos[moved], quat[moved]
         self.frames += 1
 
     def _clear(self) -> None:
-        for handle in [*self._bodies.values(), *self._leds]:
-            handle.remove()
-        self._bodies, self._leds = {}, []
+        for handle in self._bodies.values():
+            handle.remove()  # and the geoms' meshes under it
+        self._bodies, self._geoms = {}, {}
 
 
 def _moves(model: mujoco.MjModel, body: int) -> bool:
@@ -180,12 +156,21 @@ def _moves(model: mujoco.MjModel, body: int) -> bool:
     return bool(model.body_weldid[body] != 0 or model.body_mocapid[body] >= 0)
 
 
-def _pick_model(world: World) -> mujoco.MjModel:
-    """A copy of the world's model as the view shows it: the LEDs (drawn apart), the walls and
-    the ceiling (left out, so that the camera can orbit outside the room) in a hidden group."""
+def pick_button(model: mujoco.MjModel, data: mujoco.MjData, origin, direction) -> int | None:
+    """The slot of the button (cap, housing) a ray first hits among the shown geoms, if any;
+    ``data`` holds the joint state, the bodies are placed from it here."""
+    mujoco.mj_kinematics(model, data)
+    geom = np.zeros(1, dtype=np.int32)
+    unit = np.asarray(direction, float) / np.linalg.norm(direction)
+    distance = mujoco.mj_ray(model, data, np.asarray(origin, float), unit, VISIBLE_GROUPS, 1, -1,
+                             geom)
+    return _button_of(model, int(geom[0])) if distance >= 0 else None
+
+
+def pick_model(world: World) -> mujoco.MjModel:
+    """A copy of the world's model as the view shows it, for picks: the walls and the ceiling
+    (left out, so that the camera can orbit outside the room) in a hidden group."""
     model = copy.copy(world.model)
-    for i in range(world.n_buttons):
-        model.geom_group[model.geom(f"button{i}_led").id] = HIDDEN_GROUP
     for geom in range(model.ngeom):
         plane = model.geom_type[geom] == mujoco.mjtGeom.mjGEOM_PLANE
         if plane and model.geom(geom).name != FLOOR:

@@ -47,14 +47,16 @@ def run(args: argparse.Namespace) -> int:
         print(f"\n  WARNING: leo serve listens on {args.host}, not only on this machine: anyone "
               "who can reach it\n  can teach Leo here and save into the task file. "
               "Use --host 127.0.0.1 to keep it local.\n", file=sys.stderr)
-    server = LeoServer(args.host, args.port, tasks.target if tasks is not None else None)
-    print(f"leo serve: http://{args.host}:{server.port}/ (Ctrl-C stops)", flush=True)
+    server = None
     try:
+        server = LeoServer(args.host, args.port, tasks.target if tasks is not None else None)
+        print(f"leo serve: http://{args.host}:{server.port}/ (Ctrl-C stops)", flush=True)
         threading.Event().wait()
     except KeyboardInterrupt:
         pass
     finally:
-        server.stop()
+        if server is not None:
+            server.stop()
     return 0
 
 

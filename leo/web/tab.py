@@ -6,7 +6,8 @@ that is not a button of this trial, a bad button list: each gets an error on the
 changes nothing. Accepted input becomes a turn of the :class:`~leo.interaction.live.LiveSession`
 run on this tab's own worker thread, so the physics of one tab never blocks the page or another
 tab. A :class:`~leo.errors.LeoError` from a turn is shown on the page and the session goes on;
-any other exception is a crash of this session only: it is shown and logged, and the tab is
+as is a :class:`~learning.errors.LearningError` (a task file that cannot be saved, say); any
+other exception is a crash of this session only: it is shown and logged, and the tab is
 closed so its slot frees. Closing a tab stops its physics at the next step.
 """
 
@@ -26,6 +27,7 @@ import numpy as np
 import viser
 
 from learning import TaskLearner
+from learning.errors import LearningError
 from learning.persistence import save_tasks
 from leo.arguments import buttons_list
 from leo.errors import LeoError
@@ -161,7 +163,7 @@ class Tab:
         if self.tasks is not None and self.crashed is None:
             try:
                 self.session.learner.save(self.tasks)
-            except LeoError as error:
+            except (LeoError, LearningError) as error:
                 print(f"leo serve: session {self.number}: tasks not saved: {error}")
         self.view.close()
 
@@ -189,7 +191,7 @@ class Tab:
             action()
         except TabClosed:
             return
-        except LeoError as error:
+        except (LeoError, LearningError) as error:
             self._refuse(f"{what}: {error}")
         except Exception as error:  # a crash of this session, never of the server
             self.crashed = f"{type(error).__name__}: {error}"

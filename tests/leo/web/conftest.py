@@ -82,6 +82,11 @@ class Peer:
                    "updates": {"value": text}})
         self.click(button)
 
+    def say(self, text: str) -> None:
+        """Say something and wait until the transcript has it (the page's pace, not faster)."""
+        self.type_and_click(text)
+        self.hears(f"teacher  {text.partition(' ')[2] if text.startswith('@') else text}")
+
     def click(self, button: str) -> None:
         self.send({"type": "GuiUpdateMessage", "uuid": self.gui("GuiButtonMessage", button),
                    "updates": {"value": True}})

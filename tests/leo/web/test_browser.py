@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 import viser.transforms as vtf
 
+from description.scene import lamp_materials
 from leo.web.server import LeoServer
 
 CHROMIUM = Path("/usr/bin/chromium")
@@ -64,7 +65,11 @@ def test_a_person_teaches_buttons_on_in_the_browser(chromium, server, tmp_path):
             expect(page.locator(".leo-bar")).to_have_count(5, timeout=TURN)
 
             assert "press button 0 (red)" in transcript.inner_text()
-            assert tab.session.world.is_on(0)
+            world = tab.session.world
+            assert world.is_on(0)
+            lit = world.model.material(lamp_materials(0, "cap")[1]).rgba[:3]
+            shown = tab.view._geoms[world.model.geom("button0_cap").id].color
+            assert np.allclose(shown, 255 * lit, atol=0.5)  # the red cap glows in the page too
             assert tab.session.buttons() == [{"color": "red", "state": "ON"},
                                              {"color": "green", "state": "ON"}]
             posteriors = [float(bar.get_attribute("data-posterior"))

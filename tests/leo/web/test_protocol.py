@@ -26,6 +26,7 @@ def snapshot(tab: Tab) -> tuple:
     return len(session.events), session.trial_index, session.buttons(), tab._point
 
 
+@pytest.mark.filterwarnings("ignore:.*does not match annotation:UserWarning")  # the 2-vector
 def test_long_text_unknown_buttons_and_bad_clicks_change_nothing(server, connect):
     peer = ready(connect())
     tab = only_tab(server)
@@ -65,17 +66,21 @@ def test_a_click_on_a_cap_points_at_it_and_the_words_go_with_it(server, connect)
     assert tab._point is None
 
 
-@pytest.mark.parametrize("frame", ["{bad json", b"\x93\xc1garbage", b"\x81\xa4type\xa4Nope"],
-                         ids=["text-frame", "not-msgpack", "unknown-message"])
-def test_a_malformed_frame_closes_only_its_own_connection(server, connect, frame):
+MALFORMED = {"a text frame": "{bad json", "not msgpack": b"\x93\xc1garbage",
+             "an unknown message": b"\x81\xa4type\xa4Nope"}
+
+
+def test_a_malformed_frame_closes_only_its_own_connection(server, connect):
     good = ready(connect())
-    bad = ready(connect())
-    assert len(server.tabs) == 2
-    bad.send_raw(frame)
-    bad.wait_for(lambda: bad.closed is not None, timeout=20)
-    assert bad.closed == 1011  # viser's answer to a frame it cannot decode: internal error
+    bad = {what: ready(connect()) for what in MALFORMED}
+    assert len(server.tabs) == 1 + len(MALFORMED)
+    for what, frame in MALFORMED.items():
+        bad[what].send_raw(frame)
+    for what, peer in bad.items():
+        peer.wait_for(lambda peer=peer: peer.closed is not None, timeout=20)
+        assert peer.closed == 1011, what  # viser's answer to a frame it cannot decode
     good.wait_for(lambda: len(server.tabs) == 1, timeout=20)
-    good.type_and_click("Let's learn buttons-on")
+    good.say("Let's learn buttons-on")
     good.hears("perks ears", timeout=40)
     ready(connect())
     assert len(server.tabs) == 2

@@ -2,15 +2,13 @@
 the loopback, Ctrl-C stops it cleanly; and the task file it shares between tabs."""
 
 import json
-import signal
 import socket
-import subprocess
-import sys
 
 import pytest
 
 from learning import TaskLearner
 from leo.cli import main
+from leo.web import serve
 from leo.web.serve import is_loopback
 from leo.web.server import LeoServer
 
@@ -25,15 +23,13 @@ def test_bad_arguments_exit_2_naming_them(argv, error, capsys):
     assert error in capsys.readouterr().err
 
 
-def test_a_taken_port_exits_2():
+def test_a_taken_port_exits_2(capsys):
     with socket.socket() as taken:
         taken.bind(("127.0.0.1", 0))
         taken.listen()
         port = taken.getsockname()[1]
-        result = subprocess.run([sys.executable, "-m", "leo.cli", "serve", "--port", str(port)],
-                                capture_output=True, text=True, timeout=60)
-    assert result.returncode == 2
-    assert f"--port {port}: cannot listen there (the port is in use)" in result.stderr
+        assert main(["serve", "--port", str(port)]) == 2
+    assert f"--port {port}: cannot listen there (the port is in use)" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(("content", "error"), [
@@ -53,19 +49,20 @@ def test_loopback_hosts():
     assert not is_loopback("0.0.0.0")
 
 
-def test_another_host_is_announced_loudly_and_ctrl_c_stops_it():
-    server = subprocess.Popen([sys.executable, "-m", "leo.cli", "serve", "--host", "0.0.0.0",
-                               "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              text=True)
-    try:
-        started = server.stdout.readline()
-        assert started.startswith("leo serve: http://0.0.0.0:")
-        server.send_signal(signal.SIGINT)
-        _, err = server.communicate(timeout=30)
-    finally:
-        server.kill()
+class CtrlC:
+    """Stands in for the wait in which ``leo serve`` serves: the person presses Ctrl-C."""
+
+    class Event:
+        def wait(self) -> None:
+            raise KeyboardInterrupt
+
+
+def test_another_host_is_announced_loudly_and_ctrl_c_stops_it(capsys, monkeypatch):
+    monkeypatch.setattr(serve, "threading", CtrlC)
+    assert main(["serve", "--host", "0.0.0.0", "--port", "0"]) == 0
+    out, err = capsys.readouterr()
     assert "WARNING: leo serve listens on 0.0.0.0, not only on this machine" in err
-    assert server.returncode == 0
+    assert "leo serve: http://0.0.0.0:" in out
 
 
 def test_two_tabs_saving_into_one_task_file_keep_both_tasks(tmp_path, peer_to):
@@ -76,11 +73,11 @@ def test_two_tabs_saving_into_one_task_file_keep_both_tasks(tmp_path, peer_to):
         for peer in peers:
             peer.hears("your turn")
         for peer, task in zip(peers, ("look-red", "look-green"), strict=True):
-            peer.type_and_click(f"Let's learn {task}")
+            peer.say(f"Let's learn {task}")
         for peer, slot in zip(peers, (0, 1), strict=True):
-            peer.type_and_click(f"@{slot} Look at this")
+            peer.say(f"@{slot} Look at this")
         for peer, task in zip(peers, ("look-red", "look-green"), strict=True):
-            peer.type_and_click(f"{task} is done")
+            peer.say(f"{task} is done")
             peer.click("Save tasks")
         for peer in peers:
             peer.hears("Tasks saved")
