@@ -77,6 +77,8 @@ def test_a_person_teaches_buttons_on_in_the_browser(chromium, server, tmp_path):
             assert posteriors == sorted(posteriors, reverse=True) and 0 < sum(posteriors) <= 1
             expect(page.locator(".leo-confidence")).to_have_text(
                 f"{tab.session.beliefs().confidence:.2f}")
+            for notice in page.locator(".mantine-Notification-closeButton").all():
+                notice.click()  # viser's note that WebGL runs in software here
             page.screenshot(path=tmp_path / "serve.png")
         finally:
             browser.close()
