@@ -117,12 +117,6 @@ class SceneView:
                 return None
             return pick_button(self._pick_model, self._pick_data, origin, direction)
 
-    def close(self) -> None:
-        """Remove this view's nodes from the client's scene."""
-        with self._lock:
-            self._clear()
-            self.world = None
-
     def _push(self, data: mujoco.MjData) -> None:
         """Send the poses and the materials that changed (a lit button's lamps); remember the
         state for picks."""

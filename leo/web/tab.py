@@ -151,6 +151,8 @@ class Tab:
 
     def close(self) -> None:
         """The tab went away: stop its physics at the next step, save, free the worker."""
+        if self._closed.is_set():
+            return
         self._closed.set()
         self._worker.submit(self._finish)
         self._worker.shutdown(wait=False)
@@ -160,12 +162,12 @@ class Tab:
         self._worker.submit(lambda: None).result()
 
     def _finish(self) -> None:
+        """Merge what this session learned into the task file (not after a crash)."""
         if self.tasks is not None and self.crashed is None:
             try:
                 self.session.learner.save(self.tasks)
             except (LeoError, LearningError) as error:
                 print(f"leo serve: session {self.number}: tasks not saved: {error}")
-        self.view.close()
 
     def _on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         if self._closed.is_set():
