@@ -11,12 +11,14 @@ from __future__ import annotations
 
 import abc
 import copy
+import importlib.util
+import sys
 import time
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
+from types import ModuleType
 from xml.etree import ElementTree
 
-import mink
 import mujoco
 import numpy as np
 
@@ -24,6 +26,22 @@ from control.errors import InvalidTargetError, UnreachableTargetError
 from description import LEO_XML
 from description.joints import GROUP_OF, JOINT_NAMES, arm_joints, group_limits
 from description.scene import PLUNGER_TRAVEL, build_scene
+
+
+def _imported_on_first_use(name: str) -> ModuleType:
+    """A module that loads when one of its attributes is first read: mink brings in qpsolvers
+    and its back ends, which `leo teach` needs only at Leo's first gesture."""
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.find_spec(name)
+    spec.loader = importlib.util.LazyLoader(spec.loader)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+mink = _imported_on_first_use("mink")
 
 SOLVERS = ("daqp", "osqp", "quadprog")
 """QP back ends the IK accepts."""

@@ -4,13 +4,17 @@ Buttons stand in slots from Leo's left (+y) to its right (-y), evenly spaced and
 Leo's midline, at a fixed distance in front of Leo on the table top.
 """
 
+from __future__ import annotations
+
 from collections.abc import Sequence
 from dataclasses import dataclass
-
-import mujoco
-import numpy as np
+from typing import TYPE_CHECKING
 
 from description import DESCRIPTION_DIR, SCENE_XML
+
+if TYPE_CHECKING:  # imported where a scene is built, so that the constants load at once
+    import mujoco
+    import numpy as np
 
 BUTTON_XML = DESCRIPTION_DIR / "button.xml"
 
@@ -59,6 +63,8 @@ class ButtonSlot:
 
 def slot_positions(n: int) -> np.ndarray:
     """Positions (n, 3) of the housings' bottoms for n buttons, Leo's left first."""
+    import numpy as np
+
     _check_count(n)
     y = (np.arange(n) - (n - 1) / 2.0) * -SLOT_SPACING
     return np.column_stack([np.full(n, SLOT_X), y, np.full(n, TABLE_TOP_Z)])
@@ -79,6 +85,8 @@ def button_slots(colors: Sequence[str]) -> list[ButtonSlot]:
 
 def build_spec(colors: Sequence[str]) -> mujoco.MjSpec:
     """The scene's MjSpec with one button per colour, Leo's left first."""
+    import mujoco
+
     spec = mujoco.MjSpec.from_file(str(SCENE_XML))
     for slot in button_slots(colors):
         _attach_button(spec, slot)
@@ -102,6 +110,8 @@ def lamp_materials(slot_index: int, lamp: str) -> tuple[str, str]:
 
 
 def _attach_button(spec: mujoco.MjSpec, slot: ButtonSlot) -> None:
+    import mujoco
+
     button = mujoco.MjSpec.from_file(str(BUTTON_XML))
     rgb = COLORS[slot.color]
     dim = [0.5 * c for c in rgb]
@@ -115,6 +125,8 @@ def _attach_button(spec: mujoco.MjSpec, slot: ButtonSlot) -> None:
 
 def _pad_keyframes(spec: mujoco.MjSpec) -> None:
     """Extend Leo's keyframes with the buttons' rest positions (zero plunger travel)."""
+    import mujoco
+
     nq_leo = sum(1 for j in spec.joints if j.type == mujoco.mjtJoint.mjJNT_HINGE)
     n_buttons = len(spec.joints) - nq_leo
     for key in spec.keys:

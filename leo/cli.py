@@ -1,44 +1,45 @@
 """The `leo` command: teach Leo in physics, list scenarios, compare Q-learning, bench, describe."""
 
 import argparse
+import importlib
 import sys
 from collections.abc import Callable, Sequence
 from contextlib import ExitStack
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import imageio.v2 as imageio
-import mujoco
-from PIL import Image
-
-from description import LEO_URDF, LEO_XML
-from description.joints import JOINT_GROUPS
-from description.urdf import check_urdf
-from learning import TaskLearner, qlearning
-from learning.errors import TaskFileError
-from leo import bench, chat
 from leo.arguments import MAX_SEED, buttons_list, choice_of, floats_in, int_in, size_in
 from leo.errors import LeoError, UsageError
-from leo.interaction.agent import PRIMITIVES
-from leo.interaction.session import Session
-from leo.paths import Output, check_input, plan_outputs
-from leo.scenarios.format import (
-    DEFAULT_SCENARIO,
-    ButtonSpec,
-    ScenarioError,
-    builtin_scenarios,
-    load_scenario,
-)
-from leo.sim import faces
-from leo.sim.render import CAMERAS, FrameRenderer, RenderError, check_camera, save_png
-from leo.sim.video import VideoError, VideoRecorder, contact_sheet, default_times
-from leo.sim.world import World
-from leo.studies import command as study_command
-from leo.studies import plot_command
-from leo.web import serve
+from leo.scenarios.format import DEFAULT_SCENARIO, ButtonSpec, builtin_scenarios, load_scenario
+from leo.sim.render import CAMERAS
+
+if TYPE_CHECKING:
+    from leo.paths import Output
+
+# Physics, rendering, IK and dynamics are imported by the commands that use them, so that
+# `leo --help`, `leo scenarios` and a refused argument answer at once.
+
+MODULE_COMMANDS = {
+    "chat": ("leo.chat", "teach Leo yourself, typing in a terminal"),
+    "faces": ("leo.sim.faces", "a contact sheet of every expression (PNG)"),
+    "study": ("leo.studies.command",
+              "many lessons, teachers, conditions and seeds; results in SQLite"),
+    "plot": ("leo.studies.plot_command",
+             "a session report's confidence and hypotheses per trial, as a PNG"),
+    "serve": ("leo.web.serve", "a local web page to teach Leo live"),
+}
+"""Subcommands kept in their own module (`add_parser`/`run`), imported only when chosen: name,
+module and the one-line help shown by `leo --help`."""
 
 
 def describe() -> str:
     """The joint table, actuators, mass and URDF check, read off the compiled model."""
+    import mujoco
+
+    from description import LEO_URDF, LEO_XML
+    from description.joints import JOINT_GROUPS
+    from description.urdf import check_urdf
+
     model = mujoco.MjModel.from_xml_path(str(LEO_XML))
     names = {model.joint(i).name for i in range(model.njnt)}
     lines = [f"Leo ({LEO_XML.name}): {model.njnt} joints, {model.nu} actuators, "
@@ -62,9 +63,12 @@ def describe() -> str:
 
 
 def snapshot(
-    out: Output, camera: str, buttons: Sequence[ButtonSpec], size: tuple[int, int]
+    out: "Output", camera: str, buttons: Sequence[ButtonSpec], size: tuple[int, int]
 ) -> None:
     """Render one still of Leo in its ready pose at the buttons into ``out``."""
+    from leo.sim.render import FrameRenderer, check_camera, save_png
+    from leo.sim.world import World
+
     world = World(tuple(buttons))
     renderer = FrameRenderer(world.model, check_camera(camera), size)
     frame = renderer.render(world.data)
@@ -75,6 +79,8 @@ def snapshot(
 
 def _image_suffix(option: str, path: str) -> str:
     """The suffix of an image file name, if Pillow can write that format."""
+    from PIL import Image
+
     suffix = Path(path).suffix.lower()
     if suffix not in Image.registered_extensions():
         raise UsageError(f"{option} {path}: not an image file name (use .png or .jpg)")
@@ -82,6 +88,12 @@ def _image_suffix(option: str, path: str) -> str:
 
 
 def _teach(args: argparse.Namespace) -> int:
+    from learning import TaskLearner
+    from leo.interaction.agent import PRIMITIVES
+    from leo.interaction.session import Session
+    from leo.paths import plan_outputs
+    from leo.sim.video import VideoRecorder
+
     scenario = load_scenario(args.scenario)
     source = args.scenario if Path(args.scenario).exists() else None
     outputs = plan_outputs(
@@ -100,7 +112,7 @@ def _teach(args: argparse.Namespace) -> int:
             progress = sys.stderr.isatty() and not args.quiet
             video = VideoRecorder(temporary, args.camera, args.size, args.fps, progress=progress)
             stack.callback(video.close)
-        log = (lambda line: None) if args.quiet else (video.print if video else print)
+        log = (lambda line: None) if args.quiet else (video.print if video else _say)
         session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
         try:
             report = session.run()
@@ -121,6 +133,11 @@ def _teach(args: argparse.Namespace) -> int:
     if "--report" in outputs:
         print(f"report: {args.report}")
     return _goal_check(report) if args.goal_check else 0
+
+
+def _say(line: str) -> None:
+    """A transcript line, out at once even through a pipe (a person watches it as it goes)."""
+    print(line, flush=True)
 
 
 GOAL_MISSED = 3
@@ -146,6 +163,10 @@ def _layout(buttons: list[dict]) -> str:
 
 def _readable_video(path: str) -> None:
     """Fail now, naming the file, if the video cannot be opened (not a video, cut short)."""
+    import imageio.v2 as imageio
+
+    from leo.paths import check_input
+
     check_input("VIDEO", path)
     try:
         imageio.get_reader(path).close()
@@ -155,6 +176,9 @@ def _readable_video(path: str) -> None:
 
 
 def _strip(args: argparse.Namespace) -> int:
+    from leo.paths import plan_outputs
+    from leo.sim.video import contact_sheet, default_times
+
     _image_suffix("--out", args.out)
     _readable_video(args.video)
     out = plan_outputs({"--out": args.out}, inputs={"VIDEO": args.video})["--out"]
@@ -172,6 +196,9 @@ def _scenarios(args: argparse.Namespace) -> int:
 
 
 def _qlearning(args: argparse.Namespace) -> int:
+    from learning import qlearning
+    from leo.paths import plan_outputs
+
     outputs = plan_outputs({"--json": args.json})
     result = qlearning.run_table(runs=args.runs, seed=args.seed)
     print(qlearning.format_table(result))
@@ -185,6 +212,9 @@ def _qlearning(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
+    from leo import bench
+    from leo.paths import plan_outputs
+
     outputs = plan_outputs({"--json": args.json})
     rows = bench.run(quick=args.quick)
     print(bench.format_table(rows))
@@ -200,6 +230,8 @@ def _describe(args: argparse.Namespace) -> int:
 
 
 def _snapshot(args: argparse.Namespace) -> int:
+    from leo.paths import plan_outputs
+
     _image_suffix("--out", args.out)
     out = plan_outputs({"--out": args.out})["--out"]
     snapshot(out, args.camera, args.buttons, args.size)
@@ -218,7 +250,9 @@ VIDEO_FRAME = size_in((16, 1920), (16, 1080), even=True)
 BUTTONS = buttons_list()
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser; a module-backed subcommand is imported only if it is `command` (else it is
+    listed by name and help, and refused if chosen: pass `argv` to `main` instead)."""
     parser = argparse.ArgumentParser(prog="leo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     teach = sub.add_parser("teach", help="run a teaching scenario in physics, headless")
@@ -243,7 +277,7 @@ def build_parser() -> argparse.ArgumentParser:
                        help=f"exit 0 even if a trial misses its ground-truth goal "
                        f"(by default such a run exits {GOAL_MISSED})")
     teach.set_defaults(run=_teach)
-    chat.add_parser(sub)
+    _add_module_command(sub, "chat", command)
     sub.add_parser("scenarios", help="the built-in scenarios").set_defaults(run=_scenarios)
     ql = sub.add_parser("qlearning", help="the paper's Table II beside ours")
     ql.add_argument("--runs", type=RUNS, default=25, help=f"runs per row, {RUNS} (default: 25)")
@@ -275,28 +309,54 @@ def build_parser() -> argparse.ArgumentParser:
     snap.add_argument("--size", type=FRAME, default="640x480",
                       help=f"WIDTHxHEIGHT, {FRAME} (default: 640x480)")
     snap.set_defaults(run=_snapshot)
-    faces.add_parser(sub)
-    study_command.add_parser(sub)
-    plot_command.add_parser(sub)
-    serve.add_parser(sub)
+    for name in ("faces", "study", "plot", "serve"):
+        _add_module_command(sub, name, command)
     return parser
+
+
+def _add_module_command(sub: argparse._SubParsersAction, name: str, command: str | None) -> None:
+    """A subcommand kept in a module of its own: the module's parser if it is the one chosen,
+    else only its name and help."""
+    module, summary = MODULE_COMMANDS[name]
+    if name == command:
+        importlib.import_module(module).add_parser(sub)
+    else:
+        sub.add_parser(name, help=summary)
+
+
+def _command(argv: Sequence[str]) -> str | None:
+    """The subcommand named in argv, if any (its first word that is not an option)."""
+    return next((word for word in argv if not word.startswith("-")), None)
+
+
+def _exit_status(error: Exception) -> int | None:
+    """2 for a refused input, 1 for another of Leo's errors, None for anything else."""
+    from learning.errors import TaskFileError
+    from leo.scenarios.format import ScenarioError
+    from leo.sim.render import RenderError
+    from leo.sim.video import VideoError
+
+    if isinstance(error, UsageError | RenderError | VideoError | ScenarioError | TaskFileError):
+        return 2
+    return 1 if isinstance(error, LeoError) else None
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the `leo` command; bad input exits 2 with the argument and the reason."""
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        args = build_parser().parse_args(argv)
+        args = build_parser(_command(argv)).parse_args(argv)
     except SystemExit as done:  # argparse: --help (0) or a refused argument (2)
         return done.code if isinstance(done.code, int) else 2
     run: Callable[[argparse.Namespace], int] = args.run
     try:
         return run(args)
-    except (UsageError, RenderError, VideoError, ScenarioError, TaskFileError) as error:
+    except Exception as error:
+        status = _exit_status(error)
+        if status is None:
+            raise
         print(f"leo {args.command}: {error}", file=sys.stderr)
-        return 2
-    except LeoError as error:
-        print(f"leo {args.command}: {error}", file=sys.stderr)
-        return 1
+        return status
 
 
 if __name__ == "__main__":

@@ -1,15 +1,18 @@
 """Offscreen frames of a scene from one of its cameras."""
 
+from __future__ import annotations
+
 import warnings
 from functools import cache
 from pathlib import Path
-
-import mujoco
-import numpy as np
-from PIL import Image
+from typing import TYPE_CHECKING
 
 import leo
 from leo.errors import LeoError
+
+if TYPE_CHECKING:  # imported where frames are made, so that the names load at once
+    import mujoco
+    import numpy as np
 
 CAMERAS = ("room", "front", "leo_eye", "face")
 
@@ -36,6 +39,8 @@ def check_gl() -> None:
     if leo.MUJOCO_GL.strip().lower() not in leo.GL_BACKENDS:
         raise RenderError(f"MUJOCO_GL={leo.MUJOCO_GL!r} is not an OpenGL back end "
                           f"({', '.join(leo.GL_BACKENDS)}); {hint}")
+    import mujoco
+
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # glfw warns before it fails
@@ -64,6 +69,8 @@ class FrameRenderer:
     """
 
     def __init__(self, model: mujoco.MjModel, camera: str = "front", size=(640, 480)) -> None:
+        import mujoco
+
         check_gl()
         self.camera = check_camera(camera)
         width, height = size
@@ -82,5 +89,7 @@ class FrameRenderer:
 
 def save_png(frame: np.ndarray, path: Path) -> None:
     """Write a frame as PNG, creating the folder."""
+    from PIL import Image
+
     path.parent.mkdir(parents=True, exist_ok=True)
     Image.fromarray(frame).save(path)
