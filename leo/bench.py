@@ -186,14 +186,16 @@ def session_rows(
     with tempfile.TemporaryDirectory() as tmp:
         video = VideoRecorder(Path(tmp) / "session.mp4", VIDEO_CAMERA, size, fps,
                               progress=False)
+        start = time.perf_counter()
         try:
             filmed = Session(scenario, video=video).run()
         finally:
-            video.close()
+            video.close()  # the last frames are still being rendered and encoded
+        filmed_wall = time.perf_counter() - start
     sim, wall = headless["sim_time_s"], headless["wall_time_s"]
     loop, bare_rtf = sim / wall, sim / bare
     share = 100.0 * sum(setup) / wall
-    film = filmed["sim_time_s"] / filmed["wall_time_s"]
+    film = filmed["sim_time_s"] / filmed_wall
     shown = f"{size[0]}x{size[1]}@{fps}"
     return [
         Row(f"{scenario.name} headless, sim / wall", loop, loop, "x", "at least 0.7x bare",

@@ -11,6 +11,8 @@ draw is shown as "?" rather than as an empty box. Encoding is H.264 through imag
 with a tqdm progress bar on stderr when asked.
 """
 
+import copy
+import dataclasses
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -23,6 +25,7 @@ from PIL import Image, ImageDraw, ImageFont
 from tqdm import tqdm
 
 from leo.errors import LeoError
+from leo.sim.recorder_thread import Worker
 from leo.sim.render import FrameRenderer, check_gl
 
 TITLE_SECONDS = 2.0
@@ -160,6 +163,8 @@ class VideoRecorder:
         self.size = size
         self.fps = fps
         self.captions = Captions()
+        self._shown = self.captions
+        """The captions of the frame being drawn (a copy taken when it was captured)."""
         self.frames = 0
         """Frames written, title card included."""
         self.title_frames = round(TITLE_SECONDS * fps)
@@ -178,48 +183,73 @@ class VideoRecorder:
         self._top: Band | None = None
         self._bottom_lines: list | None = None
         self._bottom: Band | None = None
+        # Rendering, then captions and encoding, each on a thread of its own (see _State).
+        self._scene: tuple[mujoco.MjModel, mujoco.MjData] | None = None
+        self._render = Worker("video-render")
+        self._encode = Worker("video-encode")
 
     def use(self, model: mujoco.MjModel) -> None:
         """Film a new trial's scene from here on."""
-        if self._renderer is not None:
-            self._renderer.close()
-        self._renderer = FrameRenderer(model, self.camera, self.size)
+        self._render.submit(self._open, copy.copy(model))
 
     def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Take every frame whose time has come; call after each physics step."""
+        """Take every frame whose time has come; call after each physics step. The frame's
+        state is handed to the render thread, and the simulation steps on."""
         while self._sim_frames / self.fps <= data.time + 1e-9:
-            self._capture(data)
+            state = _State.of(model, data, dataclasses.replace(self.captions),
+                              self._sim_frames / self.fps)
+            self._render.submit(self._capture, state)
+            self._sim_frames += 1
 
     def print(self, line: str) -> None:
         """Print a line to stdout above the progress bar, which stays whole."""
         self._progress.write(line, file=sys.stdout)
 
     def close(self) -> None:
-        """Finish the file."""
+        """Finish the file (once every frame taken is rendered and encoded)."""
+        try:
+            self._render.submit(self._open, None)
+            self._render.close()
+        finally:
+            self._encode.close()
+            self._writer.close()
+            self._progress.close()
+
+    def _open(self, model: mujoco.MjModel | None) -> None:
+        """On the render thread: a renderer (and a state to pose) for this model, or none."""
         if self._renderer is not None:
             self._renderer.close()
-        self._writer.close()
-        self._progress.close()
+            self._renderer = self._scene = None
+        if model is not None:
+            self._renderer = FrameRenderer(model, self.camera, self.size)
+            self._scene = (model, mujoco.MjData(model))
 
-    def _capture(self, data: mujoco.MjData) -> None:
-        assert self._renderer is not None, "use() a model before recording"
-        frame = self._renderer.render(data)
+    def _capture(self, state: "_State") -> None:
+        """On the render thread: the frame of a state, handed on to be captioned."""
+        assert self._renderer is not None and self._scene is not None, "use() a model first"
+        frame = self._renderer.render(state.pose(*self._scene))
+        self._encode.submit(self._finish, frame, state)
+
+    def _finish(self, frame: np.ndarray, state: "_State") -> None:
+        """On the encode thread: the title card before the first frame, then the frame."""
         if self.frames == 0:
-            card = self._title_card(frame)
+            card = self._title_card(frame, state.captions)
             for _ in range(self.title_frames):
                 self._write(card)
-        self._write(self._caption(frame, self._sim_frames / self.fps))
-        self._sim_frames += 1
+        self._write(self._caption(frame, state.time, state.captions))
 
     def _write(self, frame: np.ndarray) -> None:
         self._writer.append_data(frame)
         self.frames += 1
         self._progress.update()
 
-    def _caption(self, frame: np.ndarray, time: float) -> np.ndarray:
-        """Blend the caption bands into the frame. The clock is drawn every frame, on a patch of
-        its own; the rest of the bands only when what they say changes."""
-        c = self.captions
+    def _caption(
+        self, frame: np.ndarray, time: float, captions: Captions | None = None
+    ) -> np.ndarray:
+        """Blend the caption bands into the frame (what `captions` say, by default the current
+        ones). The clock is drawn every frame, on a patch of its own; the rest of the bands only
+        when what they say changes."""
+        c = self._shown = captions or self.captions
         lines = c.bottom_lines(time)
         top_key = (c.trial, c.hypothesis, c.confidence)
         if top_key != self._top_key:
@@ -238,7 +268,7 @@ class VideoRecorder:
         return 3 * self._line + 8
 
     def _clock_text(self, time: float) -> str:
-        return f"{self._text.printable(self.captions.trial)}   t = {time:6.2f} s".strip()
+        return f"{self._text.printable(self._shown.trial)}   t = {time:6.2f} s".strip()
 
     def _draw_clock(self, time: float) -> Image.Image:
         """The trial and the sim time, on a transparent patch over the top band's left end."""
@@ -250,7 +280,7 @@ class VideoRecorder:
 
     def _draw_top(self) -> Image.Image:
         """The top band without its clock: the hypothesis and its confidence bar."""
-        width, c = self.size[0], self.captions
+        width, c = self.size[0], self._shown
         image = Image.new("RGBA", (width, self._line + 5), (0, 0, 0, 150))
         if c.hypothesis:
             draw = ImageDraw.Draw(image)
@@ -283,20 +313,48 @@ class VideoRecorder:
             draw.text((x1 + bar_w // 2, line // 2 + 2), f"{confidence:.2f}",
                       font=self._text.font, fill="white", anchor="mm")
 
-    def _title_card(self, frame: np.ndarray) -> np.ndarray:
+    def _title_card(self, frame: np.ndarray, captions: Captions) -> np.ndarray:
         """The scenario's name and description over a dimmed still of the first frame."""
         width, height = self.size
         image = Image.fromarray(frame).convert("RGBA")
         veil = Image.new("RGBA", image.size, (10, 15, 25, 215))
         image = Image.alpha_composite(image, veil)
         draw = ImageDraw.Draw(image)
-        c, line = self.captions, self._line
+        c, line = captions, self._line
         draw.text((width // 2, height // 2 - line), self._big.fit(c.title, width - 16),
                   font=self._big.font, fill="white", anchor="mm")
         draw.text((width // 2, height // 2 + line), self._text.fit(c.subtitle, width - 16),
                   font=self._text.font, fill=(220, 220, 220, 255), anchor="mm")
         return np.asarray(image.convert("RGB"))
 
+
+
+@dataclass(frozen=True)
+class _State:
+    """What a frame shows, copied off the simulation when the frame is taken: Leo's and the
+    teacher's poses, the buttons' lit materials, the captions and the sim time."""
+
+    time: float
+    qpos: np.ndarray
+    mocap_pos: np.ndarray
+    mocap_quat: np.ndarray
+    geom_matid: np.ndarray
+    captions: Captions
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel, data: mujoco.MjData, captions: Captions,
+           time: float) -> "_State":
+        return cls(time, data.qpos.copy(), data.mocap_pos.copy(), data.mocap_quat.copy(),
+                   model.geom_matid.copy(), captions)
+
+    def pose(self, model: mujoco.MjModel, data: mujoco.MjData) -> mujoco.MjData:
+        """Put this state into a model's copy and its data, ready to render."""
+        model.geom_matid[:] = self.geom_matid
+        data.qpos[:], data.mocap_pos[:], data.mocap_quat[:] = (
+            self.qpos, self.mocap_pos, self.mocap_quat)
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_camlight(model, data)
+        return data
 
 
 def _band(image: Image.Image, top: int, frame: np.ndarray) -> Band:

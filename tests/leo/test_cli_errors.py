@@ -16,8 +16,8 @@ import pytest
 from control import gestures
 from control.errors import UnreachableTargetError
 from learning import TaskLearner
-from leo import cli
 from leo.cli import main
+from leo.interaction.session import Session
 
 SHORT = """\
 name = "short"
@@ -125,13 +125,13 @@ def test_1_a_session_that_stops_midway_keeps_what_was_learned(
     lesson = tmp_path / "lesson.toml"
     lesson.write_text(LESSON.format(heard="yellow-on is done"))
     tasks = tmp_path / "tasks.json"
-    run = cli.Session.run
+    run = Session.run
 
     def run_then_interrupt(session):
         run(session)
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(cli.Session, "run", run_then_interrupt)
+    monkeypatch.setattr(Session, "run", run_then_interrupt)
     with pytest.raises(KeyboardInterrupt):
         main(["teach", str(lesson), "--tasks", str(tasks), "--quiet"])
     assert "stopped; learned tasks:" in capsys.readouterr().err
@@ -173,7 +173,7 @@ def test_3_a_session_saving_over_another_keeps_both_sessions_tasks(
         'say = ["Press the red button"]',
         'say = ["Let\'s learn red-on", "Press the red button", "red-on is done"]'))
     tasks = tmp_path / "tasks.json"
-    run = cli.Session.run
+    run = Session.run
 
     def run_while_another_session_saves(session):
         report = run(session)
@@ -184,7 +184,7 @@ def test_3_a_session_saving_over_another_keeps_both_sessions_tasks(
         other.save(tasks)  # saved while this session was still running
         return report
 
-    monkeypatch.setattr(cli.Session, "run", run_while_another_session_saves)
+    monkeypatch.setattr(Session, "run", run_while_another_session_saves)
     assert main(["teach", str(tmp_path / "teach.toml"), "--tasks", str(tasks), "--quiet"]) == 0
     out = capsys.readouterr().out
     saved = TaskLearner.load(tasks)
