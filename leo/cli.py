@@ -250,9 +250,9 @@ VIDEO_FRAME = size_in((16, 1920), (16, 1080), even=True)
 BUTTONS = buttons_list()
 
 
-def build_parser(command: str | None = None) -> argparse.ArgumentParser:
-    """The parser; a module-backed subcommand is imported only if it is `command` (else it is
-    listed by name and help, and refused if chosen: pass `argv` to `main` instead)."""
+def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every subcommand; given the subcommand about to run (`chosen`, "" for
+    none), the modules of the others are not imported: they are only listed with their help."""
     parser = argparse.ArgumentParser(prog="leo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     teach = sub.add_parser("teach", help="run a teaching scenario in physics, headless")
@@ -277,7 +277,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                        help=f"exit 0 even if a trial misses its ground-truth goal "
                        f"(by default such a run exits {GOAL_MISSED})")
     teach.set_defaults(run=_teach)
-    _add_module_command(sub, "chat", command)
+    _add_module_command(sub, "chat", chosen)
     sub.add_parser("scenarios", help="the built-in scenarios").set_defaults(run=_scenarios)
     ql = sub.add_parser("qlearning", help="the paper's Table II beside ours")
     ql.add_argument("--runs", type=RUNS, default=25, help=f"runs per row, {RUNS} (default: 25)")
@@ -310,15 +310,15 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                       help=f"WIDTHxHEIGHT, {FRAME} (default: 640x480)")
     snap.set_defaults(run=_snapshot)
     for name in ("faces", "study", "plot", "serve"):
-        _add_module_command(sub, name, command)
+        _add_module_command(sub, name, chosen)
     return parser
 
 
-def _add_module_command(sub: argparse._SubParsersAction, name: str, command: str | None) -> None:
-    """A subcommand kept in a module of its own: the module's parser if it is the one chosen,
-    else only its name and help."""
+def _add_module_command(sub: argparse._SubParsersAction, name: str, chosen: str | None) -> None:
+    """A subcommand kept in a module of its own: the module's parser if it is the one chosen
+    (or if none is: None), else only its name and help."""
     module, summary = MODULE_COMMANDS[name]
-    if name == command:
+    if chosen is None or name == chosen:
         importlib.import_module(module).add_parser(sub)
     else:
         sub.add_parser(name, help=summary)
@@ -345,7 +345,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the `leo` command; bad input exits 2 with the argument and the reason."""
     argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        args = build_parser(_command(argv)).parse_args(argv)
+        args = build_parser(_command(argv) or "").parse_args(argv)
     except SystemExit as done:  # argparse: --help (0) or a refused argument (2)
         return done.code if isinstance(done.code, int) else 2
     run: Callable[[argparse.Namespace], int] = args.run
