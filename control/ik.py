@@ -14,6 +14,7 @@ import copy
 import importlib.util
 import sys
 import time
+import weakref
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from types import ModuleType
@@ -48,6 +49,8 @@ SOLVERS = ("daqp", "osqp", "quadprog")
 DEFAULT_SOLVER = "daqp"
 """The fastest solver on the press task set (`bench_ik`)."""
 
+IK_MEMORY = "1M"
+"""Arena of a reduced model: the IK runs kinematics, Jacobians and geom distances only."""
 COLLISION_GEOM_GROUP = 3
 """Geom group of the collision geoms, Leo's and the world's."""
 
@@ -272,6 +275,8 @@ def _leo_xml(strip_visuals: bool) -> str:
         compiler = root.find("compiler")
         compiler.set("boundmass", "1e-6")
         compiler.set("boundinertia", "1e-9")
+        # Kinematics and distances need little memory; a small arena makes MjData cheap.
+        ElementTree.SubElement(root, "size", memory=IK_MEMORY)
         if strip_visuals:
             # The compiled model gives each geom's group (defaults resolved); its geoms come
             # body by body in tree order, each body's in document order.
@@ -305,6 +310,8 @@ def _leo_spec_with(strip_visuals: bool, free: set[str]) -> mujoco.MjSpec:
 
 
 _COMPILED: dict[tuple, mujoco.MjModel] = {}
+_SCRATCH: weakref.WeakKeyDictionary[mujoco.MjModel, mujoco.MjData] = weakref.WeakKeyDictionary()
+"""A data of each scene to pose obstacles with (making one zeroes the scene's whole arena)."""
 """Reduced models compiled so far, by free joints, visuals stripped and obstacle layout: the
 posture of the frozen joints and the obstacles' poses are written into a copy (`_pose`)."""
 
@@ -340,7 +347,9 @@ def _pose(
     own = np.array([model.body(scene.body(b).name).id for b in bodies], dtype=int)
     model.body_pos[own] = scene.body_pos[bodies] + offset
     model.body_quat[own] = _multiply(scene.body_quat[bodies], turn)
-    data = mujoco.MjData(scene)
+    if scene not in _SCRATCH:
+        _SCRATCH[scene] = mujoco.MjData(scene)
+    data = _SCRATCH[scene]
     data.qpos[:] = qpos
     mujoco.mj_kinematics(scene, data)
     for name in obstacles:

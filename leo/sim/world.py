@@ -93,6 +93,7 @@ class World:
         )
         self._lamps = [self._lamp_geoms(i) for i in range(len(self.buttons))]
         self._latches = [_Latch(on=b.on) for b in self.buttons]
+        self._all_armed = True
         self.presses: list[PressEvent] = []
         for i in range(len(self.buttons)):
             self._show(i)
@@ -111,8 +112,11 @@ class World:
 
     def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Advance every latch from its plunger's depth after a physics step."""
+        depths = -data.qpos[self._plunger_qpos] / PLUNGER_TRAVEL
+        if self._all_armed and depths.max() <= PRESS_DEPTH:
+            return  # no plunger is down: the common case, one array test per step
         for i, latch in enumerate(self._latches):
-            depth = self.depth(i)
+            depth = float(depths[i])
             if latch.armed and depth > PRESS_DEPTH:
                 latch.armed = False
                 failed = self.faults.fails(len(self.presses) + 1)
@@ -122,6 +126,7 @@ class World:
                 self.presses.append(PressEvent(data.time, i, latch.on, failed))
             elif not latch.armed and depth < RELEASE_DEPTH:
                 latch.armed = True
+        self._all_armed = all(latch.armed for latch in self._latches)
 
     def leo(self) -> LeoState:
         """Leo's joint state now, to carry into the next trial's world."""
