@@ -147,7 +147,8 @@ def motion(model: mujoco.MjModel, qpos: np.ndarray, gestures: Sequence[Gesture])
     parts = []
     for gesture in sorted(gestures, key=lambda g: g.start):
         sub = limits.subset(gesture.joints)
-        waypoints = np.array([k.q for k in gesture.keyframes])
+        # A joint resting on its stop may read a hair outside its range.
+        waypoints = np.clip([k.q for k in gesture.keyframes], sub.lower, sub.upper)
         trajectory = plan(
             held[sub.joints], waypoints, sub, hold=[k.hold for k in gesture.keyframes]
         )

@@ -1,10 +1,13 @@
 """Computed-torque tracking of a joint reference on Leo's 65 MuJoCo motors.
 
-tau = rnea(q, qd, qdd_ref + Kp e + Kd de) + B (qd + h a): the rigid-body inverse dynamics of the
-commanded acceleration, plus the joint damping B that MuJoCo applies passively. MuJoCo integrates
-damping implicitly (the step solves (M + h B) qacc = f), so the h B a term makes the realised
-acceleration equal the commanded one, and the error dynamics are e'' + Kd e' + Kp e = 0 for every
-joint alike. The gains are therefore accelerations per unit error (1/s^2, 1/s), not torques.
+tau = rnea(q, qd, qdd_ref + Kp e + Kd de) + B (qd + h a) + F tanh(qd_ref / v_f): the rigid-body
+inverse dynamics of the commanded acceleration, plus the joint damping B that MuJoCo applies
+passively, plus the dry friction F (`frictionloss`) the reference has to overcome. MuJoCo
+integrates damping implicitly (the step solves (M + h B) qacc = f), so the h B a term makes the
+realised acceleration equal the commanded one, and the error dynamics are e'' + Kd e' + Kp e = 0
+for every joint alike. The gains are therefore accelerations per unit error (1/s^2, 1/s), not
+torques. The state the law reads is `Tracker.measure`'s: exact here, delayed and noisy in
+`control.sensing`.
 
 A whole run can be planned before it starts (`Tracker.plan`): the reference's inverse
 dynamics and inertia are computed once, vectorised over its steps, and each physics step then
@@ -27,6 +30,9 @@ a button deflects the finger by a fraction of a degree; h * kd = 0.6 keeps the d
 well damped at the 2 ms step."""
 DAMPING_RATIO = 1.0
 """Default damping ratio of the error dynamics (critically damped)."""
+FRICTION_VELOCITY = 0.02
+"""Reference speed (rad/s) over which the friction feed-forward ramps up to the full
+frictionloss, smooth through zero."""
 KNOT_STRIDE = 10
 """Steps between two knots of a planned reference (one knot if it stands still), where
 Pinocchio computes the inertia, the gravity and velocity torques and their derivatives: 20 ms,
@@ -89,6 +95,7 @@ class Tracker:
         self._inv_gear = 1.0 / gear
         self.lower, self.upper = _torque_bounds(mj_model, self.actuators, gear)
         self._damping = mj_model.dof_damping[:N_JOINTS].copy()
+        self._friction = mj_model.dof_frictionloss[:N_JOINTS].copy()
         self._implicit_step = _implicit_damping_step(mj_model)
         self._timestep = mj_model.opt.timestep
         self.tau = np.zeros(N_JOINTS)
@@ -101,16 +108,14 @@ class Tracker:
         """Clipped joint torques for state (q, qd) and the reference (q_ref, qd_ref, qdd_ref)."""
         a = qdd_ref + self.kp * (q_ref - q) + self.kd * (qd_ref - qd)
         tau = self.dynamics.inverse_dynamics(q, qd, a)
-        tau += self._damping * (qd + self._implicit_step * a)
+        tau += self._damping * (qd + self._implicit_step * a) + self._friction_torque(qd_ref)
         return np.clip(tau, self.lower, self.upper, out=tau)
 
     def tick(
         self, data: mujoco.MjData, q_ref: np.ndarray, qd_ref: np.ndarray, qdd_ref: np.ndarray
     ) -> np.ndarray:
-        """Write data.ctrl of Leo's motors for the reference at the current state; the torques."""
-        self.tau = self.torques(
-            data.qpos[:N_JOINTS], data.qvel[:N_JOINTS], q_ref, qd_ref, qdd_ref
-        )
+        """Write data.ctrl of Leo's motors for the reference at the measured state; the torques."""
+        self.tau = self.torques(*self.measure(data), q_ref, qd_ref, qdd_ref)
         data.ctrl[self.actuators] = self.tau * self._inv_gear
         return self.tau
 
@@ -152,16 +157,25 @@ class Tracker:
                   + per_chunk(qd) @ _transposed(gain_qd))
         offset = offset.reshape(-1, N_JOINTS)[:steps]
         offset += self._damping * (qd_ref + self._implicit_step * qdd_ref)
+        offset += self._friction_torque(qd_ref)
         return TorquePlan(offset, gain_q, gain_qd, stride)
 
     def tick_planned(self, data: mujoco.MjData, plan: TorquePlan, k: int) -> np.ndarray:
-        """Write data.ctrl for step k of a plan from the state; the torques (clipped)."""
+        """Write data.ctrl for step k of a plan from the measured state; the torques (clipped)."""
         c = k // plan.stride
-        tau = plan.offset[k] - plan.gain_q[c] @ data.qpos[:N_JOINTS]
-        tau -= plan.gain_qd[c] @ data.qvel[:N_JOINTS]
+        q, qd = self.measure(data)
+        tau = plan.offset[k] - plan.gain_q[c] @ q
+        tau -= plan.gain_qd[c] @ qd
         self.tau = np.clip(tau, self.lower, self.upper, out=tau)
         data.ctrl[self.actuators] = tau * self._inv_gear
         return tau
+
+    def measure(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """Leo's joint positions and velocities as the controller reads them (here: exactly)."""
+        return data.qpos[:N_JOINTS], data.qvel[:N_JOINTS]
+
+    def _friction_torque(self, qd_ref: np.ndarray) -> np.ndarray:
+        return self._friction * np.tanh(qd_ref / FRICTION_VELOCITY)
 
     @staticmethod
     def _gain(value: float | np.ndarray, what: str) -> np.ndarray:

@@ -169,7 +169,7 @@
     <child link="torso_yaw_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.6" upper="0.6" effort="30" velocity="0.6" />
-    <dynamics damping="2" friction="0" />
+    <dynamics damping="2" friction="0.3" />
   </joint>
   <link name="torso_pitch_link">
     <inertial>
@@ -191,7 +191,7 @@
     <child link="torso_pitch_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="0.5" effort="30" velocity="0.6" />
-    <dynamics damping="2" friction="0" />
+    <dynamics damping="2" friction="0.3" />
   </joint>
   <link name="torso_roll_link">
     <inertial>
@@ -238,7 +238,7 @@
     <child link="torso_roll_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.3" upper="0.3" effort="30" velocity="0.6" />
-    <dynamics damping="2" friction="0" />
+    <dynamics damping="2" friction="0.3" />
   </joint>
   <link name="neck_yaw_link">
     <inertial>
@@ -260,7 +260,7 @@
     <child link="neck_yaw_link" />
     <axis xyz="0 0 1" />
     <limit lower="-1.2" upper="1.2" effort="8" velocity="2.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.08" />
   </joint>
   <link name="neck_pitch_link">
     <inertial>
@@ -296,7 +296,7 @@
     <child link="neck_pitch_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.5" upper="0.6" effort="8" velocity="2.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.08" />
   </joint>
   <link name="neck_roll_link">
     <inertial>
@@ -318,7 +318,7 @@
     <child link="neck_roll_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.4" upper="0.4" effort="8" velocity="2.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.08" />
   </joint>
   <link name="head_pitch_link">
     <inertial>
@@ -374,7 +374,7 @@
     <child link="head_pitch_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.5" upper="0.5" effort="8" velocity="2.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.08" />
   </joint>
   <link name="head_gaze" />
   <joint name="head_pitch_link_to_head_gaze" type="fixed">
@@ -395,7 +395,7 @@
     <child link="eye_pan_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.7" upper="0.7" effort="0.3" velocity="8" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="eye_tilt_l_link">
     <inertial>
@@ -431,7 +431,7 @@
     <child link="eye_tilt_l_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.6" upper="0.6" effort="0.3" velocity="8" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="gaze_l" />
   <joint name="eye_tilt_l_link_to_gaze_l" type="fixed">
@@ -452,7 +452,7 @@
     <child link="eye_pan_r_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.7" upper="0.7" effort="0.3" velocity="8" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="eye_tilt_r_link">
     <inertial>
@@ -488,7 +488,7 @@
     <child link="eye_tilt_r_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.6" upper="0.6" effort="0.3" velocity="8" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="gaze_r" />
   <joint name="eye_tilt_r_link_to_gaze_r" type="fixed">
@@ -516,7 +516,7 @@
     <child link="lid_upper_l_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="1.1" effort="0.1" velocity="10" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="lid_upper_edge_l" />
   <joint name="lid_upper_l_link_to_lid_upper_edge_l" type="fixed">
@@ -544,7 +544,7 @@
     <child link="lid_lower_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.8" effort="0.1" velocity="10" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="lid_lower_edge_l" />
   <joint name="lid_lower_l_link_to_lid_lower_edge_l" type="fixed">
@@ -572,7 +572,7 @@
     <child link="lid_upper_r_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="1.1" effort="0.1" velocity="10" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="lid_upper_edge_r" />
   <joint name="lid_upper_r_link_to_lid_upper_edge_r" type="fixed">
@@ -600,7 +600,7 @@
     <child link="lid_lower_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.8" effort="0.1" velocity="10" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="lid_lower_edge_r" />
   <joint name="lid_lower_r_link_to_lid_lower_edge_r" type="fixed">
@@ -642,7 +642,7 @@
     <child link="brow_inner_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="brow_inner_tip_l" />
   <joint name="brow_inner_l_link_to_brow_inner_tip_l" type="fixed">
@@ -684,7 +684,7 @@
     <child link="brow_outer_l_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="brow_outer_tip_l" />
   <joint name="brow_outer_l_link_to_brow_outer_tip_l" type="fixed">
@@ -726,7 +726,7 @@
     <child link="brow_inner_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="brow_inner_tip_r" />
   <joint name="brow_inner_r_link_to_brow_inner_tip_r" type="fixed">
@@ -768,7 +768,7 @@
     <child link="brow_outer_r_link" />
     <axis xyz="-1 0 0" />
     <limit lower="-0.5" upper="0.5" effort="0.1" velocity="5" />
-    <dynamics damping="0.001" friction="0" />
+    <dynamics damping="0.001" friction="0.001" />
   </joint>
   <link name="brow_outer_tip_r" />
   <joint name="brow_outer_r_link_to_brow_outer_tip_r" type="fixed">
@@ -789,7 +789,7 @@
     <child link="ear_yaw_l_link" />
     <axis xyz="0 0 -1" />
     <limit lower="-0.6" upper="0.6" effort="1" velocity="5" />
-    <dynamics damping="0.01" friction="0" />
+    <dynamics damping="0.01" friction="0.01" />
   </joint>
   <link name="ear_pitch_l_link">
     <inertial>
@@ -836,7 +836,7 @@
     <child link="ear_pitch_l_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.9" upper="0.8" effort="1" velocity="5" />
-    <dynamics damping="0.01" friction="0" />
+    <dynamics damping="0.01" friction="0.01" />
   </joint>
   <link name="ear_tip_l" />
   <joint name="ear_pitch_l_link_to_ear_tip_l" type="fixed">
@@ -857,7 +857,7 @@
     <child link="ear_yaw_r_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.6" upper="0.6" effort="1" velocity="5" />
-    <dynamics damping="0.01" friction="0" />
+    <dynamics damping="0.01" friction="0.01" />
   </joint>
   <link name="ear_pitch_r_link">
     <inertial>
@@ -904,7 +904,7 @@
     <child link="ear_pitch_r_link" />
     <axis xyz="-1 0 0" />
     <limit lower="-0.9" upper="0.8" effort="1" velocity="5" />
-    <dynamics damping="0.01" friction="0" />
+    <dynamics damping="0.01" friction="0.01" />
   </joint>
   <link name="ear_tip_r" />
   <joint name="ear_pitch_r_link_to_ear_tip_r" type="fixed">
@@ -939,7 +939,7 @@
     <child link="snout_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.25" upper="0.25" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="nose_tip" />
   <joint name="snout_link_to_nose_tip" type="fixed">
@@ -981,7 +981,7 @@
     <child link="lip_upper_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="lip_upper_c_link">
     <inertial>
@@ -1017,7 +1017,7 @@
     <child link="lip_upper_c_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="lip_upper_mid" />
   <joint name="lip_upper_c_link_to_lip_upper_mid" type="fixed">
@@ -1059,7 +1059,7 @@
     <child link="lip_upper_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="corner_raise_l_link">
     <inertial>
@@ -1074,7 +1074,7 @@
     <child link="corner_raise_l_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.35" upper="0.35" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="corner_pull_l_link">
     <inertial>
@@ -1110,7 +1110,7 @@
     <child link="corner_pull_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="mouth_corner_l" />
   <joint name="corner_pull_l_link_to_mouth_corner_l" type="fixed">
@@ -1131,7 +1131,7 @@
     <child link="corner_raise_r_link" />
     <axis xyz="-1 0 0" />
     <limit lower="-0.35" upper="0.35" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="corner_pull_r_link">
     <inertial>
@@ -1167,7 +1167,7 @@
     <child link="corner_pull_r_link" />
     <axis xyz="0 0 -1" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="mouth_corner_r" />
   <joint name="corner_pull_r_link_to_mouth_corner_r" type="fixed">
@@ -1201,8 +1201,8 @@
     <parent link="head_pitch_link" />
     <child link="jaw_link" />
     <axis xyz="0 1 0" />
-    <limit lower="0" upper="0.45" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <limit lower="-0.05" upper="0.45" effort="0.3" velocity="5" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="lip_lower_l_link">
     <inertial>
@@ -1238,7 +1238,7 @@
     <child link="lip_lower_l_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="lip_lower_c_link">
     <inertial>
@@ -1274,7 +1274,7 @@
     <child link="lip_lower_c_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="lip_lower_mid" />
   <joint name="lip_lower_c_link_to_lip_lower_mid" type="fixed">
@@ -1316,7 +1316,7 @@
     <child link="lip_lower_r_link" />
     <axis xyz="0 1 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
-    <dynamics damping="0.002" friction="0" />
+    <dynamics damping="0.002" friction="0.003" />
   </joint>
   <link name="shoulder_pitch_l_link">
     <inertial>
@@ -1338,7 +1338,7 @@
     <child link="shoulder_pitch_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-1" upper="2.6" effort="15" velocity="1.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.15" />
   </joint>
   <link name="shoulder_roll_l_link">
     <inertial>
@@ -1353,7 +1353,7 @@
     <child link="shoulder_roll_l_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.3" upper="1.6" effort="15" velocity="1.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.15" />
   </joint>
   <link name="shoulder_yaw_l_link">
     <inertial>
@@ -1414,7 +1414,7 @@
     <child link="shoulder_yaw_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-1.2" upper="1.2" effort="15" velocity="1.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.15" />
   </joint>
   <link name="elbow_l_link">
     <inertial>
@@ -1475,7 +1475,7 @@
     <child link="elbow_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="0" upper="2.3" effort="8" velocity="1.5" />
-    <dynamics damping="0.2" friction="0" />
+    <dynamics damping="0.2" friction="0.08" />
   </joint>
   <link name="forearm_roll_l_link">
     <inertial>
@@ -1518,7 +1518,7 @@
     <child link="forearm_roll_l_link" />
     <axis xyz="0 0 1" />
     <limit lower="-1.5" upper="1.5" effort="3" velocity="1.5" />
-    <dynamics damping="0.05" friction="0" />
+    <dynamics damping="0.05" friction="0.03" />
   </joint>
   <link name="wrist_pitch_l_link">
     <inertial>
@@ -1533,7 +1533,7 @@
     <child link="wrist_pitch_l_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-1" upper="1" effort="3" velocity="1.5" />
-    <dynamics damping="0.05" friction="0" />
+    <dynamics damping="0.05" friction="0.03" />
   </joint>
   <link name="wrist_yaw_l_link">
     <inertial>
@@ -1561,7 +1561,7 @@
     <child link="wrist_yaw_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="-0.6" upper="0.6" effort="3" velocity="1.5" />
-    <dynamics damping="0.05" friction="0" />
+    <dynamics damping="0.05" friction="0.03" />
   </joint>
   <link name="palm_l" />
   <joint name="wrist_yaw_l_link_to_palm_l" type="fixed">
@@ -1603,7 +1603,7 @@
     <child link="thumb_abduct_l_link" />
     <axis xyz="0 0 -1" />
     <limit lower="0" upper="1.2" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="thumb_flex_l_link">
     <inertial>
@@ -1657,7 +1657,7 @@
     <child link="thumb_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="index_flex_l_link">
     <inertial>
@@ -1711,7 +1711,7 @@
     <child link="index_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="index_curl_l_link">
     <inertial>
@@ -1765,7 +1765,7 @@
     <child link="index_curl_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="index_tip_l" />
   <joint name="index_curl_l_link_to_index_tip_l" type="fixed">
@@ -1825,7 +1825,7 @@
     <child link="middle_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="middle_curl_l_link">
     <inertial>
@@ -1879,7 +1879,7 @@
     <child link="middle_curl_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="ring_flex_l_link">
     <inertial>
@@ -1933,7 +1933,7 @@
     <child link="ring_flex_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="ring_curl_l_link">
     <inertial>
@@ -1987,7 +1987,7 @@
     <child link="ring_curl_l_link" />
     <axis xyz="-1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="shoulder_pitch_r_link">
     <inertial>
@@ -2009,7 +2009,7 @@
     <child link="shoulder_pitch_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-1" upper="2.6" effort="15" velocity="1.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.15" />
   </joint>
   <link name="shoulder_roll_r_link">
     <inertial>
@@ -2024,7 +2024,7 @@
     <child link="shoulder_roll_r_link" />
     <axis xyz="-1 0 0" />
     <limit lower="-0.3" upper="1.6" effort="15" velocity="1.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.15" />
   </joint>
   <link name="shoulder_yaw_r_link">
     <inertial>
@@ -2085,7 +2085,7 @@
     <child link="shoulder_yaw_r_link" />
     <axis xyz="0 0 -1" />
     <limit lower="-1.2" upper="1.2" effort="15" velocity="1.5" />
-    <dynamics damping="0.3" friction="0" />
+    <dynamics damping="0.3" friction="0.15" />
   </joint>
   <link name="elbow_r_link">
     <inertial>
@@ -2146,7 +2146,7 @@
     <child link="elbow_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="0" upper="2.3" effort="8" velocity="1.5" />
-    <dynamics damping="0.2" friction="0" />
+    <dynamics damping="0.2" friction="0.08" />
   </joint>
   <link name="forearm_roll_r_link">
     <inertial>
@@ -2189,7 +2189,7 @@
     <child link="forearm_roll_r_link" />
     <axis xyz="0 0 -1" />
     <limit lower="-1.5" upper="1.5" effort="3" velocity="1.5" />
-    <dynamics damping="0.05" friction="0" />
+    <dynamics damping="0.05" friction="0.03" />
   </joint>
   <link name="wrist_pitch_r_link">
     <inertial>
@@ -2204,7 +2204,7 @@
     <child link="wrist_pitch_r_link" />
     <axis xyz="0 -1 0" />
     <limit lower="-1" upper="1" effort="3" velocity="1.5" />
-    <dynamics damping="0.05" friction="0" />
+    <dynamics damping="0.05" friction="0.03" />
   </joint>
   <link name="wrist_yaw_r_link">
     <inertial>
@@ -2232,7 +2232,7 @@
     <child link="wrist_yaw_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="-0.6" upper="0.6" effort="3" velocity="1.5" />
-    <dynamics damping="0.05" friction="0" />
+    <dynamics damping="0.05" friction="0.03" />
   </joint>
   <link name="palm_r" />
   <joint name="wrist_yaw_r_link_to_palm_r" type="fixed">
@@ -2274,7 +2274,7 @@
     <child link="thumb_abduct_r_link" />
     <axis xyz="0 0 1" />
     <limit lower="0" upper="1.2" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="thumb_flex_r_link">
     <inertial>
@@ -2328,7 +2328,7 @@
     <child link="thumb_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="index_flex_r_link">
     <inertial>
@@ -2382,7 +2382,7 @@
     <child link="index_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="index_curl_r_link">
     <inertial>
@@ -2436,7 +2436,7 @@
     <child link="index_curl_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="index_tip_r" />
   <joint name="index_curl_r_link_to_index_tip_r" type="fixed">
@@ -2496,7 +2496,7 @@
     <child link="middle_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="middle_curl_r_link">
     <inertial>
@@ -2550,7 +2550,7 @@
     <child link="middle_curl_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="ring_flex_r_link">
     <inertial>
@@ -2604,7 +2604,7 @@
     <child link="ring_flex_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.4" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
   <link name="ring_curl_r_link">
     <inertial>
@@ -2658,6 +2658,6 @@
     <child link="ring_curl_r_link" />
     <axis xyz="1 0 0" />
     <limit lower="0" upper="1.5" effort="0.6" velocity="3" />
-    <dynamics damping="0.005" friction="0" />
+    <dynamics damping="0.005" friction="0.006" />
   </joint>
 </robot>

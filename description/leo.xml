@@ -29,48 +29,53 @@
         <geom contype="1" conaffinity="3" group="3" condim="3" friction="1 0.02 0.001"
           density="0" rgba="0.9 0.4 0.2 0.4" solref="0.004 1"/>
       </default>
+      <!-- Joint damping and dry friction of small geared DC motors: frictionloss is 1 % of
+           each group's peak torque, the share Menagerie's system-identified Dynamixel models
+           show (dynamixel_2r: 0.1 Nm on MX-64/106 servos of 6-8 Nm, 1.2-1.7 %; robotis_op3:
+           0.03 Nm on XM430s of ~4 Nm, 0.75 %); viscous damping is 1.5-7 % of the peak torque
+           per rad/s (the heavy torso most), as the geared motors' back-EMF gives. -->
       <default class="torso">
-        <joint damping="2" armature="0.05"/>
+        <joint damping="2" frictionloss="0.3" armature="0.05"/>
         <motor ctrlrange="-30 30" forcerange="-30 30"/>
       </default>
       <default class="neck">
-        <joint damping="0.3" armature="0.01"/>
+        <joint damping="0.3" frictionloss="0.08" armature="0.01"/>
         <motor ctrlrange="-8 8" forcerange="-8 8"/>
       </default>
       <default class="eye">
-        <joint damping="0.002" armature="0.0002"/>
+        <joint damping="0.002" frictionloss="0.003" armature="0.0002"/>
         <motor ctrlrange="-0.3 0.3" forcerange="-0.3 0.3"/>
       </default>
       <default class="lid">
-        <joint damping="0.001" armature="0.0001" range="-0.3 1.1"/>
+        <joint damping="0.001" frictionloss="0.001" armature="0.0001" range="-0.3 1.1"/>
         <motor ctrlrange="-0.1 0.1" forcerange="-0.1 0.1"/>
       </default>
       <default class="brow">
-        <joint damping="0.001" armature="0.0001" range="-0.5 0.5"/>
+        <joint damping="0.001" frictionloss="0.001" armature="0.0001" range="-0.5 0.5"/>
         <motor ctrlrange="-0.1 0.1" forcerange="-0.1 0.1"/>
       </default>
       <default class="ear">
-        <joint damping="0.01" armature="0.001"/>
+        <joint damping="0.01" frictionloss="0.01" armature="0.001"/>
         <motor ctrlrange="-1 1" forcerange="-1 1"/>
       </default>
       <default class="mouth">
-        <joint damping="0.002" armature="0.0002" range="-0.3 0.3"/>
+        <joint damping="0.002" frictionloss="0.003" armature="0.0002" range="-0.3 0.3"/>
         <motor ctrlrange="-0.3 0.3" forcerange="-0.3 0.3"/>
       </default>
       <default class="shoulder">
-        <joint damping="0.3" armature="0.02"/>
+        <joint damping="0.3" frictionloss="0.15" armature="0.02"/>
         <motor ctrlrange="-15 15" forcerange="-15 15"/>
       </default>
       <default class="elbow">
-        <joint damping="0.2" armature="0.01"/>
+        <joint damping="0.2" frictionloss="0.08" armature="0.01"/>
         <motor ctrlrange="-8 8" forcerange="-8 8"/>
       </default>
       <default class="wrist">
-        <joint damping="0.05" armature="0.003"/>
+        <joint damping="0.05" frictionloss="0.03" armature="0.003"/>
         <motor ctrlrange="-3 3" forcerange="-3 3"/>
       </default>
       <default class="finger">
-        <joint damping="0.005" armature="0.0003" range="0 1.4"/>
+        <joint damping="0.005" frictionloss="0.006" armature="0.0003" range="0 1.4"/>
         <motor ctrlrange="-0.6 0.6" forcerange="-0.6 0.6"/>
       </default>
     </default>
@@ -277,7 +282,7 @@
                     <!-- Jaw (positive opens) with the lower lips, hinged like the upper ones;
                          positive lowers (a pout). -->
                     <body name="jaw_link" pos="0.035 0 0.012">
-                      <joint name="jaw" class="mouth" axis="0 1 0" range="0 0.45"/>
+                      <joint name="jaw" class="mouth" axis="0 1 0" range="-0.05 0.45"/>
                       <geom class="visual" name="jaw" size="0.042 0.034 0.013" pos="0.04 0 -0.012" material="cream"/>
                       <geom class="visual" name="tongue" size="0.025 0.02 0.005" pos="0.045 0 -0.002" material="lip"/>
                       <body name="lip_lower_l_link" pos="0.04 0.02 -0.01">

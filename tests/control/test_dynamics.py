@@ -15,9 +15,11 @@ N_STATES = 50
 
 @pytest.fixture(scope="module")
 def contact_free():
-    """A 3-button scene without contacts, so mj_inverse is pure rigid-body dynamics."""
+    """A 3-button scene without contacts or dry friction (constraints both), so mj_inverse is
+    pure rigid-body dynamics."""
     model = build_scene(["red", "green", "blue"])
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
+    model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_FRICTIONLOSS
     return model, mujoco.MjData(model)
 
 

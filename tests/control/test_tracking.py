@@ -6,6 +6,7 @@ must keep each joint's limits, no joint may leave its range, no torque may satur
 joints a move does not name must hold.
 """
 
+import copy
 import math
 
 import mujoco
@@ -129,15 +130,18 @@ def test_the_run_lasts_the_motion_and_ends_on_its_last_pose(executed, scene3):
 
 
 def test_commanded_acceleration_is_realised_exactly(scene3, dynamics, ready_data):
-    """With the damping and its implicit integration compensated, qacc equals the command."""
+    """With the damping and its implicit integration compensated, qacc equals the command
+    (dry friction off: a constraint, whose force the law only feeds forward)."""
+    frictionless = copy.copy(scene3)
+    frictionless.dof_frictionloss[:] = 0.0
     rng = np.random.default_rng(0)
     ready_data.qvel[:N_JOINTS] = rng.normal(scale=0.3, size=N_JOINTS)
-    mujoco.mj_forward(scene3, ready_data)
+    mujoco.mj_forward(frictionless, ready_data)
     qd = ready_data.qvel[:N_JOINTS].copy()
     qdd = rng.normal(scale=5.0, size=N_JOINTS)
-    tracker = Tracker(scene3, dynamics, kp=0.0, kd=0.0)
+    tracker = Tracker(frictionless, dynamics, kp=0.0, kd=0.0)
     tracker.tick(ready_data, ready_data.qpos[:N_JOINTS].copy(), qd, qdd)
-    mujoco.mj_step(scene3, ready_data)
+    mujoco.mj_step(frictionless, ready_data)
     realised = (ready_data.qvel[:N_JOINTS] - qd) / scene3.opt.timestep
     np.testing.assert_allclose(realised, qdd, atol=1e-6)
 
