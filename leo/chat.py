@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import re
+import signal
 import tempfile
 from collections.abc import Callable
 from contextlib import ExitStack
@@ -247,6 +248,13 @@ def _print(line: str) -> None:
     print(line, flush=True)
 
 
+def _take_ctrl_c() -> None:
+    """Ctrl-C saves and leaves, even if the parent process left SIGINT ignored or blocked
+    (Python then keeps it ignored: no KeyboardInterrupt, and nothing saved)."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
 def _line_editing() -> None:
     """Readline line editing and history for input(), and Tab completion of the commands."""
     import readline  # importing it switches input() to readline
@@ -281,6 +289,7 @@ def run(args: argparse.Namespace) -> int:
     learner = TaskLearner()
     if tasks is not None and tasks.target.exists():
         learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
+    _take_ctrl_c()
     _line_editing()
     with ExitStack() as stack:
         video = None

@@ -4,8 +4,9 @@ import io
 import json
 import os
 import re
+import signal
 import sys
-import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pexpect
@@ -21,10 +22,17 @@ from leo.sim.video import TITLE_SECONDS
 TIMEOUT = 120
 
 
-def spawn(*args: str) -> pexpect.spawn:
+def ignore_ctrl_c() -> None:
+    """What a parent may leave a child with (a shell's background job, some test runners)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+
+
+def spawn(*args: str, preexec_fn: Callable[[], None] | None = None) -> pexpect.spawn:
     env = {**os.environ, "TERM": "dumb", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
     child = pexpect.spawn(sys.executable, ["-m", "leo.cli", "chat", "--fast", *args],
-                          env=env, encoding="utf-8", timeout=TIMEOUT, dimensions=(50, 200))
+                          env=env, encoding="utf-8", timeout=TIMEOUT, dimensions=(50, 200),
+                          preexec_fn=preexec_fn)
     child.expect_exact(PROMPT)
     return child
 
@@ -34,18 +42,6 @@ def say(child: pexpect.spawn, line: str) -> str:
     child.sendline(line)
     child.expect_exact(PROMPT)
     return child.before
-
-
-def interrupt(child: pexpect.spawn) -> None:
-    """Ctrl-C at the prompt. CPython's readline checks for signals only when its select() is
-    interrupted, so a SIGINT that lands after the prompt is printed but before select() starts
-    waits for the next key; a person is never that quick, a loaded test machine can be. A
-    second Ctrl-C then interrupts the wait (both raise one KeyboardInterrupt)."""
-    time.sleep(0.2)
-    child.sendintr()
-    if child.expect_exact(["(interrupted)", pexpect.TIMEOUT], timeout=10) == 1:
-        child.sendintr()
-        child.expect_exact("(interrupted)")
 
 
 def examples(path: Path) -> dict[str, int]:
@@ -97,11 +93,13 @@ def test_teach_in_two_examples_then_do_it_on_three_buttons_and_reload(tmp_path) 
 
 def test_ctrl_c_saves_what_was_learned_and_exits_cleanly(tmp_path) -> None:
     tasks = tmp_path / "tasks.json"
-    child = spawn("--tasks", str(tasks), "--buttons", "red:OFF,green:OFF")
+    child = spawn("--tasks", str(tasks), "--buttons", "red:OFF,green:OFF",
+                  preexec_fn=ignore_ctrl_c)  # leo chat takes Ctrl-C back
     for line in ("Let's learn red-on", "Press the red button", "red-on is done"):
         say(child, line)
     say(child, "Let's learn green-on")  # a lesson left open: reported, not saved
-    interrupt(child)
+    child.sendintr()
+    child.expect_exact("(interrupted)")
     child.expect(pexpect.EOF)
     child.close()
     assert child.exitstatus == 0
