@@ -125,9 +125,11 @@ class Runner:
         model: The scene (or Leo alone).
         tracker: The controller; by default a `Tracker` with default gains on `dynamics`.
         dynamics: Leo's dynamics for the default tracker (built from the model if omitted).
-        planned: Compute the reference and its inverse dynamics before each run and apply the
-            law linearised about it at each step (`Tracker.plan`, fast); False: the exact law
-            through Pinocchio at every step (`Tracker.tick`).
+        planned: Compute the reference and the law linearised about it before each run and
+            apply it at each step (`Tracker.plan`: 0.14 of an mj_step per step, but Pinocchio
+            linearisations every `KNOT_STRIDE` steps before the run); by default the exact law
+            through Pinocchio at every step (`Tracker.tick`), which costs less over a teaching
+            session's many short gestures (measured by `leo bench`).
     """
 
     def __init__(
@@ -135,7 +137,7 @@ class Runner:
         model: mujoco.MjModel,
         tracker: Tracker | None = None,
         dynamics: Dynamics | None = None,
-        planned: bool = True,
+        planned: bool = False,
     ) -> None:
         self.model = model
         self.planned = planned

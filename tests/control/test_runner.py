@@ -6,6 +6,7 @@ import pytest
 
 from control.limits import N_JOINTS
 from control.runner import (
+    SHOWCASE_POSES,
     RunError,
     Runner,
     bench_mj_step,
@@ -134,3 +135,20 @@ def test_bench_functions_return_per_sample_seconds():
         samples = bench(20)
         assert len(samples) == 20
         assert all(0.0 < s < 0.5 for s in samples)
+
+
+def test_a_planned_run_tracks_as_tightly_as_the_exact_law(scene3, limits, dynamics):
+    """The law linearised about the reference (Tracker.plan) against Tracker.tick, per step."""
+    q0 = ready_pose(scene3)
+    move = plan(q0, [pose(scene3, SHOWCASE_POSES["arms_up_head_turned"]), q0], limits)
+    logs = []
+    for planned in (False, True):
+        data = mujoco.MjData(scene3)
+        mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("home").id)
+        mujoco.mj_forward(scene3, data)
+        logs.append(Runner(scene3, dynamics=dynamics, planned=planned).run(data, move, settle=0.1))
+    exact, planned_log = logs
+    assert planned_log.rms_error_deg().max() <= 0.5 and planned_log.max_error_deg().max() <= 2.0
+    assert np.degrees(np.abs(planned_log.q - exact.q).max()) < 0.05
+    q = planned_log.q
+    assert np.all(q >= limits.lower - 1e-6) and np.all(q <= limits.upper + 1e-6)
