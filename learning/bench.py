@@ -1,12 +1,16 @@
-"""The learner's scale benchmark: expansion plus choice over a large Common Goal Belief."""
+"""The learners' scale benchmarks: expansion plus choice over a large Common Goal Belief (paper),
+and best hypothesis, confidence and question choice of the default learner."""
 
 from __future__ import annotations
 
+import statistics
 import time
 
 from learning.action import Action
+from learning.evidence import EvidenceTask
 from learning.executable import primitive_step
 from learning.expansion import Example, expand
+from learning.question import propose
 from learning.task import Task
 from learning.world import World
 
@@ -23,6 +27,8 @@ def benchmark_example(k: int) -> Example:
         f"obj{i}": {**constant, "location": f"slot{i}", **{f"e{j}": "OFF" for j in range(changed)}}
         for i in range(3)
     }
+    if constant:  # the third object, left alone, differs in one feature: a criterion
+        before["obj2"]["c0"] = "other"
     after = {**before}
     steps = []
     for object_id in ("obj0", "obj1"):
@@ -45,3 +51,19 @@ def expansion_benchmark(k: int, examples: int = 10, repeats: int = 3) -> float:
         task.best()
         timings.append(time.perf_counter() - started)
     return min(timings)
+
+
+def learner_benchmark(k: int, examples: int = 10, repeats: int = 5) -> float:
+    """Median seconds for the default learner, given ``examples`` examples with a CGB of ``k``
+    features, to find its best hypothesis, the confidence of what it would do in the example's
+    start world, and whether to ask there."""
+    example = benchmark_example(k)
+    timings = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        task = EvidenceTask("bench", [example] * examples)
+        task.best()
+        task.choice(example.start)
+        propose(task, example.start)
+        timings.append(time.perf_counter() - started)
+    return statistics.median(timings)

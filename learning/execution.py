@@ -29,6 +29,7 @@ from learning.executable import (
 from learning.expansion import Example
 from learning.goal import Goal, GoalKind
 from learning.hypothesis import Hypothesis
+from learning.space import find
 from learning.world import World, resolve, snapshot
 
 MAX_ATTEMPTS = 3
@@ -55,7 +56,12 @@ class _TaskFrame:
     expanded: bool = False
 
     def advance(self, world: World, execution: Execution) -> Result:
-        if self.expanded or self.hypothesis.achieved(world):
+        if self.expanded:
+            return None
+        if execution.strict and not self.hypothesis.selects(world):
+            execution.give_up(None, self.hypothesis.executable, 0, self.hypothesis.goal)
+            return None
+        if self.hypothesis.achieved(world, strict=execution.strict):
             return None
         self.expanded = True
         return [execution.frame_for(e, self) for e in self.hypothesis.executables]
@@ -103,15 +109,16 @@ class _PrimitiveFrame:
 
     def advance(self, world: World, execution: Execution) -> Result:
         goal = self.step.goal
+        holds = goal.holds if execution.strict else goal.holds_for_referents
         if self.attempts == 0:
-            if goal.holds_for_referents(world):
+            if holds(world):
                 return None
             if self.step.target is not None:
-                self.target = resolve(world, self.step.target)
+                self.target = execution.find(world, self.step)
                 if self.target is None:
                     execution.give_up(None, self.step.action, 0, goal)
                     return None
-        elif goal.kind is GoalKind.JUST_DO_IT or goal.holds_for_referents(world):
+        elif goal.kind is GoalKind.JUST_DO_IT or holds(world):
             return None
         elif self.attempts >= execution.max_attempts:
             execution.give_up(self.target, self.step.action, self.attempts, goal)
@@ -136,8 +143,12 @@ class Execution:
         world: World,
         resolve_task: Callable[[str], Hypothesis],
         max_attempts: int = MAX_ATTEMPTS,
+        strict: bool = False,
     ) -> None:
         self.task = task
+        self.strict = strict
+        """Default learner: a recorded step's object must show every feature it was taught by,
+        and a (sub-)task that selects nothing here gives up instead of passing as done."""
         self.hypothesis = hypothesis
         self.confidence = confidence
         self.max_attempts = max_attempts
@@ -195,6 +206,14 @@ class Execution:
         """The attempt so far as a task example: start world, last world, top-level steps."""
         return Example(self.start, self.world, tuple(self.steps))
 
+    def find(self, world: World, step: PrimitiveStep) -> str | None:
+        """The object a recorded step is to be done on in ``world``: the most alike (paper),
+        or one showing all of its taught features (strict)."""
+        if not self.strict:
+            return resolve(world, step.target)
+        expectation = frozenset().union(*(b.expectation for b in step.goal.beliefs))
+        return find(world, step.target, expectation)
+
     def frame_for(self, executable: Executable, parent: _TaskFrame) -> _Frame:
         """The stack frame that carries out one executable of ``parent``'s hypothesis."""
         depth = parent.depth + 1
@@ -211,7 +230,9 @@ class Execution:
     def give_up(self, target: str | None, action: str, attempts: int, goal: Goal) -> None:
         """Record that ``target`` is abandoned, with a message saying what did not work."""
         wanted = goal.describe()["expectation"]
-        if target is None:
+        if target is None and self.strict:
+            message = f"{action}: no object here is like {_shown(goal)}"
+        elif target is None:
             message = f"{action}: no object in this world is like the one it was done on"
         else:
             message = (
@@ -219,3 +240,11 @@ class Execution:
                 f"after {attempts} attempts"
             )
         self.gave_up.append(GiveUp(target, action, attempts, message))
+
+
+def _shown(goal: Goal) -> str:
+    """The objects a goal is about, in words ("the one with color=red, location=right")."""
+    criteria = sorted({f for b in goal.beliefs for f in b.criteria}, key=str)
+    if not criteria:
+        return "the one it was done on"
+    return "the one with " + ", ".join(f"{name}={value}" for name, value in criteria)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from learning.executable import AbstractAction, Executable, PrimitiveStep, SubtaskStep, describe
-from learning.goal import Goal
+from learning.goal import Goal, GoalKind
 from learning.world import World
 
 
@@ -38,12 +38,21 @@ class Hypothesis:
         """Whether this is a generalized hypothesis: one abstract action over a class goal."""
         return len(self.executables) == 1 and isinstance(self.executables[0], AbstractAction)
 
-    def achieved(self, world: World) -> bool:
+    def achieved(self, world: World, strict: bool = False) -> bool:
         """Whether the goal already holds: over its class for a generalized hypothesis, on the
-        objects most like those observed otherwise (never, for a just-do-it goal)."""
-        if self.generalized:
+        objects most like those observed otherwise (never, for a just-do-it goal). ``strict``
+        (the default learner's literal hypotheses, named by distinguishing features): over the
+        class its criteria select, like a generalized one."""
+        if self.generalized or strict:
             return self.goal.holds(world)
         return self.goal.holds_for_referents(world)
+
+    def selects(self, world: World) -> bool:
+        """Whether every goal belief's criteria select some object of ``world`` (a just-do-it
+        goal, or a sequence of sub-tasks, needs none)."""
+        if self.goal.kind is GoalKind.JUST_DO_IT or self.subtasks:
+            return True
+        return all(any(b.matches(o) for o in world.values()) for b in self.goal.beliefs)
 
     @property
     def executable(self) -> str:

@@ -17,11 +17,20 @@ from types import MappingProxyType
 
 from learning import atomic, persistence
 from learning.action import Action
-from learning.errors import TeachingError, UnknownTaskError
+from learning.errors import TaskFileError, TeachingError, UnknownTaskError
+from learning.evidence import EvidenceTask
 from learning.executable import PrimitiveStep, SubtaskStep, primitive_step
 from learning.execution import MAX_ATTEMPTS, Execution
 from learning.expansion import Example, expand
 from learning.hypothesis import Hypothesis
+from learning.question import (
+    CONTRADICTION_QUERY,
+    Question,
+    Reply,
+    evidence,
+    propose,
+    resolve_contradiction,
+)
 from learning.task import Task
 from learning.world import World, snapshot
 
@@ -41,16 +50,44 @@ class _Lesson:
     refinement: bool = False
 
 
-class TaskLearner:
-    """Learns tasks from a teacher's dialog and executes them on request."""
+MODES = ("default", "paper")
+"""``paper``: the 2004 algorithm as written; ``default``: the learner of issue 9 beside it."""
 
-    def __init__(self, tasks: Iterable[Task] = (), max_attempts: int = MAX_ATTEMPTS) -> None:
-        self._tasks: dict[str, Task] = {task.name: task for task in tasks}
+
+class TaskLearner:
+    """Learns tasks from a teacher's dialog and executes them on request.
+
+    ``mode="paper"`` is section IV as written: coverage of the changed objects, the posterior
+    share as confidence, no questions. The default mode takes the whole end state of an example
+    as evidence, falls back to the literal hypothesis, acts on the behaviour with the most
+    posterior mass in the current world (that mass is its confidence), never lets a hypothesis
+    that selects nothing here pass as done, notices contradictions, and asks questions
+    (:meth:`question`, :meth:`answer`).
+    """
+
+    def __init__(
+        self,
+        tasks: Iterable[Task | EvidenceTask] = (),
+        max_attempts: int = MAX_ATTEMPTS,
+        mode: str = "default",
+    ) -> None:
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+        self.mode = mode
+        self._tasks: dict[str, Task | EvidenceTask] = {task.name: task for task in tasks}
+        kind = EvidenceTask if mode == "default" else Task
+        for task in self._tasks.values():
+            if not isinstance(task, kind):
+                raise TeachingError(
+                    f"task {task.name!r} was learned by the "
+                    f"{'paper' if isinstance(task, Task) else 'default'} learner; "
+                    f"this one is mode={mode!r}"
+                )
         self._lessons: list[_Lesson] = []
         self._attempt: Execution | None = None
         self.max_attempts = max_attempts
         self._base_path: Path | None = None
-        self._base: dict[str, Task] = {}
+        self._base: dict[str, Task | EvidenceTask] = {}
 
     @property
     def tasks(self) -> Mapping[str, Task]:
@@ -127,7 +164,7 @@ class TaskLearner:
         """Whether a task of this name has been learned."""
         return name in self._tasks
 
-    def task(self, name: str) -> Task:
+    def task(self, name: str) -> Task | EvidenceTask:
         """The learned task of this name."""
         if name not in self._tasks:
             raise UnknownTaskError(name, self._tasks)
@@ -136,6 +173,16 @@ class TaskLearner:
     def best(self, name: str) -> tuple[Hypothesis, float]:
         """The best hypothesis of a task and its confidence (posterior share)."""
         return self.task(name).best()
+
+    def choose(self, name: str, world: World) -> tuple[Hypothesis, float]:
+        """The hypothesis to execute in ``world`` and the confidence Leo acts on: the paper's
+        best and its posterior share, or (default) the likeliest member of the behaviour with
+        the most posterior mass here and that mass."""
+        task = self.task(name)
+        if isinstance(task, Task):
+            return task.best()
+        choice = task.choice(world)
+        return choice.hypothesis, choice.confidence
 
     def summary(self, name: str) -> dict:
         """A task for reports, with its sub-tasks' best hypotheses nested under
@@ -167,11 +214,52 @@ class TaskLearner:
 
     def execute(self, name: str, world: World) -> Execution:
         """"Do X": an execution of X's best hypothesis, starting in ``world``."""
-        hypothesis, confidence = self.best(name)
-        self._attempt = Execution(
-            name, hypothesis, confidence, world, lambda sub: self.best(sub)[0], self.max_attempts
+        hypothesis, confidence = self.choose(name, world)
+        if self.mode == "paper":
+            self._attempt = Execution(
+                name, hypothesis, confidence, world, lambda sub: self.best(sub)[0],
+                self.max_attempts,
+            )
+            return self._attempt
+
+        def subtask(sub: str) -> Hypothesis:
+            return self.choose(sub, execution.world)[0]
+
+        execution = Execution(
+            name, hypothesis, confidence, world, subtask, self.max_attempts, strict=True
         )
-        return self._attempt
+        self._attempt = execution
+        return execution
+
+    # -- questions (default mode) ---------------------------------------------------------
+
+    def question(self, name: str, world: World, asked: int = 0) -> Question | None:
+        """The question to ask about task ``name`` before acting in ``world`` (``asked``: how
+        many were asked in this trial already), or None: when the hypotheses that carry real
+        mass agree here, in paper mode, or past the cap."""
+        if self.mode == "paper" or not self.knows(name):
+            return None
+        return propose(self._tasks[name], world, asked)
+
+    def answer(self, question: Question, reply: Reply | None) -> dict:
+        """The teacher's reply to a question (None: no answer came), taken as evidence and
+        kept with the task; returns the task's summary."""
+        task = self.task(question.task)
+        if not isinstance(task, EvidenceTask):
+            raise TeachingError("the paper learner asks no questions")
+        if reply is None:
+            task.note_asked(question.key)
+        elif question.kind == CONTRADICTION_QUERY:
+            task.note_asked(question.key)
+            if reply.agree is not None:
+                task.forget(resolve_contradiction(task, latest_holds=reply.agree))
+        else:
+            found = evidence(question, reply)
+            if not found:
+                task.note_asked(question.key)
+            for item in found:
+                task.add_answer(item, question.key)
+        return self.summary(question.task)
 
     def good(self, world: World | None = None) -> dict | None:
         """"Good!": close a refinement, or turn the attempt into a new example.
@@ -224,7 +312,8 @@ class TaskLearner:
         target = atomic.resolve(path)
         base = self._base if target == self._base_path else {}
         merged, result = persistence.save_tasks(self._tasks.values(), target, base)
-        self._tasks = {task.name: task for task in merged}
+        kind = EvidenceTask if self.mode == "default" else Task
+        self._tasks = {task.name: task for task in merged if isinstance(task, kind)}
         self._remember(target)
         return result
 
@@ -234,19 +323,29 @@ class TaskLearner:
         path: Path | str,
         max_attempts: int = MAX_ATTEMPTS,
         primitives: Collection[str] | None = None,
+        mode: str = "default",
     ) -> TaskLearner:
         """A learner knowing the tasks saved in ``path``, validated completely (``primitives``:
-        the robot's action names, if the file must use only those); a later ``save`` to the
-        same file merges with what others saved meanwhile."""
+        the robot's action names, if the file must use only those), learned in the same
+        ``mode``; a later ``save`` to the same file merges with what others saved meanwhile."""
         target = atomic.resolve(path)
-        learner = cls(persistence.load_tasks(target, primitives), max_attempts)
+        tasks = persistence.load_tasks(target, primitives)
+        kind = EvidenceTask if mode == "default" else Task
+        for task in tasks:
+            if not isinstance(task, kind):
+                learned = "paper" if isinstance(task, Task) else "default"
+                raise TaskFileError(
+                    target, f"task {task.name!r} was learned by the {learned} learner, "
+                    f"not the {mode} one (use the same --learner)"
+                )
+        learner = cls(tasks, max_attempts, mode)
         learner._remember(target)
         return learner
 
     def _remember(self, path: Path) -> None:
         """Keep a copy of the tasks as they are in the file at ``path`` now (the merge base)."""
         self._base_path = path
-        self._base = {name: Task(name, t.examples, t.coverage) for name, t in self._tasks.items()}
+        self._base = {name: _copy(task) for name, task in self._tasks.items()}
 
     # -- helpers --------------------------------------------------------------------------
 
@@ -256,5 +355,15 @@ class TaskLearner:
         return self._lessons[-1]
 
     def _learn(self, name: str, example: Example) -> dict:
-        self._tasks.setdefault(name, Task(name)).add_example(expand(example))
+        if self.mode == "paper":
+            self._tasks.setdefault(name, Task(name)).add_example(expand(example))
+        else:
+            self._tasks.setdefault(name, EvidenceTask(name)).add_example(example)
         return self.summary(name)
+
+
+def _copy(task: Task | EvidenceTask) -> Task | EvidenceTask:
+    """A copy of a task that later learning does not change."""
+    if isinstance(task, EvidenceTask):
+        return EvidenceTask(task.name, list(task.history), list(task.answers), list(task.asked))
+    return Task(task.name, task.examples, task.coverage)

@@ -1,8 +1,11 @@
 """Saving learned tasks to JSON and loading them back, safely when several writers share a file.
 
-The file holds a format name and version, then every task with its example count and its
-hypotheses (executables, goal, coverage) in the order they were first seen, which the choice
-relies on to break ties.
+The file holds a format name and version, then every task. A paper task (``TaskLearner(mode=
+"paper")``) has its example count and its hypotheses (executables, goal, coverage) in the order
+they were first seen, which the choice relies on to break ties. A default-learner task (version
+2, ``"learner": "default"``) has its examples (start and end worlds, steps), the teacher's
+answers to its questions and the questions it asked: the default learner sums its hypotheses
+from these, so they are what it keeps.
 
 Loading validates the whole file before anything is built from it: JSON (no NaN or infinity),
 the format and version, a JSON Schema (types, required and unknown keys, ranges), then what a
@@ -33,14 +36,19 @@ import jsonschema
 
 from learning import atomic
 from learning.errors import TaskFileError
+from learning.evidence import EvidenceTask
 from learning.executable import AbstractAction, Executable, PrimitiveStep, SubtaskStep
+from learning.expansion import Example
 from learning.goal import Goal, GoalBelief, GoalKind
 from learning.hypothesis import Hypothesis
+from learning.space import Answer, FeatureEvidence, LabelEvidence
 from learning.task import Task
 from learning.world import Features
 
 FORMAT = "leo-learning-tasks"
-VERSION = 1
+VERSION = 2
+"""Version 2 adds the default learner's tasks; version 1 files (paper tasks only) are read."""
+READS = (1, 2)
 MAX_COUNT = 10**9
 """The largest example count or coverage a file may hold."""
 LOCK_TIMEOUT = 60.0
@@ -92,6 +100,42 @@ _EXECUTABLE = {
     "else": {"if": {"required": ["subtask"]}, "then": _one_key("subtask", _NAME),
              "else": _PRIMITIVE},
 }
+_WORLD = {"type": "object", "propertyNames": {"minLength": 1}, "additionalProperties": _FEATURES}
+_EXAMPLE = {
+    "type": "object",
+    "required": ["start", "end", "steps"],
+    "additionalProperties": False,
+    "properties": {"start": _WORLD, "end": _WORLD,
+                   "steps": {"type": "array", "items": _EXECUTABLE}},
+}
+_ANSWER = {
+    "type": "object",
+    "if": {"required": ["feature"]},
+    "then": {
+        "required": ["feature", "matters", "value"],
+        "additionalProperties": False,
+        "properties": {"feature": _NAME, "matters": {"type": "boolean"},
+                       "value": {"type": ["string", "number", "boolean", "null"]}},
+    },
+    "else": {
+        "required": ["label", "subject", "world", "pending"],
+        "additionalProperties": False,
+        "properties": {"label": _NAME, "subject": _NAME, "world": _WORLD,
+                       "pending": {"type": "boolean"}},
+    },
+}
+_EVIDENCE_TASK = {
+    "type": "object",
+    "required": ["name", "learner", "history", "answers", "asked"],
+    "additionalProperties": False,
+    "properties": {
+        "name": _NAME,
+        "learner": {"const": "default"},
+        "history": {"type": "array", "minItems": 1, "maxItems": MAX_COUNT, "items": _EXAMPLE},
+        "answers": {"type": "array", "items": _ANSWER},
+        "asked": {"type": "array", "items": {"type": "array"}},
+    },
+}
 SCHEMA = {
     "$schema": "https://json-schema.org/draft/2020-12/schema",
     "type": "object",
@@ -99,28 +143,32 @@ SCHEMA = {
     "additionalProperties": False,
     "properties": {
         "format": {"const": FORMAT},
-        "version": {"const": VERSION},
+        "version": {"enum": list(READS)},
         "tasks": {
             "type": "array",
             "items": {
-                "type": "object",
-                "required": ["name", "examples", "hypotheses"],
-                "additionalProperties": False,
-                "properties": {
-                    "name": _NAME,
-                    "examples": {**_COUNT, "minimum": 1},
-                    "hypotheses": {
-                        "type": "array",
-                        "minItems": 1,
-                        "items": {
-                            "type": "object",
-                            "required": ["executables", "goal", "coverage"],
-                            "additionalProperties": False,
-                            "properties": {
-                                "executables": {"type": "array",
-                                                "items": _EXECUTABLE},
-                                "goal": _GOAL,
-                                "coverage": _COUNT,
+                "if": {"required": ["learner"]},
+                "then": _EVIDENCE_TASK,
+                "else": {
+                    "type": "object",
+                    "required": ["name", "examples", "hypotheses"],
+                    "additionalProperties": False,
+                    "properties": {
+                        "name": _NAME,
+                        "examples": {**_COUNT, "minimum": 1},
+                        "hypotheses": {
+                            "type": "array",
+                            "minItems": 1,
+                            "items": {
+                                "type": "object",
+                                "required": ["executables", "goal", "coverage"],
+                                "additionalProperties": False,
+                                "properties": {
+                                    "executables": {"type": "array",
+                                                    "items": _EXECUTABLE},
+                                    "goal": _GOAL,
+                                    "coverage": _COUNT,
+                                },
                             },
                         },
                     },
@@ -157,11 +205,11 @@ class SaveResult:
 
 
 def save_tasks(
-    tasks: Iterable[Task],
+    tasks: Iterable[Task | EvidenceTask],
     path: Path | str,
-    base: Mapping[str, Task] | None = None,
+    base: Mapping[str, Task | EvidenceTask] | None = None,
     primitives: Collection[str] | None = None,
-) -> tuple[list[Task], SaveResult]:
+) -> tuple[list[Task | EvidenceTask], SaveResult]:
     """Merge ``tasks`` into the file at ``path`` under its lock and write it atomically.
 
     Args:
@@ -208,17 +256,26 @@ def _merge(
             if task.name not in base:
                 kept.append(task.name)
             continue
-        before = base.get(task.name, Task(task.name))
+        mine = ours.pop(task.name)
+        if type(task) is not type(mine):
+            raise TaskFileError(
+                target, f"task {task.name!r} in the file was learned by another learner mode")
+        before = base.get(task.name, type(task)(task.name))
         if not _same(task, before):
             changed_there.append(task.name)
-        merged.append(_add_news(task, ours.pop(task.name), before))
+        merged.append(_add_news(task, mine, before))
     merged.extend(ours.values())
     result = SaveResult(target, tuple(t.name for t in merged), tuple(changed_there), tuple(kept))
     return merged, result
 
 
-def _add_news(saved: Task, mine: Task, base: Task) -> Task:
+def _add_news(saved, mine, base):
     """The file's task plus what this writer learned since it read ``base``."""
+    if isinstance(saved, EvidenceTask):
+        history = saved.history + mine.history[len(base.history):]
+        answers = saved.answers + mine.answers[len(base.answers):]
+        asked = saved.asked + [key for key in mine.asked if key not in saved.asked]
+        return EvidenceTask(saved.name, history, answers, asked)
     coverage = Counter(saved.coverage)
     for hypothesis, count in mine.coverage.items():
         news = count - base.coverage.get(hypothesis, 0)
@@ -228,12 +285,15 @@ def _add_news(saved: Task, mine: Task, base: Task) -> Task:
     return Task(saved.name, examples, coverage)
 
 
-def _same(a: Task, b: Task) -> bool:
+def _same(a: Task | EvidenceTask, b: Task | EvidenceTask) -> bool:
+    if isinstance(a, EvidenceTask):
+        return (a.history, a.answers, a.asked) == (b.history, b.answers, b.asked)
     return a.examples == b.examples and dict(a.coverage) == dict(b.coverage)
 
 
-def _document(tasks: Iterable[Task]) -> dict:
-    return {"format": FORMAT, "version": VERSION, "tasks": [_task_out(t) for t in tasks]}
+def _document(tasks: Iterable[Task | EvidenceTask]) -> dict:
+    out = [_evidence_out(t) if isinstance(t, EvidenceTask) else _task_out(t) for t in tasks]
+    return {"format": FORMAT, "version": VERSION, "tasks": out}
 
 
 def _features_out(features: Features) -> dict:
@@ -273,10 +333,42 @@ def _task_out(task: Task) -> dict:
     }
 
 
+def _world_out(world: Mapping) -> dict:
+    return {object_id: dict(sorted(belief.items())) for object_id, belief in world.items()}
+
+
+def _answer_out(answer: Answer) -> dict:
+    if isinstance(answer, FeatureEvidence):
+        return {"feature": answer.name, "matters": answer.matters, "value": answer.value}
+    world = {object_id: _features_out(f) for object_id, f in answer.world}
+    return {"label": answer.action, "subject": answer.subject_id, "world": world,
+            "pending": answer.pending}
+
+
+def _evidence_out(task: EvidenceTask) -> dict:
+    return {
+        "name": task.name,
+        "learner": "default",
+        "history": [
+            {"start": _world_out(e.start), "end": _world_out(e.end),
+             "steps": [_executable_out(s) for s in e.steps]}
+            for e in task.history
+        ],
+        "answers": [_answer_out(a) for a in task.answers],
+        "asked": [_list(key) for key in task.asked],
+    }
+
+
+def _list(item: object) -> object:
+    return [_list(i) for i in item] if isinstance(item, tuple) else item
+
+
 # -- loading --------------------------------------------------------------------------------
 
 
-def load_tasks(path: Path | str, primitives: Collection[str] | None = None) -> list[Task]:
+def load_tasks(
+    path: Path | str, primitives: Collection[str] | None = None
+) -> list[Task | EvidenceTask]:
     """The tasks saved in ``path``, validated completely (see :func:`validate`).
 
     Raises:
@@ -309,8 +401,9 @@ def validate(document: Any, primitives: Collection[str] | None = None) -> str | 
     """
     if not isinstance(document, dict) or document.get("format") != FORMAT:
         return f"$.format: not a task file (expected format {FORMAT!r})"
-    if document.get("version") != VERSION:
-        return f"$.version: format version {document.get('version')!r}, this build reads {VERSION}"
+    if document.get("version") not in READS:
+        return (f"$.version: format version {document.get('version')!r}, this build reads "
+                f"{' and '.join(map(str, READS))}")
     error = jsonschema.exceptions.best_match(_VALIDATOR.iter_errors(document))
     if error is not None:
         return f"{error.json_path}: {_short(error.message)}"
@@ -322,7 +415,8 @@ def validate(document: Any, primitives: Collection[str] | None = None) -> str | 
                     f"(also $.tasks[{names[task['name']]}])")
         names[task["name"]] = t
     for t, task in enumerate(document["tasks"]):
-        problem = _check_task(task, f"$.tasks[{t}]", names, primitives)
+        check = _check_evidence if "learner" in task else _check_task
+        problem = check(task, f"$.tasks[{t}]", names, primitives)
         if problem is not None:
             return problem
     return None
@@ -349,6 +443,27 @@ def _check_task(
         if built in seen:
             return f"{at}: the same hypothesis as {where}.hypotheses[{seen[built]}]"
         seen[built] = h
+    return None
+
+
+def _check_evidence(
+    task: dict, where: str, names: Mapping[str, int], primitives: Collection[str] | None
+) -> str | None:
+    """What a schema cannot say of a default-learner task: its steps are well formed, and a
+    label answer names an object of its world."""
+    for x, example in enumerate(task["history"]):
+        steps = example["steps"]
+        for e, step in enumerate(steps):
+            at = f"{where}.history[{x}].steps[{e}]"
+            if "abstract" in step:
+                return f"{at}: an example's steps are primitives or sub-tasks, not abstract"
+            problem = _check_executable(step, at, len(steps), None, names, primitives)
+            if problem is not None:
+                return problem
+    for a, answer in enumerate(task["answers"]):
+        if "label" in answer and answer["subject"] not in answer["world"]:
+            return (f"{where}.answers[{a}].subject: {answer['subject']!r} is not an object of "
+                    f"the answer's world")
     return None
 
 
@@ -435,6 +550,34 @@ def _hypothesis_in(data: dict) -> Hypothesis:
     return Hypothesis(executables, _goal_in(data["goal"]))
 
 
-def _task_in(data: dict) -> Task:
+def _world_in(data: dict) -> dict:
+    return {object_id: dict(belief) for object_id, belief in data.items()}
+
+
+def _answer_in(data: dict) -> Answer:
+    if "feature" in data:
+        return FeatureEvidence(data["feature"], data["matters"], data["value"])
+    world = tuple((object_id, _features_in(f)) for object_id, f in data["world"].items())
+    subject = data["subject"]
+    return LabelEvidence(data["label"], dict(world)[subject], world, subject, data["pending"])
+
+
+def _tuple(item: object) -> object:
+    return tuple(_tuple(i) for i in item) if isinstance(item, list) else item
+
+
+def _evidence_in(data: dict) -> EvidenceTask:
+    history = [
+        Example(_world_in(e["start"]), _world_in(e["end"]),
+                tuple(_executable_in(s) for s in e["steps"]))
+        for e in data["history"]
+    ]
+    answers = [_answer_in(a) for a in data["answers"]]
+    return EvidenceTask(data["name"], history, answers, [_tuple(k) for k in data["asked"]])
+
+
+def _task_in(data: dict) -> Task | EvidenceTask:
+    if "learner" in data:
+        return _evidence_in(data)
     coverage = Counter({_hypothesis_in(h): h["coverage"] for h in data["hypotheses"]})
     return Task(data["name"], data["examples"], coverage)

@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from control import gestures, ik, runner
-from learning.bench import expansion_benchmark
+from learning.bench import expansion_benchmark, learner_benchmark
 from leo.interaction.session import Session
 from leo.scenarios.format import ButtonSpec, Scenario, load_scenario
 from leo.sim.render import FrameRenderer
@@ -115,7 +115,8 @@ def control_rows(samples: int = 3000, presses: int = 3) -> list[Row]:
 
 
 def learner_rows() -> list[Row]:
-    """Expansion plus choice for a common goal belief of k features over 10 examples."""
+    """Expansion plus choice for a common goal belief of k features over 10 examples (paper),
+    and the default learner's best hypothesis, confidence and question choice."""
     rows = []
     for k in (4, 8, 12):
         samples = [expansion_benchmark(k, repeats=1) for _ in range(5)]
@@ -123,6 +124,11 @@ def learner_rows() -> list[Row]:
         goal, met = ("median under 50 ms", median < 50.0) if k == 12 else ("", None)
         rows.append(Row(f"learner expansion + choice, k={k} (2^{k} hypotheses)", median, p95,
                         "ms", goal, met))
+    for k, limit in ((12, 5.0), (16, 50.0)):
+        samples = [learner_benchmark(k, repeats=1) for _ in range(5)]
+        median, p95 = _stats(samples, 1e3)
+        rows.append(Row(f"default learner best + confidence + question, k={k}", median, p95,
+                        "ms", f"median under {limit:g} ms", median < limit))
     return rows
 
 

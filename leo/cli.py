@@ -102,9 +102,10 @@ def _teach(args: argparse.Namespace) -> int:
         suffixes={"--video": ".mp4"},
     )
     tasks = outputs.get("--tasks")
-    learner = TaskLearner()
+    learner = TaskLearner(mode=args.learner)
     if tasks is not None and tasks.target.exists():
-        learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
+        learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()),
+                                   mode=args.learner)
     with ExitStack() as stack:
         video = None
         if "--video" in outputs:
@@ -245,6 +246,8 @@ RUNS = int_in(1, 1000)
 STRIP_WIDTH = int_in(16, 1280)
 TIMES = floats_in(0.0, 3600.0, 12)
 CAMERA = choice_of(CAMERAS)
+LEARNER = choice_of(("default", "paper"))
+"""learning.learner.MODES, spelled out so that parsing arguments imports no learner."""
 FRAME = size_in((16, 1920), (16, 1080))
 VIDEO_FRAME = size_in((16, 1920), (16, 1080), even=True)
 BUTTONS = buttons_list()
@@ -271,6 +274,8 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     teach.add_argument("--report", help="write the JSON report here")
     teach.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
                        "merged back into it (locked, atomically) at the end")
+    teach.add_argument("--learner", type=LEARNER, default="default",
+                       help=f"the default learner, or the paper's 2004 one: {LEARNER}")
     teach.add_argument("--quiet", action="store_true",
                        help="no transcript on stdout and no progress bar")
     teach.add_argument("--no-goal-check", dest="goal_check", action="store_false",

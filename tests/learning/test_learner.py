@@ -18,7 +18,7 @@ def learn_buttons_off(learner, buttons, teach):
 
 
 def test_fig2_turn_the_buttons_on(buttons, teach, run):
-    leo = TaskLearner()
+    leo = TaskLearner(mode="paper")
     # Trial 1: green already ON; "Press the red button".
     summary, _ = teach(leo, "buttons-on", buttons("red:OFF", "green:ON", prefix="t1_"), ["t1_0"])
     assert summary["best_hypothesis"]["executable"] == "press"

@@ -13,9 +13,8 @@ from learning import Action, TaskFileError, TaskLearner, atomic
 from learning.persistence import FORMAT, VERSION, load_tasks, validate
 
 
-@pytest.fixture
-def taught(buttons, press, teach, run):
-    leo = TaskLearner()
+def teach_all(leo, buttons, teach, run):
+    """Four tasks: two by pressing, one of two sub-tasks, one just-do-it."""
     teach(leo, "buttons-on", buttons("red:OFF", "green:ON"), ["button0"])
     teach(leo, "buttons-on", buttons("red:OFF", "green:OFF"), ["button0", "button1"])
     teach(leo, "buttons-off", buttons("red:ON", "green:ON"), ["button0", "button1"])
@@ -31,14 +30,28 @@ def taught(buttons, press, teach, run):
     return leo
 
 
-def test_round_trip_loads_back_equal(taught, tmp_path, buttons, run):
+@pytest.fixture
+def taught(buttons, teach, run):
+    """The paper learner's tasks."""
+    return teach_all(TaskLearner(mode="paper"), buttons, teach, run)
+
+
+@pytest.fixture(params=["paper", "default"])
+def learned(request, buttons, teach, run):
+    """Either learner's tasks."""
+    return teach_all(TaskLearner(mode=request.param), buttons, teach, run)
+
+
+def test_round_trip_loads_back_equal(learned, tmp_path, buttons, run):
+    taught = learned
     path = tmp_path / "tasks.json"
     taught.save(path)
-    loaded = TaskLearner.load(path)
+    loaded = TaskLearner.load(path, mode=taught.mode)
     assert dict(loaded.tasks) == dict(taught.tasks)
     for name in taught.tasks:
         assert loaded.best(name) == taught.best(name)
-        assert list(loaded.task(name).coverage) == list(taught.task(name).coverage)
+        if taught.mode == "paper":
+            assert list(loaded.task(name).coverage) == list(taught.task(name).coverage)
     world = buttons("red:OFF", "green:OFF", "blue:OFF")
     _, actions = run(loaded.execute("on-then-off", world), world)
     assert len(actions) == 6
@@ -46,14 +59,16 @@ def test_round_trip_loads_back_equal(taught, tmp_path, buttons, run):
     assert document["format"] == FORMAT and document["version"] == VERSION
 
 
-def test_loaded_tasks_keep_learning(taught, tmp_path, buttons, teach):
+def test_loaded_tasks_keep_learning(learned, tmp_path, buttons, teach):
+    taught = learned
     path = tmp_path / "tasks.json"
     taught.save(path)
-    loaded = TaskLearner.load(path)
+    loaded = TaskLearner.load(path, mode=taught.mode)
     for leo in (taught, loaded):
         teach(leo, "buttons-on", buttons("blue:OFF", "red:OFF"), ["button0", "button1"])
     assert dict(loaded.tasks) == dict(taught.tasks)
-    assert len(loaded.task("buttons-on").coverage) == 8
+    assert loaded.summary("buttons-on")["hypotheses"] == 8
+    assert loaded.summary("buttons-on") == taught.summary("buttons-on")
 
 
 def test_crash_while_writing_leaves_the_old_file(taught, tmp_path, monkeypatch):
@@ -252,7 +267,7 @@ def test_a_bad_value_is_refused_with_its_json_path(taught, tmp_path, change, rea
     [
         ('{"format": "leo-learning-tasks", "version": 1, "tasks": [], "x": NaN}', "NaN"),
         ('{"format": "leo-learning-tasks", "version": 1, "tasks": [], "x": 1e400}', "too large"),
-        ('{"format": "leo-learning-tasks", "version": 2, "tasks": []}', "$.version"),
+        ('{"format": "leo-learning-tasks", "version": 3, "tasks": []}', "$.version"),
     ],
 )
 def test_numbers_json_cannot_hold_and_other_versions_are_refused(tmp_path, text, reason):
@@ -287,17 +302,17 @@ def test_a_save_keeps_tasks_another_writer_saved_meanwhile(tmp_path, buttons, te
 
 def test_a_task_both_writers_taught_gets_both_writers_examples(tmp_path, buttons, teach):
     path = tmp_path / "tasks.json"
-    start = TaskLearner()
+    start = TaskLearner(mode="paper")
     teach(start, "buttons-on", buttons("red:OFF", "green:ON"), ["button0"])
     start.save(path)
-    one, two = TaskLearner.load(path), TaskLearner.load(path)
+    one, two = TaskLearner.load(path, mode="paper"), TaskLearner.load(path, mode="paper")
     teach(one, "buttons-on", buttons("red:OFF", "green:OFF"), ["button0", "button1"])
     teach(two, "buttons-on", buttons("blue:OFF", "red:OFF"), ["button0", "button1"])
     two.save(path)
     result = one.save(path)
     assert result.merged == ("buttons-on",)
-    merged = TaskLearner.load(path).task("buttons-on")
-    alone = TaskLearner()
+    merged = TaskLearner.load(path, mode="paper").task("buttons-on")
+    alone = TaskLearner(mode="paper")
     for world, targets in ((buttons("red:OFF", "green:ON"), ["button0"]),
                            (buttons("blue:OFF", "red:OFF"), ["button0", "button1"]),
                            (buttons("red:OFF", "green:OFF"), ["button0", "button1"])):
@@ -357,7 +372,7 @@ def _saver(path: str, versions: list[list]) -> None:
     """Save the versions in turn, forever (until killed)."""
     while True:
         for tasks in versions:
-            learner = TaskLearner(tasks)
+            learner = TaskLearner(tasks, mode="paper")
             learner.save(path)
 
 
@@ -365,7 +380,7 @@ def test_a_save_killed_at_any_point_leaves_the_old_or_the_new_file(tmp_path, tau
     path = tmp_path / "tasks.json"
     small = list(taught.tasks.values())[:1]
     versions = [small, list(taught.tasks.values())]
-    TaskLearner(small).save(path)
+    TaskLearner(small, mode="paper").save(path)
     names = [sorted(t.name for t in version) for version in versions]
     fork = multiprocessing.get_context("fork")
     rng = random.Random(15)
@@ -378,7 +393,8 @@ def test_a_save_killed_at_any_point_leaves_the_old_or_the_new_file(tmp_path, tau
         saver.join()
         assert sorted(t.name for t in load_tasks(path)) in names  # whole: old or new
         leftovers += len(atomic.temporaries(path))
-        TaskLearner.load(path).save(path)  # the next start sweeps the dead writer's file
+        # The next start sweeps the dead writer's file.
+        TaskLearner.load(path, mode="paper").save(path)
         assert atomic.temporaries(path) == []
     assert _files(tmp_path) == ["tasks.json"]
     print(f"killed 20 saves, {leftovers} mid-write")
@@ -392,3 +408,55 @@ def test_every_kind_of_task_the_learner_makes_loads_back(taught, tmp_path, butto
     taught.save(path)
     assert validate(json.loads(path.read_text()), {"press", "point", "look"}) is None
     assert {t.name: t for t in load_tasks(path)} == dict(taught.tasks)
+
+
+def test_a_default_task_both_writers_taught_gets_both_writers_examples(tmp_path, buttons, teach):
+    path = tmp_path / "tasks.json"
+    start = TaskLearner()
+    teach(start, "buttons-on", buttons("red:OFF", "green:ON"), ["button0"])
+    start.save(path)
+    one, two = TaskLearner.load(path), TaskLearner.load(path)
+    teach(one, "buttons-on", buttons("red:OFF", "green:OFF"), ["button0", "button1"])
+    teach(two, "buttons-on", buttons("blue:OFF", "red:OFF"), ["button0", "button1"])
+    two.save(path)
+    assert one.save(path).merged == ("buttons-on",)
+    merged = TaskLearner.load(path).task("buttons-on")
+    assert merged.examples == 3
+    assert [e.start["button0"]["color"] for e in merged.history] == ["red", "blue", "red"]
+
+
+@pytest.mark.parametrize(
+    ("change", "where"),
+    [
+        (lambda t: t["history"][0]["steps"].append({"abstract": "press"}),
+         "$.tasks[0].history[0].steps[1]"),
+        (lambda t: t["history"][0]["steps"].append({"subtask": "nothing"}),
+         "$.tasks[0].history[0].steps[1].subtask"),
+        (lambda t: t.pop("asked"), "$.tasks[0]"),
+        (lambda t: t["answers"].append({"label": "press", "subject": "x", "world": {},
+                                        "pending": True}), "$.tasks[0].answers[0].subject"),
+        (lambda t: t["answers"].append({"feature": "color", "matters": "yes", "value": None}),
+         "$.tasks[0].answers[0].matters"),
+    ],
+)
+def test_a_bad_default_task_is_refused_with_its_json_path(tmp_path, buttons, teach, change,
+                                                          where):
+    path = tmp_path / "tasks.json"
+    leo = TaskLearner()
+    teach(leo, "buttons-on", buttons("red:OFF", "green:ON"), ["button0"])
+    leo.save(path)
+    document = json.loads(path.read_text())
+    change(document["tasks"][0])
+    path.write_text(json.dumps(document))
+    with pytest.raises(TaskFileError) as caught:
+        TaskLearner.load(path)
+    assert str(caught.value).startswith(f"{path}: {where}")
+
+
+def test_a_version_1_file_loads_into_the_paper_learner(tmp_path, taught):
+    path = tmp_path / "tasks.json"
+    taught.save(path)
+    document = json.loads(path.read_text())
+    document["version"] = 1
+    path.write_text(json.dumps(document))
+    assert dict(TaskLearner.load(path, mode="paper").tasks) == dict(taught.tasks)

@@ -24,9 +24,11 @@ def test_table_marks_goals_met_and_missed_and_shows_ratios() -> None:
     }
 
 
-def test_learner_rows_cover_k_4_8_12() -> None:
+def test_learner_rows_cover_k_4_8_12_and_the_default_learner_at_12_and_16() -> None:
     rows = learner_rows()
-    assert [r.name.split(",")[1].split()[0] for r in rows] == ["k=4", "k=8", "k=12"]
+    assert [r.name.split(",")[1].split()[0] for r in rows] == ["k=4", "k=8", "k=12", "k=12",
+                                                               "k=16"]
+    assert [r.goal for r in rows[3:]] == ["median under 5 ms", "median under 50 ms"]
     assert all(0 < r.median <= r.p95 for r in rows)
     assert rows[2].goal == "median under 50 ms" and rows[2].met is not None
 

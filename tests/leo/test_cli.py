@@ -256,3 +256,35 @@ def test_a_progress_bar_on_a_terminal_unless_quiet(
     assert main(["teach", str(scenario), "--video", str(tmp_path / "v.mp4"), "--size", "64x48",
                  "--fps", "2", *quiet]) == 0
     assert ("rendering" in capsys.readouterr().err) is shown
+
+
+def test_the_paper_learner_reproduces_the_2004_fig2_report(tmp_path: Path) -> None:
+    """`leo teach --learner paper`: the hypotheses and confidences of the report recorded before
+    the default learner existed, to the digit."""
+    recorded = json.loads((Path(__file__).parent / "data" / "fig2-paper-report.json").read_text())
+    report = tmp_path / "fig2.json"
+    assert main(["teach", "fig2-buttons-on", "--learner", "paper", "--quiet",
+                 "--report", str(report)]) == 0
+    result = json.loads(report.read_text())
+    assert [{"index": t["index"], "best_hypothesis": t["best_hypothesis"],
+             "confidence": t["confidence"]} for t in result["trials"]] == recorded["trials"]
+    assert result["tasks"] == recorded["tasks"]
+
+
+def test_a_bad_learner_is_refused(capsys: pytest.CaptureFixture) -> None:
+    with pytest.raises(SystemExit) as exit_:
+        main(["teach", "--learner", "clever", "--quiet"])
+    assert exit_.value.code == 2
+    assert "'clever' is not one of default, paper" in capsys.readouterr().err
+
+
+def test_tasks_of_one_learner_are_refused_by_the_other(tmp_path: Path,
+                                                       capsys: pytest.CaptureFixture) -> None:
+    tasks = tmp_path / "tasks.json"
+    (tmp_path / "teach.toml").write_text(TEACH)
+    assert main(["teach", str(tmp_path / "teach.toml"), "--tasks", str(tasks), "--quiet",
+                 "--learner", "paper"]) == 0
+    before = tasks.read_text()
+    assert main(["teach", "just-do-it", "--tasks", str(tasks), "--quiet"]) == 2
+    assert "learned by the paper learner, not the default one" in capsys.readouterr().err
+    assert tasks.read_text() == before

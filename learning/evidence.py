@@ -1,0 +1,211 @@
+"""A task learned by the default learner: its examples and answers as evidence (issue 9).
+
+Beyond the paper's task (:mod:`learning.task`):
+
+* An example is consistent with a generalized hypothesis only if every object it changed meets
+  the criteria and came to show the expectation (the paper's coverage) *and* the goal holds in
+  the example's end state: an object the criteria select that ended without the expectation,
+  while the teacher said the task was done, counts against the hypothesis.
+* Where no generalized hypothesis survives an example, its literal hypothesis
+  (:func:`learning.literal.literal`) stands for it.
+* The teacher's answers to questions are evidence too, kept with the task.
+* The confidence Leo acts on in a world is the posterior mass of the hypotheses that would do
+  the same thing there (:meth:`EvidenceTask.choice`).
+* Examples that no hypothesis explains together are noticed (:attr:`EvidenceTask.contradiction`).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+
+from learning.choice import TENTATIVE_BELOW
+from learning.expansion import Example, expand
+from learning.goal import GoalBelief
+from learning.hypothesis import Hypothesis
+from learning.literal import literal
+from learning.space import (
+    NOWHERE,
+    Answer,
+    Atom,
+    Behaviour,
+    GeneralEvidence,
+    general_atoms,
+    literal_atom,
+    literal_specificity,
+    specificity,
+)
+from learning.world import World, features
+
+REAL_MASS = 0.1
+"""The posterior share a behaviour needs to count as a real alternative (to act on, or to ask
+about)."""
+
+
+@dataclass(frozen=True)
+class Choice:
+    """What to do for a task in one world: the hypothesis to execute, the confidence of item 2
+    (posterior mass of the hypotheses that would do the same here), its behaviour, and every
+    behaviour with its mass (summing to one)."""
+
+    hypothesis: Hypothesis
+    confidence: float
+    behaviour: Behaviour
+    behaviours: dict[Behaviour, float]
+    atoms: tuple[Atom, ...]
+
+    @property
+    def tentative(self) -> bool:
+        return self.confidence < TENTATIVE_BELOW
+
+
+def _key(example: Example) -> tuple:
+    def frozen(world: World) -> frozenset:
+        return frozenset((i, features(b)) for i, b in world.items())
+
+    return frozen(example.start), frozen(example.end), example.steps
+
+
+@dataclass
+class EvidenceTask:
+    """A named task of the default learner: its examples, answers and the questions asked."""
+
+    name: str
+    history: list[Example] = field(default_factory=list)
+    answers: list[Answer] = field(default_factory=list)
+    asked: list[tuple] = field(default_factory=list)
+    _cache: list[Atom] | None = field(default=None, init=False, repr=False, compare=False)
+
+    @property
+    def examples(self) -> int:
+        """How many examples the task has had."""
+        return len(self.history)
+
+    def add_example(self, example: Example) -> None:
+        """One more example (taught, or a confirmed or refined attempt)."""
+        self.history.append(example)
+        self._cache = None
+
+    def add_answer(self, answer: Answer, asked: tuple) -> None:
+        """The teacher's answer to the question ``asked`` (its key), as evidence."""
+        self.answers.append(answer)
+        self.note_asked(asked)
+        self._cache = None
+
+    def note_asked(self, asked: tuple) -> None:
+        """Remember a question, answered or not, so it is not asked again."""
+        if asked not in self.asked:
+            self.asked.append(asked)
+
+    def forget(self, keep: list[int]) -> None:
+        """Keep only the examples at these positions (after a contradiction is resolved)."""
+        self.history = [self.history[i] for i in keep]
+        self._cache = None
+
+    # -- the space ----------------------------------------------------------------------
+
+    def atoms(self, world: World | None = None) -> list[Atom]:
+        """Every atom of the hypothesis space, with its behaviour in ``world`` if given."""
+        if world is None and self._cache is not None:
+            return self._cache
+        if not self.history:
+            raise ValueError(f"task {self.name!r} has no examples yet")
+        groups: Counter = Counter()
+        first: dict[tuple, Example] = {}
+        for example in self.history:
+            key = _key(example)
+            groups[key] += 1
+            first.setdefault(key, example)
+        general: list[GeneralEvidence] = []
+        literals: Counter[Hypothesis] = Counter()
+        fallback: list[Hypothesis] = []
+        for key, count in groups.items():
+            example = first[key]
+            own = literal(example)
+            literals[own] += count
+            expansion = expand(example)
+            if expansion.cgb is None:
+                fallback.append(own)
+                continue
+            end = tuple(features(b) for b in example.end.values())
+            evidence = GeneralEvidence(expansion.action, expansion.cgb.criteria,
+                                       expansion.cgb.expectation, end, count)
+            general.append(evidence)
+            if not _survives(evidence):
+                fallback.append(own)
+        n = self.examples
+        base = 1.0 + 1.0 / n
+        largest = max(
+            [specificity(e.criteria | e.expectation) for e in general]
+            + [literal_specificity(h) for h in fallback]
+        ) or 1.0
+        atoms = []
+        for action in sorted({e.action for e in general}):
+            atoms += general_atoms(action, general, self.answers, n, base, largest, world)
+        for hypothesis in dict.fromkeys(fallback):
+            atoms.append(literal_atom(hypothesis, literals[hypothesis], self.answers, n, base,
+                                      largest, world))
+        if world is None:
+            self._cache = atoms
+        return atoms
+
+    def best(self) -> tuple[Hypothesis, float]:
+        """The most probable hypothesis and its posterior share."""
+        atoms = self.atoms()
+        top = max(atoms, key=lambda a: a.best_weight)
+        return top.best, top.best_weight / sum(a.mass for a in atoms)
+
+    def choice(self, world: World) -> Choice:
+        """What to do in ``world``: the behaviour with the most posterior mass among those that
+        act on something here, done by its likeliest member; NOWHERE (Leo cannot find what the
+        task is about) when none of those carries real mass (``REAL_MASS``)."""
+        atoms = self.atoms(world)
+        total = sum(a.mass for a in atoms)
+        mass: dict[Behaviour, float] = {}
+        leader: dict[Behaviour, Atom] = {}
+        for atom in atoms:
+            mass[atom.behaviour] = mass.get(atom.behaviour, 0.0) + atom.mass / total
+            known = leader.get(atom.behaviour)
+            if known is None or atom.best_weight > known.best_weight:
+                leader[atom.behaviour] = atom
+        somewhere = [b for b in mass if b != NOWHERE and mass[b] >= REAL_MASS] or [NOWHERE]
+        behaviour = max(somewhere, key=mass.__getitem__)
+        return Choice(leader[behaviour].best, mass[behaviour], behaviour, mass, tuple(atoms))
+
+    @property
+    def contradiction(self) -> bool:
+        """Whether no hypothesis is consistent with every example."""
+        if self.examples < 2:
+            return False
+        return max(a.coverage for a in self.atoms()) < self.examples
+
+    def coverage(self, hypothesis: Hypothesis) -> int:
+        """How many examples are consistent with ``hypothesis``'s atom (0 if not one)."""
+        for atom in self.atoms():
+            if atom.best == hypothesis:
+                return atom.coverage
+        return 0
+
+    def summary(self) -> dict:
+        """The task for reports, with the keys of :meth:`learning.task.Task.summary`."""
+        best, share = self.best()
+        atoms = self.atoms()
+        return {
+            "task": self.name,
+            "best_hypothesis": {**best.describe(), "coverage": self.coverage(best)},
+            "confidence": share,
+            "tentative": share < TENTATIVE_BELOW,
+            "examples": self.examples,
+            "hypotheses": sum(a.members for a in atoms),
+            "contradiction": self.contradiction,
+        }
+
+
+def _survives(evidence: GeneralEvidence) -> bool:
+    """Whether some generalized hypothesis of the example is consistent with its end state: the
+    full criteria with one expectation feature is its best chance."""
+    for feature in evidence.expectation:
+        belief = GoalBelief(evidence.criteria, frozenset((feature,)))
+        if all(not belief.matches(dict(o)) or belief.met_by(dict(o)) for o in evidence.end):
+            return True
+    return False
