@@ -155,6 +155,13 @@ class EvidenceTask:
         top = max(atoms, key=lambda a: a.best_weight)
         return top.best, top.best_weight / sum(a.mass for a in atoms)
 
+    def posterior(self) -> dict[Hypothesis, float]:
+        """The posterior share of each atom's most specific member (the atoms' other members,
+        alike in everything the evidence shows, are left out)."""
+        atoms = self.atoms()
+        total = sum(a.mass for a in atoms)
+        return {a.best: a.best_weight / total for a in atoms}
+
     def choice(self, world: World) -> Choice:
         """What to do in ``world``: the behaviour with the most posterior mass among those that
         act on something here, done by its likeliest member; NOWHERE (Leo cannot find what the

@@ -43,7 +43,8 @@ class Question:
     """One question about a task: its kind, its words, and what it is about.
 
     ``action`` and ``target`` (an object id of the world it was asked in) for a label query,
-    ``feature`` (a feature name) for a feature query.
+    ``feature`` (a feature name) for a feature query; ``world`` is the world it was asked in
+    (for a contradiction: the end of the latest example).
     """
 
     task: str
@@ -80,7 +81,7 @@ def propose(task: EvidenceTask, world: World, asked: int = 0) -> Question | None
         question = Question(
             task.name, CONTRADICTION_QUERY,
             "That does not fit what you showed me before. Should I forget the earlier example?",
-            (CONTRADICTION_QUERY, task.examples),
+            (CONTRADICTION_QUERY, task.examples), world=_frozen(task.history[-1].end),
         )
         return None if question.key in task.asked else question
     choice = task.choice(world)

@@ -32,7 +32,9 @@ from control.errors import ControlError
 from description.joints import JOINT_GROUPS
 from learning import Action, TaskLearner
 from learning.errors import LearningError
+from learning.question import CONTRADICTION_QUERY, Question, Reply
 from leo.interaction.dialog import (
+    Answer,
     BeginTask,
     CanYou,
     DialogAct,
@@ -61,6 +63,8 @@ MAX_REPEATS = 5
 PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
 HAND_TO_EAR_LEAN = 0.12
 """Forward lean of the torso while the hand is at the ear (rad)."""
+QUESTION_WAIT = 2.0
+"""How long Leo waits for an answer to its question before acting on its best guess (s)."""
 
 CUES = (
     "looks at object",
@@ -93,6 +97,15 @@ class Event:
 
 
 @dataclass(frozen=True)
+class _Pending:
+    """A question Leo waits on: about which task, and whether Leo acts once it is answered."""
+
+    task: str
+    question: Question
+    then_execute: bool
+
+
+@dataclass(frozen=True)
 class ActionRecord:
     """One primitive Leo performed on a button; for a press, whether the LED toggled."""
 
@@ -102,9 +115,12 @@ class ActionRecord:
     lit: bool | None = None
     touched: tuple[int, ...] = ()
     """For a press: the buttons whose cap the fingertip's contact pushed."""
+    led: bool = False
+    """Whether the teacher asked for it ("Press this"), not Leo while executing a task."""
 
     def to_json(self) -> dict:
-        record = {"action": self.action, "button": self.button, "color": self.color}
+        record = {"action": self.action, "button": self.button, "color": self.color,
+                  "led": self.led}
         if self.lit is None:
             return record
         return {**record, "lit": self.lit, "touched": list(self.touched)}
@@ -132,6 +148,13 @@ class Agent:
         self.not_understood: list[str] = []
         """The trial's utterances Leo never understood, however often they were repeated."""
         self.feedback_pending = False
+        self.confidence: float | None = None
+        """The confidence Leo acted on when it last executed a task this trial (None: it did
+        not)."""
+        self.questions: list[dict] = []
+        """The questions Leo asked this trial: ``{"text", "answer"}`` (None: unanswered)."""
+        self._pending: _Pending | None = None
+        self._heard = ""
 
     # -- the trial's world --------------------------------------------------------------
 
@@ -143,6 +166,25 @@ class Agent:
         self.actions = []
         self.not_understood = []
         self.feedback_pending = False
+        self.confidence = None
+        self.questions = []
+        self._pending = None
+
+    @property
+    def question(self) -> Question | None:
+        """The question Leo is waiting on (the teacher's next utterance is its answer)."""
+        return self._pending.question if self._pending is not None else None
+
+    def silence(self) -> None:
+        """The teacher does not answer: after a short wait Leo acts on its best guess."""
+        pending, self._pending = self._pending, None
+        if pending is None:
+            return
+        self._body.wait(QUESTION_WAIT)
+        self.learner.answer(pending.question, None)
+        self.note("no answer: acting on my best guess" if pending.then_execute else "no answer")
+        if pending.then_execute:
+            self._do_task(pending.task, ask=False)
 
     def beliefs(self) -> dict[str, dict[str, str]]:
         return self._perception.beliefs()
@@ -162,6 +204,7 @@ class Agent:
                 self._relax()
                 heard = None
                 continue
+            self._heard = utterance.text
             try:
                 self._answer(act)
             except LearningError as error:
@@ -213,13 +256,22 @@ class Agent:
     # -- answering ----------------------------------------------------------------------
 
     def _answer(self, act: DialogAct) -> None:
-        if isinstance(act, BeginTask):
+        pending, self._pending = self._pending, None
+        if pending is not None and isinstance(act, Answer):
+            self._take_answer(pending, act)
+            return
+        if pending is not None:  # the teacher moved on: the question stays unanswered
+            self.learner.answer(pending.question, None)
+        if isinstance(act, Answer):
+            self.note("there was no question to answer")
+        elif isinstance(act, BeginTask):
             self.feedback_pending = False
             self.learner.begin(act.task, self.beliefs())
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
         elif isinstance(act, EndTask):
             self.learner.end(self.beliefs(), act.task)
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+            self._ask_about_contradiction(act.task)
         elif isinstance(act, DoTask):
             self._do_task(act.task)
         elif isinstance(act, CanYou):
@@ -240,7 +292,7 @@ class Agent:
             self.say(f"I don't see {act.referent.describe()}.")
             return
         before = self.beliefs()
-        if _unlit(self._act(PRIMITIVES[type(act)], button)):
+        if _unlit(self._act(PRIMITIVES[type(act)], button, led=True)):
             self.say(f"button {button} did not light")
         if self.learner.teaching is not None:
             action = Action(PRIMITIVES[type(act)], object_id(button))
@@ -271,13 +323,45 @@ class Agent:
         self.cue("nods", g.nod(self._model, self._qpos, "subtle"))
         self._answer(inner)
 
-    def _do_task(self, task: str) -> None:
+    # -- questions ----------------------------------------------------------------------
+
+    def _ask(self, task: str, question: Question, then_execute: bool) -> None:
+        """Ask the teacher, then wait for the answer looking at them, ears perked."""
+        self._log(Event(self._body.time, "leo", "question", question.text))
+        self.questions.append({"text": question.text, "answer": None})
+        self.make_eye_contact()
+        self.cue("perks ears", g.perk_ears(self._model, self._qpos))
+        self._pending = _Pending(task, question, then_execute)
+
+    def _take_answer(self, pending: _Pending, act: Answer) -> None:
+        self.questions[-1]["answer"] = self._heard
+        self.learner.answer(pending.question, Reply(act.agree, act.feature, act.matters, act.only))
+        self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+        if pending.then_execute:
+            self._do_task(pending.task)
+
+    def _ask_about_contradiction(self, task: str) -> None:
+        """After a lesson that no hypothesis explains together with the earlier ones."""
+        if self.learner.teaching is not None:
+            return
+        question = self.learner.question(task, self.beliefs(), len(self.questions))
+        if question is not None and question.kind == CONTRADICTION_QUERY:
+            self._ask(task, question, then_execute=False)
+
+    def _do_task(self, task: str, ask: bool = True) -> None:
         if not self.learner.knows(task):
             self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
             self.say(f"I don't know {task} yet.")
             return
         teaching = self.learner.teaching
+        if teaching is None and ask:
+            question = self.learner.question(task, self.beliefs(), len(self.questions))
+            if question is not None:
+                self._ask(task, question, then_execute=True)
+                return
         execution = self.learner.execute(task, self.beliefs())
+        if teaching is None:
+            self.confidence = execution.confidence
         self.note(f"{task}: [{execution.hypothesis.executable}] until "
                   f"{describe_goal(execution.hypothesis.describe())}, "
                   f"confidence {execution.confidence:.2f}")
@@ -292,7 +376,11 @@ class Agent:
             if button is not None:
                 unlit = button if _unlit(self._act(action.name, button)) else None
         for give_up in execution.gave_up:
-            self.say(f"I could not do it: {give_up.message}.")
+            if give_up.target is None:  # nothing here is what the task is about
+                self.cue("shakes head", g.shake(self._model, self._qpos))
+                self.say(f"I can't find it: {give_up.message}.")
+            else:
+                self.say(f"I could not do it: {give_up.message}.")
         if teaching is not None:
             self.learner.record_subtask(task)
             self.make_eye_contact()
@@ -316,9 +404,9 @@ class Agent:
 
     # -- acting -------------------------------------------------------------------------
 
-    def _act(self, action: str, button: int) -> ActionRecord | None:
-        """Perform a primitive on a button, looking at it (breaking eye contact); returns its
-        record, or None if it could not be planned."""
+    def _act(self, action: str, button: int, led: bool = False) -> ActionRecord | None:
+        """Perform a primitive on a button, looking at it (breaking eye contact); ``led``: the
+        teacher asked for it. Returns its record, or None if it could not be planned."""
         self.cue("breaks eye contact")
         self.cue("looks at object", self._look(button))
         color = self._body.world.buttons[button].color
@@ -330,14 +418,14 @@ class Agent:
             self.say(f"I cannot {action} button {button}: {error}")
             return None
         if action != "press":
-            self.actions.append(ActionRecord(action, button, color))
+            self.actions.append(ActionRecord(action, button, color, led=led))
             return self.actions[-1]
         touched = pressed_by_fingertip(log)
         if touched != [button]:
             self.note(f"the fingertip touched buttons {touched}, not only button {button}")
         events = self._body.world.presses[presses:]
         lit = any(e.button == button and not e.failed for e in events)
-        self.actions.append(ActionRecord(action, button, color, lit, tuple(touched)))
+        self.actions.append(ActionRecord(action, button, color, lit, tuple(touched), led))
         state = "ON" if self._body.world.is_on(button) else "OFF"
         self.note(f"button {button} is {state}" + ("" if lit else " (the press did not light)"))
         return self.actions[-1]

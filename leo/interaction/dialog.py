@@ -159,6 +159,17 @@ class Label:
     referent: Referent
 
 
+@dataclass(frozen=True)
+class Answer:
+    """An answer to one of Leo's questions: "yes" (``agree``), "no", "the colour matters"
+    (``feature``, ``matters``), "no, only the red ones" (``only``: a feature name and value)."""
+
+    agree: bool | None = None
+    feature: str | None = None
+    matters: bool | None = None
+    only: tuple[str, str] | None = None
+
+
 Request = Press | LookAt | PointAt | DoTask
 """What "Can you ...?" may ask about."""
 
@@ -172,6 +183,7 @@ class CanYou:
 
 DialogAct = (
     BeginTask | EndTask | DoTask | CanYou | NotQuite | Good | Press | LookAt | PointAt | Label
+    | Answer
 )
 """Every dialog act :func:`parse` can return."""
 
@@ -219,6 +231,8 @@ def phrase(act: DialogAct) -> str:
             return f"Point at {referent.describe()}"
         case Label(name, _):
             return f"This is button {name}"
+        case Answer(agree, feature, matters, only):
+            return _answer_words(agree, feature, matters, only)
     raise TypeError(f"not a dialog act: {act!r}")
 
 
@@ -272,6 +286,9 @@ def _act(words: list[str]) -> DialogAct:
         return CanYou(_request(rest[1:]))
     if _is_not_quite(words):
         return NotQuite()
+    answer = _answer(words)
+    if answer is not None:
+        return answer
     if tuple(words) in _GOOD:
         return Good()
     if head in ("press", "push"):
@@ -385,3 +402,73 @@ def _location_suffix(words: list[str]) -> tuple[list[str], str | None]:
                 raise _GrammarError(f"expected a place after {word!r}: {', '.join(LOCATIONS)}")
             return words[:index], _LOCATION_WORDS[place[0]]
     return words, None
+
+
+_YES = frozenset({"yes", "yeah", "yep", "yup", "sure", "correct", "exactly"})
+_NO = frozenset({"no", "nope", "nah"})
+_YES_TAILS = frozenset({(), ("please",), ("that", "too"), ("that", "one", "too"), ("too",),
+                        ("it", "does"), ("press", "it"), ("do", "it"), ("forget", "it")})
+_NO_TAILS = frozenset({(), ("thanks",), ("not", "that", "one"), ("it", "doesnt"),
+                       ("it", "does", "not"), ("dont",), ("keep", "it")})
+_FEATURE_NAMES = {"colour": "color", "color": "color", "place": "location",
+                  "location": "location", "position": "location", "side": "location",
+                  "label": "label", "name": "label"}
+_WORDS_OF_FEATURE = {"color": "colour", "location": "place", "label": "label"}
+
+
+def _answer(words: list[str]) -> Answer | None:
+    """ "yes", "yes, that too", "no", "no, only the red ones", "the colour matters", "the
+    colour doesn't matter" and close variants; None if the words are no answer."""
+    head, rest = words[0], tuple(words[1:])
+    agree = True if head in _YES else False if head in _NO else None
+    tail = rest if agree is not None else tuple(words)
+    if agree is not None and tail in (_YES_TAILS if agree else _NO_TAILS):
+        return Answer(agree=agree)
+    if tail == ("that", "too"):
+        return Answer(agree=True)
+    only = _only(list(tail))
+    if only is not None:
+        return Answer(agree=False if agree is None else agree, only=only)
+    feature = _feature_matters(list(tail))
+    if feature is not None:
+        return Answer(agree=agree, feature=feature[0], matters=feature[1])
+    return None
+
+
+def _only(words: list[str]) -> tuple[str, str] | None:
+    """ "only the red ones", "just the red buttons", "only red" -> ("color", "red")."""
+    if words[:1] not in (["only"], ["just"]):
+        return None
+    words = [w for w in words[1:] if w not in ("the", "ones", "one", "buttons", "button")]
+    if len(words) == 1 and words[0] in COLORS:
+        return ("color", words[0])
+    if len(words) == 1 and words[0] in _LOCATION_WORDS:
+        return ("location", _LOCATION_WORDS[words[0]])
+    return None
+
+
+def _feature_matters(words: list[str]) -> tuple[str, bool] | None:
+    """ "the colour matters", "colour does not matter", "the place doesn't matter"."""
+    if words[:1] == ["the"]:
+        words = words[1:]
+    if not words or words[0] not in _FEATURE_NAMES:
+        return None
+    feature, verb = _FEATURE_NAMES[words[0]], tuple(words[1:])
+    if verb in (("matters",), ("does", "matter"), ("is", "important")):
+        return feature, True
+    if verb in (("doesnt", "matter"), ("does", "not", "matter"), ("is", "not", "important"),
+                ("isnt", "important")):
+        return feature, False
+    return None
+
+
+def _answer_words(agree, feature, matters, only) -> str:
+    """Canonical words for an answer."""
+    words = [] if agree is None else ["yes" if agree else "no"]
+    if only is not None:
+        value = only[1]
+        words.append(f"only the {value} ones" if only[0] == "color" else f"only the {value} one")
+    elif feature is not None:
+        matter = "matters" if matters else "doesn't matter"
+        words.append(f"the {_WORDS_OF_FEATURE.get(feature, feature)} {matter}")
+    return ", ".join(words).capitalize()

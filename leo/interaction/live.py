@@ -85,7 +85,7 @@ class Turn:
     """``{"color", "state"}`` of every button after the call, in slot order."""
     beliefs: Beliefs
     question: str | None = None
-    """A question Leo is waiting on, if any (none yet: questions come with the learner issue)."""
+    """A question Leo is waiting on, if any: the teacher's next utterance is its answer."""
 
 
 @dataclass
@@ -218,10 +218,12 @@ class LiveSession:
             return Beliefs(name, None, None, [])
         posterior = self._learner.task(name).posterior()
         ranked = sorted(posterior.items(), key=lambda item: -item[1])[:top]
+        world = self.agent.beliefs() if self._world is not None else {}
         return Beliefs(
             task=name,
             best=self._learner.summary(name)["best_hypothesis"],
-            confidence=self._learner.best(name)[1],
+            confidence=self._learner.choose(name, world)[1] if world else
+            self._learner.best(name)[1],
             top=[(hypothesis.describe(), p) for hypothesis, p in ranked],
         )
 
@@ -307,11 +309,24 @@ class LiveSession:
         """Let a teacher speak until it has nothing more to say this trial."""
         trial = self._require_trial("teach")
         turns: list[Turn] = []
-        while (utterance := teacher.next_utterance(self._view(trial))) is not None:
+        while True:
+            utterance = teacher.next_utterance(self._view(trial))
+            if utterance is None and self.agent.question is None:
+                return turns
             if len(turns) == max_turns:
                 raise LiveSessionError("teacher", f"said more than {max_turns} things in a row")
-            turns.append(self.say(utterance.text, utterance.point, utterance.heard))
-        return turns
+            if utterance is None:  # no answer to Leo's question: it acts on its best guess
+                turns.append(self.pass_turn())
+            else:
+                turns.append(self.say(utterance.text, utterance.point, utterance.heard))
+
+    def pass_turn(self) -> Turn:
+        """The teacher says nothing: a question Leo waits on goes unanswered, and after a short
+        wait Leo acts on its best guess (without a question, nothing happens)."""
+        self._require_trial("pass_turn")
+        with self._turn() as start:
+            self.agent.silence()
+        return self._result(start)
 
     def end_trial(self) -> dict:
         """Close the open trial; returns its report entry."""
@@ -359,7 +374,9 @@ class LiveSession:
             self._busy += time.perf_counter() - start
 
     def _result(self, start: int) -> Turn:
-        return Turn(self._events[start:], self.buttons(), self.beliefs())
+        question = self.agent.question
+        return Turn(self._events[start:], self.buttons(), self.beliefs(),
+                    question.text if question is not None else None)
 
     def _callbacks(self, world: World) -> list[StepCallback]:
         callbacks = []
@@ -383,8 +400,9 @@ class LiveSession:
         return TeacherView(
             events=self._events[trial.first_event:],
             beliefs=self.world_beliefs(),
-            question=None,
+            question=self.agent.question.text if self.agent.question is not None else None,
             feedback_pending=self.agent.feedback_pending,
+            asked=self.agent.question,
         )
 
     def _name_task(self, trial: _Trial, text: str) -> None:
@@ -422,14 +440,16 @@ class LiveSession:
             "leo_actions": [action.to_json() for action in self.agent.actions],
             "goal_achieved": trial.goal.achieved(beliefs) if judged else None,
             "best_hypothesis": None,
-            "confidence": None,
+            "confidence": _rounded(self.agent.confidence),
+            "posterior_share": None,
+            "questions": list(self.agent.questions),
             "not_understood": list(self.agent.not_understood),
             "abandoned_lessons": abandoned,
             "top_hypotheses": [],
         }
         if trial.task is not None and self._learner.knows(trial.task):
             entry["best_hypothesis"] = self._learner.summary(trial.task)["best_hypothesis"]
-            entry["confidence"] = round(self._learner.best(trial.task)[1], 4)
+            entry["posterior_share"] = round(self._learner.best(trial.task)[1], 4)
             entry["top_hypotheses"] = [  # for `leo plot`: the posterior after each trial
                 {"hypothesis": hypothesis, "posterior": round(p, 4)}
                 for hypothesis, p in self.beliefs(trial.task).top
@@ -467,6 +487,10 @@ class LiveSession:
             shown = " & ".join(" ".join(b.values()) for b in beliefs if b) or "just do it"
             captions.hypothesis = f"{task}: {hypothesis.executable} until {shown}"
             captions.confidence = confidence
+
+
+def _rounded(value: float | None) -> float | None:
+    return None if value is None else round(value, 4)
 
 
 def _is_number(value: object) -> bool:

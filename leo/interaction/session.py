@@ -58,9 +58,11 @@ class Session:
                 trial.buttons, task=trial.task, goal=goal, fault_rate=trial.fault_rate,
                 fail_presses=trial.fail_presses, speech_failure_rate=trial.speech_failure_rate,
             )
-            self.live.teach(ScriptedTeacher(trial))
-            if trial.feedback == "auto" and goal is not None:
-                self.live.teach(AutoTeacher(goal))
+            auto = trial.feedback == "auto" and goal is not None
+            self.live.teach(ScriptedTeacher(trial, goal if auto else None))
+            if auto:
+                start = [button.state for button in trial.buttons]
+                self.live.teach(AutoTeacher(goal, start=start))
             self.live.end_trial()
         return self.report()
 

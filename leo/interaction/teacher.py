@@ -22,6 +22,7 @@ from leo.scenarios.format import GoalSpec, Trial, Utterance
 from leo.sim.world import World
 
 if TYPE_CHECKING:
+    from learning.question import Question
     from leo.interaction.agent import Event
 
 _REST_QUAT = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])  # arm hangs down
@@ -82,6 +83,9 @@ class TeacherView:
     """The question Leo is waiting on, if any."""
     feedback_pending: bool
     """Whether Leo executed a task and waits for "Good!" or "Not quite"."""
+    asked: Question | None = None
+    """The learner's question behind ``question`` (what it is about), for a teacher that
+    answers from a ground truth."""
 
 
 class Teacher(Protocol):
@@ -93,12 +97,21 @@ class Teacher(Protocol):
 
 
 class ScriptedTeacher:
-    """Says a trial's ``say`` list in order, whatever Leo does."""
+    """Says a trial's ``say`` list in order, whatever Leo does; a question of Leo's it answers
+    with the trial's next ``answers`` item, else from ``goal`` (the ground truth, for
+    ``feedback = "auto"``), else not at all (None: Leo waits, then acts on its best guess)."""
 
-    def __init__(self, trial: Trial) -> None:
+    def __init__(self, trial: Trial, goal: GoalSpec | None = None) -> None:
         self._lines = iter(trial.say)
+        self._answers = iter(trial.answers)
+        self._goal = goal
 
     def next_utterance(self, view: TeacherView) -> Utterance | None:
+        if view.question is not None:
+            answer = next(self._answers, None)
+            if answer is None and self._goal is not None and view.asked is not None:
+                answer = self._goal.answer(view.asked, view.beliefs)
+            return None if answer is None else Utterance(answer)
         return next(self._lines, None)
 
 
@@ -111,9 +124,14 @@ class AutoTeacher:
     button cannot loop forever.
     """
 
-    def __init__(self, goal: GoalSpec, max_asks: int = 3) -> None:
+    def __init__(
+        self, goal: GoalSpec, max_asks: int = 3, start: Sequence[str] | None = None
+    ) -> None:
         self.goal = goal
         self.max_asks = max_asks
+        self.start = tuple(start) if start is not None else None
+        """The buttons' states at the start of the trial: a button the goal is not about that
+        Leo changed is led back (None: not judged)."""
         self.led = False
         self._asks: dict[int, int] = {}
         self._started = False
@@ -121,15 +139,18 @@ class AutoTeacher:
 
     def next_utterance(self, view: TeacherView) -> Utterance | None:
         """What the teacher says next, judging the world as it is now."""
+        if view.question is not None and view.asked is not None:
+            return Utterance(self.goal.answer(view.asked, view.beliefs))
         if not self._started:
             self._started = True
             self._done = not view.feedback_pending
         return None if self._done else self._judge(view.beliefs)
 
     def _judge(self, beliefs: Sequence[dict[str, str]]) -> Utterance:
-        remaining = [
-            i for i in self.goal.remaining(beliefs) if self._asks.get(i, 0) < self.max_asks
-        ]
+        wrong = self.goal.remaining(beliefs)
+        if self.start is not None:
+            wrong += self.goal.changed_wrongly(beliefs, self.start)
+        remaining = [i for i in wrong if self._asks.get(i, 0) < self.max_asks]
         if not self.led and remaining:
             self.led = True
             return Utterance("Not quite")

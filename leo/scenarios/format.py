@@ -26,11 +26,13 @@ from os import PathLike
 from pathlib import Path
 from typing import Any, NoReturn
 
+from learning.question import CONTRADICTION_QUERY, FEATURE_QUERY, LABEL_QUERY, Question
 from leo.errors import LeoError
 from leo.interaction.dialog import (
     COLORS,
     LOCATIONS,
     TASK_NAME,
+    Answer,
     BeginTask,
     CanYou,
     DoTask,
@@ -51,7 +53,8 @@ GOAL_FEATURES: tuple[str, ...] = ("type", "color", "location", "label")
 OBJECT_TYPES: tuple[str, ...] = ("button",)
 
 _TOP_KEYS = ("name", "description", "seed", "goals", "trials", "fault_rate", "speech_failure_rate")
-_TRIAL_KEYS = ("buttons", "say", "feedback", "faults", "fault_rate", "speech_failure_rate")
+_TRIAL_KEYS = ("buttons", "say", "answers", "feedback", "faults", "fault_rate",
+               "speech_failure_rate")
 _GOAL_KEYS = ("where", "state")
 _FAULT_KEYS = ("fail_presses",)
 _UTTERANCE_KEYS = ("text", "point", "heard")
@@ -133,6 +136,43 @@ class GoalSpec:
         """Whether every object the goal is about is in its state."""
         return not self.remaining(beliefs)
 
+    def changed_wrongly(
+        self, beliefs: Sequence[Mapping[str, str]], start: Sequence[str]
+    ) -> list[int]:
+        """Indices of the objects the goal is not about whose state is no longer ``start``'s
+        (a button Leo should have left alone): the teacher leads Leo to undo them."""
+        return [
+            index
+            for index, belief in enumerate(beliefs)
+            if not self.matches(belief) and index < len(start)
+            and belief.get("state") != start[index]
+        ]
+
+    def answer(self, question: Question, beliefs: Sequence[Mapping[str, str]]) -> str:
+        """The ground truth's answer to one of Leo's questions, in words the dialog parses.
+
+        "Should I press X?": yes if X is one the goal is about and not yet in its state;
+        "Does the colour matter?": whether the goal names a colour; "Should I forget the
+        earlier example?": yes if the latest example ended as the goal wants; "Can you show
+        me?": yes (the teacher then leads).
+        """
+        if question.kind == LABEL_QUERY:
+            subject = question.subject
+            if self.matches(subject) and subject.get("state") != self.state:
+                return "Yes"
+            only = next((f for f in ("color", "location", "label") if f in self.where), None)
+            return f"No, only the {self.where[only]} ones" if only == "color" else "No"
+        if question.kind == FEATURE_QUERY:
+            matters = question.feature in self.where
+            words = {"color": "colour", "location": "place"}.get(question.feature,
+                                                                 question.feature)
+            return f"{'Yes' if matters else 'No'}, the {words} " + (
+                "matters" if matters else "doesn't matter")
+        if question.kind == CONTRADICTION_QUERY:
+            end = [dict(features) for _, features in question.world]
+            return "Yes" if self.achieved(end) else "No"
+        return "Yes"
+
 
 @dataclass(frozen=True)
 class Trial:
@@ -146,6 +186,8 @@ class Trial:
     index: int
     buttons: tuple[ButtonSpec, ...]
     say: tuple[Utterance, ...]
+    answers: tuple[str, ...] = ()
+    """The scripted teacher's answers to Leo's questions, in order."""
     feedback: str | None = None
     fail_presses: tuple[int, ...] = ()
     fault_rate: float = 0.0
@@ -359,6 +401,7 @@ class TomlChecker:
                 self.utterance(item, (*path, "say", number), len(buttons))
                 for number, item in enumerate(say)
             ),
+            answers=self.answers(trial.get("answers", []), (*path, "answers")),
             feedback=feedback,
             fail_presses=self.faults(trial.get("faults", {}), (*path, "faults")),
             fault_rate=self.rate(trial, path, "fault_rate", fault_rate),
@@ -403,6 +446,24 @@ class TomlChecker:
                 )
         heard = self.string(item, path, "heard", "") or None
         return Utterance(text=text, point=point, heard=heard)
+
+    def answers(self, answers: Any, path: FieldPath) -> tuple[str, ...]:
+        """``answers = ["yes", "no, only the red ones"]``: each an answer the dialog reads."""
+        if not isinstance(answers, list):
+            self.fail(path, f"expected a list of answers, got {_shown(answers)}")
+        checked = []
+        for number, answer in enumerate(answers):
+            if not isinstance(answer, str):
+                self.fail((*path, number), f"expected a string, got {_shown(answer)}")
+            try:
+                act = parse(answer)
+            except ParseError as error:
+                self.fail((*path, number), f"not an answer Leo understands: {error.reason}")
+            if not isinstance(act, Answer):
+                self.fail((*path, number), f"{answer!r} is not an answer (yes, no, 'the colour "
+                          "matters', 'no, only the red ones', ...)")
+            checked.append(answer)
+        return tuple(checked)
 
     def faults(self, faults: Any, path: FieldPath) -> tuple[int, ...]:
         """``faults = { fail_presses = [1, ...] }``: 1-based, distinct press indices."""

@@ -124,8 +124,9 @@ def test_teach_writes_the_report_with_the_stable_keys(
             "best_hypothesis", "confidence"} <= set(trial)
     assert trial["buttons_after"] == [{"color": "red", "state": "ON"},
                                       {"color": "green", "state": "ON"}]
-    assert trial["leo_actions"] == [
-        {"action": "press", "button": 0, "color": "red", "lit": True, "touched": [0]}]
+    assert trial["leo_actions"] == [  # the teacher asked for it: led
+        {"action": "press", "button": 0, "color": "red", "led": True, "lit": True,
+         "touched": [0]}]
     assert trial["goal_achieved"] is None
 
 
@@ -173,7 +174,8 @@ def test_learned_tasks_carry_over_between_sessions(tmp_path: Path) -> None:
                  "--report", str(report)]) == 0
     trial = json.loads(report.read_text())["trials"][0]
     assert trial["leo_actions"] == [
-        {"action": "press", "button": 0, "color": "red", "lit": True, "touched": [0]}]
+        {"action": "press", "button": 0, "color": "red", "led": False, "lit": True,
+         "touched": [0]}]
 
 
 def test_a_corrupt_task_file_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
@@ -267,8 +269,11 @@ def test_the_paper_learner_reproduces_the_2004_fig2_report(tmp_path: Path) -> No
                  "--report", str(report)]) == 0
     result = json.loads(report.read_text())
     assert [{"index": t["index"], "best_hypothesis": t["best_hypothesis"],
-             "confidence": t["confidence"]} for t in result["trials"]] == recorded["trials"]
+             "confidence": t["posterior_share"]} for t in result["trials"]] == recorded["trials"]
     assert result["tasks"] == recorded["tasks"]
+    # The confidence acted on: none in a lesson, the posterior share before each execution.
+    assert [t["confidence"] for t in result["trials"]] == [None, None, 0.1932, 0.2465]
+    assert all(t["questions"] == [] for t in result["trials"])
 
 
 def test_a_bad_learner_is_refused(capsys: pytest.CaptureFixture) -> None:

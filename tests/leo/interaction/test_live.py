@@ -6,6 +6,7 @@ import time
 
 import pytest
 
+from learning import TaskLearner
 from leo.cli import main
 from leo.interaction.live import MAX_TEXT, LiveSession, LiveSessionError, Turn
 from leo.scenarios.format import ButtonSpec, GoalSpec
@@ -27,9 +28,10 @@ def said(turn: Turn, kind: str) -> list[str]:
 
 def test_fig2_turn_by_turn_gives_the_report_of_leo_teach(tmp_path) -> None:
     path = tmp_path / "fig2.json"
-    assert main(["teach", "fig2-buttons-on", "--quiet", "--report", str(path)]) == 0
+    assert main(["teach", "fig2-buttons-on", "--quiet", "--learner", "paper",
+                 "--report", str(path)]) == 0
     scripted = json.loads(path.read_text())
-    live = LiveSession(seed=0, name="fig2-buttons-on")
+    live = LiveSession(seed=0, name="fig2-buttons-on", learner=TaskLearner(mode="paper"))
 
     # Trial 1: one press, a most specific hypothesis with a low confidence.
     turn = live.new_trial(buttons("red:OFF,green:ON"), goal=GOAL)
@@ -49,7 +51,7 @@ def test_fig2_turn_by_turn_gives_the_report_of_leo_teach(tmp_path) -> None:
     assert posteriors == sorted(posteriors, reverse=True) and sum(posteriors) <= 1.0
     assert first.top[0] == ({k: v for k, v in first.best.items()
                              if k not in ("coverage", "subtasks")}, first.confidence)
-    assert live.end_trial()["confidence"] == pytest.approx(0.1603, abs=1e-4)
+    assert live.end_trial()["posterior_share"] == pytest.approx(0.1603, abs=1e-4)
 
     # Trial 2: the teacher presses both; the goal generalises over colour and place.
     live.new_trial(buttons("red:OFF,green:OFF"), goal=GOAL)
@@ -76,7 +78,7 @@ def test_fig2_turn_by_turn_gives_the_report_of_leo_teach(tmp_path) -> None:
         report.pop(key)
         scripted.pop(key)
     assert report == scripted
-    assert [t["confidence"] for t in report["trials"]] == [0.1603, 0.1932, 0.2465, 0.2842]
+    assert [t["posterior_share"] for t in report["trials"]] == [0.1603, 0.1932, 0.2465, 0.2842]
 
 
 @pytest.fixture(scope="module")
@@ -161,7 +163,9 @@ def test_a_new_trial_ends_the_open_one_and_keeps_its_entry() -> None:
     assert turn.beliefs.task == "red-on"
     turn = live.say("Do red-on")
     assert said(turn, "action") == ["press button 0 (red)"]
-    assert "glances to teacher" in said(turn, "cue")  # one example: Leo is not confident
+    # One example, but green was left OFF: every hypothesis left presses red alone.
+    assert "glances to teacher" not in said(turn, "cue")
+    assert turn.beliefs.confidence > 0.99
     assert states(turn) == ["ON", "OFF", "OFF"] and live.trial_index == 2
 
 

@@ -76,19 +76,25 @@ def test_fig2_trial_4_completes_a_partly_done_state_and_retries_the_failed_press
     assert all(t["not_understood"] == [] for t in report("fig2-buttons-on")["trials"])
 
 
-def test_fig2_confidence_rises_with_each_example() -> None:
+def test_fig2_confidence_acted_on_rises_past_one_half() -> None:
+    """The confidence of what Leo does in trials 3 and 4 (none in the lessons): the mass of
+    the hypotheses that would do the same, no longer split between "every button" and
+    "every object"; so Leo does not glance at the teacher as if unsure."""
     trials = report("fig2-buttons-on")["trials"]
     confidence = [t["confidence"] for t in trials]
-    assert confidence == sorted(confidence)
+    assert confidence[:2] == [None, None]
+    assert 0.5 <= confidence[2] < confidence[3]
+    assert confidence[2] == pytest.approx(0.937, abs=1e-3)
+    assert all(t["questions"] == [] for t in trials)
+    assert "glances to teacher" not in {c["text"] for c in cues("fig2-buttons-on")}
     assert report("fig2-buttons-on")["tasks"]["buttons-on"]["examples"] == 4
 
 
 def test_fig2_transcript_holds_every_table_1_cue_at_a_sim_time() -> None:
     shown = {c["text"]: c["time"] for c in cues("fig2-buttons-on")}
     expected = {
-        "looks at object", "subtle nod", "perks ears", "glances to teacher",
-        "perks ears, leans forward", "nods", "performs", "makes eye contact",
-        "breaks eye contact",
+        "looks at object", "subtle nod", "perks ears", "perks ears, leans forward", "nods",
+        "performs", "makes eye contact", "breaks eye contact",
     }
     assert expected <= set(shown)
     assert all(name in CUES for name in shown)
@@ -264,3 +270,73 @@ def test_commitment_is_bounded_and_leo_says_when_it_gives_up() -> None:
     assert teacher[-3:] == ["Not quite", "Press this", "Good!"]  # the teacher helps out
     assert presses(trial)[3] == (1, True)
     assert states(trial["buttons_after"]) == ["ON", "ON"]
+
+
+# -- the default learner beyond the paper (issue 9) -------------------------------------------
+
+
+def trial_events(name: str, index: int) -> list[dict]:
+    """The transcript events of one trial (from its "trial" line to the next)."""
+    found, number = [], 0
+    for event in report(name)["transcript"]:
+        if event["kind"] == "trial":
+            number += 1
+        if number == index:
+            found.append(event)
+    return found
+
+
+def trial_cues(name: str, index: int) -> list[str]:
+    return [e["text"] for e in trial_events(name, index) if e["kind"] == "cue"]
+
+
+def test_two_colours_lesson_presses_those_two_only() -> None:
+    lesson, task = report("two-colours")["trials"]
+    assert [(a["button"], a["led"]) for a in lesson["leo_actions"]] == [(0, True), (1, True)]
+    assert lesson["best_hypothesis"]["goal"] == [{"color": "blue", "state": "ON"},
+                                                 {"color": "red", "state": "ON"}]
+    assert sorted((a["color"], a["lit"], a["led"]) for a in task["leo_actions"]) == [
+        ("blue", True, False), ("red", True, False)]
+    assert states(task["buttons_after"]) == ["OFF", "ON", "OFF", "ON"]
+    assert task["confidence"] > 0.95 and task["questions"] == []
+    assert "glances to teacher" not in trial_cues("two-colours", 2)
+
+
+def test_a_one_colour_task_in_a_new_layout_presses_that_colour_by_itself() -> None:
+    trial = report("new-layout")["trials"][1]
+    assert [(a["button"], a["color"], a["led"]) for a in trial["leo_actions"]] == [
+        (1, "red", False)]
+    assert trial["goal_achieved"] is True
+    assert trial["confidence"] == pytest.approx(0.330, abs=1e-3)  # tentative: it glances
+    assert "glances to teacher" in trial_cues("new-layout", 2)
+    assert trial["questions"] == [{"text": "Should I press the red button?", "answer": None}]
+    question = next(e for e in trial_events("new-layout", 2) if e["kind"] == "question")
+    assert question["who"] == "leo"
+    after = [e["text"] for e in trial_events("new-layout", 2) if e["time"] >= question["time"]]
+    assert after[1:3] == ["makes eye contact", "perks ears"]  # it waits looking, ears perked
+    assert "no answer: acting on my best guess" in after
+
+
+def test_after_one_ambiguous_example_leo_asks_and_needs_no_leading() -> None:
+    _, asked, alone = report("ask-first")["trials"]
+    assert asked["questions"] == [{"text": "Should I press the green button too?",
+                                   "answer": "Yes"}]
+    assert [(a["button"], a["led"]) for a in asked["leo_actions"]] == [
+        (0, False), (1, False), (2, False)]
+    assert asked["confidence"] == pytest.approx(0.932, abs=1e-3)
+    teacher = [e["text"] for e in trial_events("ask-first", 3) if e["who"] == "teacher"]
+    assert teacher == ["Do buttons-on", "Good!"]
+    assert alone["questions"] == [] and not any(a["led"] for a in alone["leo_actions"])
+    assert alone["goal_achieved"] is True
+
+
+def test_two_lessons_that_contradict_are_noticed_and_resolved() -> None:
+    result = report("contradiction")
+    question = result["trials"][1]["questions"]
+    assert question == [{"text": "That does not fit what you showed me before. Should I forget "
+                                 "the earlier example?", "answer": "No"}]
+    last = result["trials"][2]
+    assert [(a["color"], a["led"]) for a in last["leo_actions"]] == [("red", False)]
+    assert result["tasks"]["lights-on"]["examples"] == 1 + 1  # the lesson and the confirmed try
+    assert result["tasks"]["lights-on"]["best_hypothesis"]["goal"] == {
+        "type": "button", "color": "red", "state": "ON"}
