@@ -45,7 +45,7 @@ def test_scenarios_lists_every_builtin(capsys: pytest.CaptureFixture) -> None:
     assert main(["scenarios"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[0].startswith("fig2-buttons-on")
-    assert len(lines) == 9
+    assert len(lines) == 13
 
 
 def test_snapshot_writes_a_frame_of_the_asked_size(tmp_path: Path) -> None:
@@ -277,9 +277,7 @@ def test_the_paper_learner_reproduces_the_2004_fig2_report(tmp_path: Path) -> No
 
 
 def test_a_bad_learner_is_refused(capsys: pytest.CaptureFixture) -> None:
-    with pytest.raises(SystemExit) as exit_:
-        main(["teach", "--learner", "clever", "--quiet"])
-    assert exit_.value.code == 2
+    assert main(["teach", "--learner", "clever", "--quiet"]) == 2
     assert "'clever' is not one of default, paper" in capsys.readouterr().err
 
 

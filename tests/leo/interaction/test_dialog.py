@@ -6,6 +6,7 @@ from leo.errors import LeoError
 from leo.interaction.dialog import (
     COLORS,
     LOCATIONS,
+    Answer,
     BeginTask,
     CanYou,
     DoTask,
@@ -213,3 +214,35 @@ def test_recognizer_parses_what_it_hears():
 def test_recognizer_refuses_a_rate_outside_zero_one(rate):
     with pytest.raises(ValueError, match="failure_rate"):
         Recognizer(rate)
+
+
+@pytest.mark.parametrize(
+    ("text", "answer"),
+    [
+        ("yes", Answer(agree=True)),
+        ("Yes, that too", Answer(agree=True)),
+        ("yeah please", Answer(agree=True)),
+        ("that too", Answer(agree=True)),
+        ("no", Answer(agree=False)),
+        ("Nope, not that one", Answer(agree=False)),
+        ("No, only the red ones", Answer(agree=False, only=("color", "red"))),
+        ("only the blue buttons", Answer(agree=False, only=("color", "blue"))),
+        ("The colour matters", Answer(feature="color", matters=True)),
+        ("the color does matter", Answer(feature="color", matters=True)),
+        ("The colour doesn't matter", Answer(feature="color", matters=False)),
+        ("No, the place does not matter", Answer(agree=False, feature="location", matters=False)),
+    ],
+)
+def test_answers_to_leos_questions(text, answer):
+    assert parse(text) == answer
+    assert parse(phrase(answer)) == answer
+
+
+@pytest.mark.parametrize("text", ["yes maybe", "only the big ones", "the colour is blue"])
+def test_an_answer_that_does_not_parse_gets_a_parse_error(text):
+    with pytest.raises(ParseError):
+        parse(text)
+
+
+def test_no_not_quite_is_still_feedback_not_an_answer():
+    assert parse("No, not quite") == NotQuite()

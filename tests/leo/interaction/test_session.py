@@ -6,6 +6,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 
+from learning import TaskLearner
 from leo.interaction.agent import CUES
 from leo.interaction.session import Session
 from leo.scenarios.format import builtin_names, load_scenario, parse_scenario
@@ -45,7 +46,8 @@ def test_fig2_trial_1_chooses_the_most_specific_hypothesis() -> None:
     assert trial["best_hypothesis"]["executable"] == "press"
     assert trial["best_hypothesis"]["goal"] == {
         "type": "button", "color": "red", "location": "left", "state": "ON"}
-    assert trial["confidence"] < 0.5
+    assert trial["confidence"] is None  # a lesson: Leo did not act on a hypothesis
+    assert trial["posterior_share"] < 0.5
 
 
 def test_fig2_trial_2_resolves_the_ambiguity() -> None:
@@ -210,8 +212,10 @@ def test_can_you_shakes_for_an_unknown_task_then_performs() -> None:
 
 
 def test_refinement_after_not_quite_generalises() -> None:
-    result = report("refinement")
-    teacher = spoken("refinement", "teacher")
+    """The paper's learner acts on "the red button ON" and is refined; the default learner
+    asks instead (ask-first)."""
+    result = Session(load_scenario("refinement"), learner=TaskLearner(mode="paper")).run()
+    teacher = [e["text"] for e in result["transcript"] if e["who"] == "teacher"]
     assert "Not quite" in teacher
     led = teacher[teacher.index("Not quite") + 1:]
     assert led[0] == "Press this"

@@ -70,3 +70,36 @@ def test_the_teacher_looks_at_what_it_points_to_and_back_at_leo() -> None:
     assert facing(data.site("button2_cap_top").xpos) < 1.0
     teacher.rest()
     assert facing(data.site("head_gaze").xpos) < 1.0
+
+
+def test_the_teacher_leads_leo_to_undo_a_button_it_should_have_left_alone() -> None:
+    reds = GoalSpec(where={"color": "red"}, state="ON")
+    teacher = AutoTeacher(reds, start=["OFF", "OFF"])
+    beliefs = [{"type": "button", "color": "red", "state": "ON"},
+               {"type": "button", "color": "green", "state": "ON"}]
+    view = TeacherView(events=[], beliefs=beliefs, question=None, feedback_pending=True)
+    assert teacher.next_utterance(view).text == "Not quite"
+    line = teacher.next_utterance(view)
+    assert (line.text, line.point) == ("Press this", 1)
+
+
+def test_teachers_answer_leos_questions() -> None:
+    from learning.question import Question
+
+    world = (("button0", frozenset({("type", "button"), ("color", "green"), ("state", "OFF")})),)
+    question = Question("t", "label", "Should I press the green button?", (), "press", "button0",
+                        world=world)
+    view = TeacherView(events=[], beliefs=[], question=question.text, feedback_pending=False,
+                       asked=question)
+    trial = parse_scenario(
+        'name = "s"\n[[trials]]\nbuttons = ["green:OFF", "red:ON"]\nsay = ["Do x"]\n'
+        'answers = ["No, only the red ones"]\n'
+    ).trials[0]
+    scripted = ScriptedTeacher(trial, GOAL)
+    assert scripted.next_utterance(view).text == "No, only the red ones"  # the script first
+    assert scripted.next_utterance(view).text == "Yes"  # then the ground truth
+    assert ScriptedTeacher(trial).next_utterance(view).text == "No, only the red ones"
+    silent = ScriptedTeacher(trial)
+    silent.next_utterance(view)
+    assert silent.next_utterance(view) is None  # nobody answers: Leo acts on its best guess
+    assert AutoTeacher(GOAL).next_utterance(view).text == "Yes"

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from leo.errors import LeoError
-from leo.interaction.dialog import BeginTask, ParseError, parse
+from leo.interaction.dialog import Answer, BeginTask, ParseError, parse
 from leo.scenarios.format import (
     DEFAULT_SCENARIO,
     ButtonSpec,
@@ -29,6 +29,10 @@ BUILTINS = {
     "narrow-goal",
     "can-you",
     "refinement",
+    "two-colours",
+    "new-layout",
+    "ask-first",
+    "contradiction",
 }
 
 # Line numbers of this text are referred to by the bad-file cases below.
@@ -113,6 +117,39 @@ def test_builtins_show_what_they_are_about():
     narrow = load_scenario("narrow-goal")
     assert narrow.goals["reds-on"].where == {"color": "red"}
     assert "green" in [b.color for b in narrow.trials[-1].buttons]
+
+
+def test_answers_are_kept_in_order():
+    trial = parse_scenario(GOOD.replace('feedback = "auto"', 'feedback = "auto"\n'
+                                        'answers = ["Yes", "No, only the red ones"]')).trials[1]
+    assert trial.answers == ("Yes", "No, only the red ones")
+    assert load_scenario("contradiction").trials[1].answers == ("No",)
+
+
+def test_the_ground_truth_answers_leos_questions():
+    from learning.question import Question
+
+    world = (("b0", frozenset({("type", "button"), ("color", "red"), ("state", "OFF")})),
+             ("b1", frozenset({("type", "button"), ("color", "green"), ("state", "OFF")})),
+             ("b2", frozenset({("type", "button"), ("color", "red"), ("state", "ON")})))
+    reds = GoalSpec(where={"color": "red"}, state="ON")
+
+    def label(target):
+        return Question("t", "label", "?", (), "press", target, world=world)
+
+    assert reds.answer(label("b0"), []) == "Yes"
+    assert reds.answer(label("b1"), []) == "No, only the red ones"
+    assert reds.answer(label("b2"), []) == "No, only the red ones"  # it is ON already
+    assert GoalSpec(where={"type": "button"}, state="ON").answer(label("b1"), []) == "Yes"
+    colour = Question("t", "feature", "Does the colour matter?", (), feature="color")
+    assert reds.answer(colour, []) == "Yes, the colour matters"
+    place = Question("t", "feature", "Does the place matter?", (), feature="location")
+    assert reds.answer(place, []) == "No, the place doesn't matter"
+    for question in (label("b0"), label("b1"), colour, place):
+        assert isinstance(parse(reds.answer(question, [])), Answer)
+    assert reds.changed_wrongly(
+        [{"color": "red", "state": "ON"}, {"color": "green", "state": "ON"}], ["OFF", "OFF"]
+    ) == [1]
 
 
 def test_load_by_path_and_by_name(tmp_path):
@@ -202,6 +239,11 @@ def test_goal_spec_judges_the_world():
         ("seed = 1", "seed = 1\nfault_rate = 2", 3, "fault_rate", "probability from 0 to 1"),
         ('  "Do buttons-on",', "  42,", 15, "trials[1].say[0]", "expected a table"),
         ('say = ["Let', 'sey = ["Let', 10, "trials[0].sey", "unknown key 'sey'"),
+        ('feedback = "auto"', 'answers = ["maybe"]', 18, "trials[1].answers[0]",
+         "not an answer Leo understands"),
+        ('feedback = "auto"', 'answers = ["Good!"]', 18, "trials[1].answers[0]",
+         "'Good!' is not an answer"),
+        ('feedback = "auto"', 'answers = "yes"', 18, "trials[1].answers", "expected a list"),
     ],
 )
 def test_bad_files_are_refused_with_file_line_field_and_reason(
