@@ -59,11 +59,16 @@ class Choice:
         return self.confidence < TENTATIVE_BELOW
 
 
-def _key(example: Example) -> tuple:
-    def frozen(world: World) -> frozenset:
-        return frozenset((i, features(b)) for i, b in world.items())
+_CACHED = 8
+"""How many worlds' atoms a task keeps until its evidence changes."""
 
-    return frozen(example.start), frozen(example.end), example.steps
+
+def _frozen(world: World) -> frozenset:
+    return frozenset((i, features(b)) for i, b in world.items())
+
+
+def _key(example: Example) -> tuple:
+    return _frozen(example.start), _frozen(example.end), example.steps
 
 
 @dataclass
@@ -74,7 +79,8 @@ class EvidenceTask:
     history: list[Example] = field(default_factory=list)
     answers: list[Answer] = field(default_factory=list)
     asked: list[tuple] = field(default_factory=list)
-    _cache: list[Atom] | None = field(default=None, init=False, repr=False, compare=False)
+    _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _evidence: tuple | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def examples(self) -> int:
@@ -84,13 +90,13 @@ class EvidenceTask:
     def add_example(self, example: Example) -> None:
         """One more example (taught, or a confirmed or refined attempt)."""
         self.history.append(example)
-        self._cache = None
+        self._forget_sums()
 
     def add_answer(self, answer: Answer, asked: tuple) -> None:
         """The teacher's answer to the question ``asked`` (its key), as evidence."""
         self.answers.append(answer)
         self.note_asked(asked)
-        self._cache = None
+        self._forget_sums()
 
     def note_asked(self, asked: tuple) -> None:
         """Remember a question, answered or not, so it is not asked again."""
@@ -100,14 +106,38 @@ class EvidenceTask:
     def forget(self, keep: list[int]) -> None:
         """Keep only the examples at these positions (after a contradiction is resolved)."""
         self.history = [self.history[i] for i in keep]
-        self._cache = None
+        self._forget_sums()
+
+    def _forget_sums(self) -> None:
+        self._cache = {}
+        self._evidence = None
 
     # -- the space ----------------------------------------------------------------------
 
     def atoms(self, world: World | None = None) -> list[Atom]:
         """Every atom of the hypothesis space, with its behaviour in ``world`` if given."""
-        if world is None and self._cache is not None:
-            return self._cache
+        key = None if world is None else _frozen(world)
+        if key in self._cache:
+            return self._cache[key]
+        general, literals, fallback, base, largest = self._prepared()
+        n = self.examples
+        atoms = []
+        for action in sorted({e.action for e in general}):
+            atoms += general_atoms(action, general, self.answers, n, base, largest, world)
+        for hypothesis in fallback:
+            atoms.append(literal_atom(hypothesis, literals[hypothesis], self.answers, n, base,
+                                      largest, world))
+        if len(self._cache) >= _CACHED:
+            self._cache.clear()
+        self._cache[key] = atoms
+        return atoms
+
+    def _prepared(self) -> tuple:
+        """What the examples say, whatever the world: the generalizable examples (identical
+        ones counted once), the literal hypotheses, and the prior's base and largest
+        specificity. Kept until the evidence changes."""
+        if self._evidence is not None:
+            return self._evidence
         if not self.history:
             raise ValueError(f"task {self.name!r} has no examples yet")
         groups: Counter = Counter()
@@ -133,21 +163,13 @@ class EvidenceTask:
             general.append(evidence)
             if not _survives(evidence):
                 fallback.append(own)
-        n = self.examples
-        base = 1.0 + 1.0 / n
+        fallback = list(dict.fromkeys(fallback))
         largest = max(
             [specificity(e.criteria | e.expectation) for e in general]
             + [literal_specificity(h) for h in fallback]
         ) or 1.0
-        atoms = []
-        for action in sorted({e.action for e in general}):
-            atoms += general_atoms(action, general, self.answers, n, base, largest, world)
-        for hypothesis in dict.fromkeys(fallback):
-            atoms.append(literal_atom(hypothesis, literals[hypothesis], self.answers, n, base,
-                                      largest, world))
-        if world is None:
-            self._cache = atoms
-        return atoms
+        self._evidence = (general, literals, fallback, 1.0 + 1.0 / self.examples, largest)
+        return self._evidence
 
     def best(self) -> tuple[Hypothesis, float]:
         """The most probable hypothesis and its posterior share."""
