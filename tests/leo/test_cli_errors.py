@@ -314,7 +314,7 @@ def test_6_numbers_out_of_range_exit_2_and_the_help_states_the_ranges(
 
 
 def _tasks_file(path: Path, change) -> None:
-    learner = TaskLearner()
+    learner = TaskLearner(mode="paper")
     world = {"b0": {"type": "button", "color": "red", "state": "OFF"}}
     learner.begin("red-look", world)
     learner.end(world)
@@ -344,7 +344,8 @@ def test_7_a_bad_tasks_file_is_refused_with_the_json_path_before_the_run(
 ) -> None:
     tasks = tmp_path / "tasks.json"
     _tasks_file(tasks, change)
-    err = refused(["teach", str(scenario), "--tasks", str(tasks)], tmp_path, capsys)
+    err = refused(["teach", str(scenario), "--tasks", str(tasks), "--learner", "paper"],
+                  tmp_path, capsys)
     assert f"{tasks}: {message}" in err
 
 
@@ -369,7 +370,7 @@ def test_8_a_lesson_left_open_is_dropped_at_the_trial_end_and_said(open_lessons)
     assert "I stop learning green-on: nobody said it was done, so I keep nothing of it." in said
     assert not any("already teaching" in text for text in said)
     assert [t["name"] for t in tasks["tasks"]] == ["red-on"]
-    assert tasks["tasks"][0]["examples"] == 1
+    assert len(tasks["tasks"][0]["history"]) == 1  # the default learner keeps its examples
 
 
 def test_9_a_goal_that_selects_nothing_is_not_judged_but_warned(open_lessons) -> None:
