@@ -47,7 +47,7 @@ def test_the_tasks_file_example_is_a_valid_task_file(tmp_path: Path) -> None:
     example = re.search(r"```json\n(.*?)```", page, re.S).group(1)
     path = tmp_path / "tasks.json"
     path.write_text(example)
-    learner = TaskLearner.load(path, primitives={"press", "look", "point"})
+    learner = TaskLearner.load(path, primitives={"press", "look", "point"}, mode="paper")
     assert learner.knows("red-on") and learner.task("red-on").examples == 1
     assert learner.best("red-on")[0].describe()["goal"] == {
         "color": "red", "state": "ON", "type": "button"}
