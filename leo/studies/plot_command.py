@@ -72,10 +72,12 @@ def plot_report(report: dict, task: str, out: Path) -> Path:
     trials = report["trials"]
     figure, (left, right) = plt.subplots(1, 2, figsize=(13, 5),
                                          gridspec_kw={"width_ratios": [1, 1.6]})
-    tasks = sorted({t["task"] for t in trials if t["task"] and t["confidence"] is not None})
+    after = [_after(t) for t in trials]
+    tasks = sorted({t["task"] for t, a in zip(trials, after, strict=True)
+                    if t["task"] and a is not None})
     for number, name in enumerate(tasks):
-        points = [(t["index"], t["confidence"]) for t in trials
-                  if t["task"] == name and t["confidence"] is not None]
+        points = [(t["index"], a) for t, a in zip(trials, after, strict=True)
+                  if t["task"] == name and a is not None]
         xs, ys = zip(*points, strict=True)
         left.plot(xs, ys, marker="o", label=name, color=f"C{number % 10}")
     left.axhline(0.5, color="grey", linestyle="--", linewidth=1)
@@ -90,6 +92,13 @@ def plot_report(report: dict, task: str, out: Path) -> Path:
     figure.savefig(out, dpi=110, format="png")
     plt.close(figure)
     return out
+
+
+def _after(trial: dict) -> float | None:
+    """The confidence in the trial's task after it: its best hypothesis's posterior share
+    (``confidence`` is what Leo acted on during the trial, none in a lesson; reports from
+    before the learner work have only ``confidence``)."""
+    return trial.get("posterior_share", trial["confidence"])
 
 
 def _posterior_map(axes: plt.Axes, trials: list[dict], task: str) -> None:

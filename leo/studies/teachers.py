@@ -246,7 +246,7 @@ class Strategy(ABC):
             buttons=",".join(f"{b['color']}:{b['state']}" for b in entry["buttons_before"]),
             turns=observer.turns, unaided=observer.unaided, leading_presses=observer.presses,
             questions=observer.questions, answers=observer.answers,
-            confidence=entry["confidence"],
+            confidence=entry["posterior_share"],  # in the task after the trial
             examples=live.learner.task(entry["task"]).examples if knows else None,
             sim_time_s=round(live.time, 3),
         )

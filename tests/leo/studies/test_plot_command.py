@@ -16,7 +16,7 @@ def test_a_report_is_plotted(tmp_path, capsys) -> None:
     assert top and top[0]["hypothesis"]["kind"] == "just-do-it"
     posteriors = [entry["posterior"] for entry in top]
     assert posteriors == sorted(posteriors, reverse=True) and sum(posteriors) <= 1.0 + 1e-6
-    assert posteriors[0] == trials[0]["confidence"]
+    assert posteriors[0] == trials[0]["posterior_share"]
     out = tmp_path / "plots" / "beliefs.png"
     assert main(["plot", str(report), "--out", str(out)]) == 0
     image = np.asarray(Image.open(out).convert("L"), dtype=float)
