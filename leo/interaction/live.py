@@ -218,12 +218,10 @@ class LiveSession:
             return Beliefs(name, None, None, [])
         posterior = self._learner.task(name).posterior()
         ranked = sorted(posterior.items(), key=lambda item: -item[1])[:top]
-        world = self.agent.beliefs() if self._world is not None else {}
         return Beliefs(
             task=name,
             best=self._learner.summary(name)["best_hypothesis"],
-            confidence=self._learner.choose(name, world)[1] if world else
-            self._learner.best(name)[1],
+            confidence=self._learner.best(name)[1],
             top=[(hypothesis.describe(), p) for hypothesis, p in ranked],
         )
 

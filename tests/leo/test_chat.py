@@ -45,7 +45,8 @@ def say(child: pexpect.spawn, line: str) -> str:
 
 
 def examples(path: Path) -> dict[str, int]:
-    return {t["name"]: t["examples"] for t in json.loads(path.read_text())["tasks"]}
+    tasks = json.loads(path.read_text())["tasks"]  # a default-learner task keeps its examples
+    return {t["name"]: t.get("examples", len(t.get("history", []))) for t in tasks}
 
 
 def test_teach_in_two_examples_then_do_it_on_three_buttons_and_reload(tmp_path) -> None:
@@ -80,7 +81,7 @@ def test_teach_in_two_examples_then_do_it_on_three_buttons_and_reload(tmp_path) 
     assert examples(tasks) == {"buttons-on": 3}
 
     again = spawn("--tasks", str(tasks), "--buttons", "green:OFF,red:OFF,blue:ON")
-    assert "buttons-on: 3 examples, confidence 0.25" in again.before
+    assert "buttons-on: 3 examples, confidence 0.52" in again.before
     out = say(again, "Do buttons-on")
     assert "press button 0 (green)" in out and "press button 1 (red)" in out
     assert "press button 2" not in out  # blue is ON already

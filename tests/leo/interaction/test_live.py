@@ -165,7 +165,7 @@ def test_a_new_trial_ends_the_open_one_and_keeps_its_entry() -> None:
     assert said(turn, "action") == ["press button 0 (red)"]
     # One example, but green was left OFF: every hypothesis left presses red alone.
     assert "glances to teacher" not in said(turn, "cue")
-    assert turn.beliefs.confidence > 0.99
+    assert live.end_trial()["confidence"] > 0.99
     assert states(turn) == ["ON", "OFF", "OFF"] and live.trial_index == 2
 
 
