@@ -59,6 +59,9 @@ class Choice:
         return self.confidence < TENTATIVE_BELOW
 
 
+_LISTED = 24
+"""Up to how many CGB features (over all examples) :meth:`EvidenceTask.posterior` lists
+hypotheses with features of different names apart."""
 _CACHED = 8
 """How many worlds' atoms a task keeps until its evidence changes."""
 
@@ -178,9 +181,21 @@ class EvidenceTask:
         return top.best, top.best_weight / sum(a.mass for a in atoms)
 
     def posterior(self) -> dict[Hypothesis, float]:
-        """The posterior share of each atom's most specific member (the atoms' other members,
-        alike in everything the evidence shows, are left out)."""
-        atoms = self.atoms()
+        """The posterior share of each atom's most specific member, features of different
+        names kept apart (so that "red" and "left" are listed apart even where every red object
+        was on the left) when there are few enough features to list them."""
+        general, literals, fallback, base, largest = self._prepared()
+        names = frozenset(f[0] for e in general for f in e.criteria)
+        atoms = []
+        if sum(len(e.criteria) + len(e.expectation) for e in general) <= _LISTED:
+            for action in sorted({e.action for e in general}):
+                atoms += general_atoms(action, general, self.answers, self.examples, base,
+                                       largest, None, names)
+            for hypothesis in fallback:
+                atoms.append(literal_atom(hypothesis, literals[hypothesis], self.answers,
+                                          self.examples, base, largest, None))
+        else:
+            atoms = self.atoms()
         total = sum(a.mass for a in atoms)
         return {a.best: a.best_weight / total for a in atoms}
 

@@ -169,8 +169,10 @@ def general_atoms(
     base: float,
     largest: float,
     world: World | None,
+    names: frozenset[str] = frozenset(),
 ) -> list[Atom]:
-    """The atoms of the generalized hypotheses of one action."""
+    """The atoms of the generalized hypotheses of one action (``names``: feature names whose
+    features are kept in blocks of their own, e.g. to list hypotheses one by one)."""
     evidence = [e for e in evidence if e.action == action]
     labels = [a for a in answers if isinstance(a, LabelEvidence) and a.action == action]
     named = [a for a in answers if isinstance(a, FeatureEvidence)]
@@ -186,7 +188,7 @@ def general_atoms(
     for a in labels:
         subject_bits.append(1 << len(objects))
         objects.append(a.subject)
-    split = frozenset(a.name for a in named) | _splitting_names(evidence, world)
+    split = frozenset(a.name for a in named) | _splitting_names(evidence, world) | names
     r = base ** (1.0 / largest)
     c_blocks = _blocks({f for e in evidence for f in e.criteria}, objects,
                        [e.criteria for e in evidence], split)
