@@ -23,6 +23,7 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(VENV)/bin/leo bench --json out/bench.json
+	$(PY) -m leo.docs --bench out/bench.json
 
 urdf: $(STAMP)
 	$(PY) -m description.urdf

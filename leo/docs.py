@@ -4,10 +4,12 @@ fail when the checked-in copies differ).
 
     python -m leo.docs            # rewrite docs/cli.md, the README's transcript excerpt and
                                   # the leo chat session of docs/live-session.md
+    python -m leo.docs --bench out/bench.json   # the README's figures from `leo bench --json`
 """
 
 import argparse
 import dataclasses
+import json
 import re
 import sys
 from functools import partial
@@ -26,6 +28,8 @@ HELP_WIDTH = 100
 """Columns of the help text in the reference (argparse would take the terminal's)."""
 EXCERPT_INTRO = "A transcript reads like this (from `leo teach`):\n\n```\n"
 """The README's words just before the excerpt's code block."""
+BENCH_SPAN = re.compile(r"(<!-- bench: .*? -->\n)(.*?)(<!-- /bench -->)", re.S)
+"""The README's figures table, between its two markers."""
 
 
 class DocsError(Exception):
@@ -84,7 +88,46 @@ def _excerpt_span(readme: str) -> re.Match:
     return found
 
 
-def main() -> int:
+def bench_table(document: dict) -> str:
+    """`leo bench --json`'s rows as the README's markdown table, each beside its reference."""
+    lines = ["| what | median | p95 | reference, same run | ratio | goal |",
+             "|---|---|---|---|---|---|"]
+    for row in document["rows"]:
+        mark = "" if row["met"] is None else (" (met)" if row["met"] else " (missed)")
+        reference = row["reference"]
+        if row["reference_value"] is not None:
+            reference += f": {_number(row['reference_value'])}"
+        ratio = "" if row["ratio"] is None else f"{row['ratio']:.2f}"
+        lines.append(f"| {row['name']} | {_number(row['median'])} {row['unit']} | "
+                     f"{_number(row['p95'])} {row['unit']} | {reference} | {ratio} | "
+                     f"{row['goal']}{mark} |")
+    return "\n".join(lines) + "\n"
+
+
+def _number(value: float) -> str:
+    """Three significant digits, without an exponent."""
+    return f"{value:.0f}" if abs(value) >= 100 else f"{value:.3g}"
+
+
+def with_bench(readme: str, table: str) -> str:
+    """The README with its figures table replaced."""
+    found = BENCH_SPAN.search(readme)
+    if found is None:
+        raise DocsError("README.md: no <!-- bench: ... --> ... <!-- /bench --> markers")
+    return readme[: found.start(2)] + table + readme[found.end(2) :]
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = argparse.ArgumentParser(prog="python -m leo.docs", description=__doc__)
+    args.add_argument("--bench", type=Path, help="only rewrite the README's figures from this "
+                      "`leo bench --json` file")
+    bench = args.parse_args(argv).bench
+    if bench is not None:
+        table = bench_table(json.loads(bench.read_text(encoding="utf-8")))
+        README.write_text(with_bench(README.read_text(encoding="utf-8"), table),
+                          encoding="utf-8")
+        print(f"wrote {README.relative_to(ROOT)} (figures from {bench})")
+        return 0
     CLI_REFERENCE.write_text(cli_reference(), encoding="utf-8")
     print(f"wrote {CLI_REFERENCE.relative_to(ROOT)}")
     README.write_text(with_excerpt(README.read_text(encoding="utf-8"), transcript_excerpt()),

@@ -35,8 +35,7 @@ def test_replacing_the_excerpt_keeps_the_rest_of_the_readme() -> None:
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
 def test_pages_are_self_contained_and_their_links_resolve(page: Path) -> None:
     text = page.read_text(encoding="utf-8")
-    if page.parent.name == "docs":  # the README is the lead's to clean up
-        assert "../shared" not in text and "/work/" not in text
+    assert "../shared" not in text and "/work/" not in text
     for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text):
         if not re.match(r"[a-z]+://", target):
             assert (page.parent / target).exists(), f"{page.name}: broken link {target}"
