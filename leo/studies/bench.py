@@ -3,11 +3,13 @@ on Ray with two workers against the local pool of two, and the runner's own cost
 
 Each figure is a ratio of two runs of one small study (the built-in just-do-it lesson, scripted,
 eight seeds) measured in the same `leo bench`. Worker start-up is part of every run; a Ray
-instance is started before its run is timed, as a cluster would be running already.
+instance is started before its run is timed, as a cluster would be running already. Two
+workers can only be faster than one on idle cores: the row shows the machine's load average.
 """
 
 from __future__ import annotations
 
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -68,13 +70,15 @@ def study_rows() -> list[dict]:
             on_ray = _timed(folder, "ray", 2, ray_address="local")
         finally:
             ray.shutdown()
+    load = f"load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores"
     speedup = two["rate"] / one["rate"]
     versus = on_ray["rate"] / two["rate"]
     session = sum(one["cells"].values()) / len(one["cells"])
     overhead = _overhead(one)
     return [
         {"name": "study runner, 2 local workers, sessions/s", "median": two["rate"],
-         "p95": two["rate"], "unit": "1/s", "goal": "at least 1.7x", "met": speedup >= 1.7,
+         "p95": two["rate"], "unit": "1/s", "goal": f"at least 1.7x ({load})",
+         "met": speedup >= 1.7,
          "reference": "1 local worker (sessions/s)", "reference_value": one["rate"],
          "ratio": speedup},
         {"name": "study runner, Ray 2 workers, sessions/s", "median": on_ray["rate"],

@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from learning import TaskLearner
+from learning import TaskLearner, World
 from leo.scenarios.format import Scenario
 from leo.scenarios.generator import Truth
 from leo.studies import teachers
@@ -35,9 +35,19 @@ class TeacherStrategy:
     make: Callable[..., teachers.Strategy]
 
 
+class SilentLearner(TaskLearner):
+    """The default learner with its questions turned off (it never asks)."""
+
+    def question(self, name: str, world: World, asked: int = 0) -> None:
+        return None
+
+
 LEARNERS: dict[str, LearnerMode] = {
-    "default": LearnerMode("the learner beyond the paper (whole end state as evidence)", False,
-                           lambda questions: TaskLearner()),
+    "default": LearnerMode(
+        "ours: the whole end state as evidence, the confidence of what it would do here, "
+        "questions", True, lambda questions: TaskLearner() if questions else SilentLearner()),
+    "paper": LearnerMode("the 2004 algorithm as written (section IV), no questions", False,
+                         lambda questions: TaskLearner(mode="paper")),
 }
 """The learner modes by name."""
 
@@ -53,6 +63,9 @@ TEACHERS: dict[str, TeacherStrategy] = {
     "disambiguating": TeacherStrategy(
         "demonstrating, choosing each next table where Leo's hypotheses disagree", True,
         teachers.Disambiguating),
+    "noisy-answers": TeacherStrategy(
+        "demonstrating, each answer to Leo's questions wrong with probability 0.25", True,
+        lambda *args, **kwargs: teachers.Demonstrating(*args, answer_error=0.25, **kwargs)),
 }
 """The teacher strategies by name."""
 

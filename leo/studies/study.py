@@ -158,11 +158,12 @@ class Study:
 
     @property
     def cells(self) -> list[Cell]:
-        """Every cell: lessons x conditions x seeds, without the pairs that do not apply."""
+        """Every cell: lessons x conditions x seeds, without the pairs that do not apply; seed
+        by seed, so that a study stopped early has every lesson under every condition once."""
         return [
             Cell(self.name, lesson, condition, seed, self.turn_budget)
-            for lesson, condition, seed in itertools.product(
-                self.lessons, self.conditions, self.seeds)
+            for seed, lesson, condition in itertools.product(
+                self.seeds, self.lessons, self.conditions)
             if (lesson in self.judged or not TEACHERS[condition.teacher].needs_truth)
             and lesson.kind in self.applies.get(condition, _ALL_KINDS)
         ]

@@ -19,6 +19,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import ClassVar
 
+from learning.question import DEMONSTRATION_QUERY, FEATURE_QUERY, LABEL_QUERY, Question
 from leo.interaction.agent import Event
 from leo.interaction.dialog import ParseError, Press, parse
 from leo.interaction.live import LiveSession
@@ -75,7 +76,7 @@ def _is_press(utterance: Utterance) -> bool:
 class Observer:
     """A teacher that lets others speak in turn and watches: it counts their turns, the
     presses they ask for, Leo's questions and their answers, and judges Leo's own attempt at
-    ``truth`` in the view right after "Do <truth.task>"."""
+    ``truth`` once Leo has acted on "Do <truth.task>" (after the answers to its questions)."""
 
     def __init__(self, speakers: Sequence[Teacher], truth: Truth | None) -> None:
         self._speakers = deque(speakers)
@@ -89,7 +90,7 @@ class Observer:
         self._question: str | None = None
 
     def next_utterance(self, view: TeacherView) -> Utterance | None:
-        if self._judge_from is not None and self.truth is not None:
+        if self._judge_from is not None and self.truth is not None and view.question is None:
             done = pointed(view.events[self._judge_from:])
             self.unaided = self.truth.achieved(view.beliefs, done)
             self._judge_from = None
@@ -111,6 +112,59 @@ class Observer:
         asks_for_it = self.truth is not None and utterance.text == f"Do {self.truth.task}"
         if asks_for_it and self.unaided is None:
             self._judge_from = len(view.events)
+
+class Answers:
+    """How a teacher answers Leo's questions: truthfully from the ground truth, each answer
+    turned into its contrary with probability ``error_rate``; a question the truth cannot
+    answer (about a two-level task, say) is left unanswered (Leo then acts on its guess)."""
+
+    def __init__(self, truth: Truth, error_rate: float = 0.0,
+                 rng: random.Random | None = None) -> None:
+        self.truth = truth
+        self.error_rate = error_rate
+        self.rng = rng or random.Random(0)
+
+    def __call__(self, view: TeacherView) -> Utterance | None:
+        if view.asked is None:
+            return None
+        answer = truthful_answer(self.truth, view.asked, view.beliefs)
+        if answer is not None and self.error_rate and self.rng.random() < self.error_rate:
+            answer = contrary(answer)
+        return None if answer is None else Utterance(answer)
+
+
+def truthful_answer(truth: Truth, question: Question,
+                    beliefs: Sequence[dict[str, str]]) -> str | None:
+    """The ground truth's answer to a question about ``truth`` or one of its steps."""
+    node = next((n for n in (*truth.steps, truth) if n.task == question.task), None)
+    if node is None:
+        return None
+    if node.goal is not None:
+        return node.goal.answer(question, beliefs)
+    if node.point is None:
+        return None
+    if question.kind == LABEL_QUERY:
+        subject = question.subject or {}
+        return "Yes" if all(subject.get(k) == v for k, v in node.point.items()) else "No"
+    if question.kind == FEATURE_QUERY:
+        word = {"color": "colour", "location": "place"}.get(question.feature, question.feature)
+        if question.feature in node.point:
+            return f"Yes, the {word} matters"
+        return f"No, the {word} doesn't matter"
+    return "Yes" if question.kind == DEMONSTRATION_QUERY else None
+
+
+def contrary(answer: str) -> str:
+    """The opposite answer: yes for no, "the colour matters" for "doesn't matter"."""
+    if answer.endswith(" doesn't matter"):
+        return "Yes, " + answer.removeprefix("No, ").replace(" doesn't matter", " matters")
+    if answer.endswith(" matters"):
+        return "No, " + answer.removeprefix("Yes, ").replace(" matters", " doesn't matter")
+    return "No" if answer.startswith("Yes") else "Yes"
+
+
+def _silent(view: TeacherView) -> Utterance | None:
+    return None
 
 
 class Leader:
@@ -145,13 +199,17 @@ class Demonstration:
     """A trial that teaches a task: labels, "Let's learn X", the steps ("Do" each sub-task of
     a two-level task), leading through whatever is still wrong, then "X is done"."""
 
-    def __init__(self, truth: Truth, layout: Layout, order: Sequence[int] | None = None) -> None:
+    def __init__(self, truth: Truth, layout: Layout, order: Sequence[int] | None = None,
+                 answers: Answers | None = None) -> None:
         self.truth = truth
         self._script = deque([*labelling(layout), Utterance(f"Let's learn {truth.task}")])
         self._leader = Leader(truth, layout, order)
+        self._answers = answers or _silent
         self._done = False
 
     def next_utterance(self, view: TeacherView) -> Utterance | None:
+        if view.question is not None:
+            return self._answers(view)
         if self._script:
             return self._script.popleft()
         if self._done:
@@ -165,16 +223,20 @@ class Demonstration:
 
 class Request:
     """A trial that asks for a task ("Do X") and judges Leo's attempt by the truth: "Good!",
-    or "Not quite", leading through the rest (a new example) and "Good!"."""
+    or "Not quite", leading through the rest (a new example) and "Good!"; Leo's questions are
+    answered by ``answers`` (none: left unanswered)."""
 
-    def __init__(self, truth: Truth, layout: Layout) -> None:
+    def __init__(self, truth: Truth, layout: Layout, answers: Answers | None = None) -> None:
         self.truth = truth
         self._script = deque([*labelling(layout), Utterance(f"Do {truth.task}")])
         self._leader = Leader(truth, layout)
+        self._answers = answers or _silent
         self._state = "asking"
         self.attempted = False
 
     def next_utterance(self, view: TeacherView) -> Utterance | None:
+        if view.question is not None:
+            return self._answers(view)
         if self._script:
             return self._script.popleft()
         if self._state == "asking":
@@ -203,16 +265,19 @@ class Strategy(ABC):
         budget: Teacher turns the strategy may spend (it finishes the trial it is in).
         fault_rate: Probability that a press fails, in every trial (at least the script's).
         speech_failure_rate: Probability that an utterance is not recognised (likewise).
-        rng: The strategy's own random draws (tables, orders).
+        rng: The strategy's own random draws (tables, orders, wrong answers).
+        answer_error: Probability that an answer to one of Leo's questions is the contrary.
     """
 
     streak: ClassVar[int] = 1
     """Unaided successes in a row at the end that show mastery of the lesson's task."""
 
     def __init__(self, scenario: Scenario, truth: Truth | None, *, budget: int,
-                 fault_rate: float, speech_failure_rate: float, rng: random.Random) -> None:
+                 fault_rate: float, speech_failure_rate: float, rng: random.Random,
+                 answer_error: float = 0.0) -> None:
         self.scenario = scenario
         self.truth = truth
+        self.answers = None if truth is None else Answers(truth, answer_error, rng)
         self.budget = budget
         self.fault_rate = fault_rate
         self.speech_failure_rate = speech_failure_rate
@@ -261,7 +326,7 @@ class Scripted(Strategy):
     def teach(self, live: LiveSession) -> None:
         for trial in self.scenario.trials:
             goal = self.scenario.goal_of(trial)
-            speakers: list[Teacher] = [ScriptedTeacher(trial)]
+            speakers: list[Teacher] = [ScriptedTeacher(trial, goal)]
             if trial.feedback == "auto" and goal is not None:
                 speakers.append(AutoTeacher(goal))
             judge = self.truth if self.truth and trial.task == self.truth.task else None
@@ -291,11 +356,11 @@ class Demonstrating(Strategy):
         while run < streak and self._within_budget():
             layout = self.next_layout(live, truth)
             if demonstrate:
-                speaker = Demonstration(truth, layout, self.order(layout))
+                speaker = Demonstration(truth, layout, self.order(layout), self.answers)
                 self._run(live, "demonstration", truth, layout, speaker)
                 demonstrate = False
                 continue
-            request = Request(truth, layout)
+            request = Request(truth, layout, self.answers)
             record = self._run(live, "request", truth, layout, request)
             run = run + 1 if record.unaided else 0
             demonstrate = not request.attempted

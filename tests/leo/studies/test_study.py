@@ -56,7 +56,7 @@ def test_builtin_studies_load() -> None:
     paper = load_study("paper-vs-ours")
     generated = [lesson for lesson in paper.lessons if lesson.kind == "generated"]
     assert len(generated) >= 100 and len(paper.seeds) == 3
-    assert {c.learner for c in paper.conditions} >= {"default"}
+    assert {c.name.split("/")[0] for c in paper.conditions} == {"default+q", "default", "paper"}
 
 
 @pytest.mark.parametrize(
