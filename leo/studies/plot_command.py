@@ -1,9 +1,8 @@
 """`leo plot REPORT.json --out FILE.png [--task X]`: one session's learning, as a picture.
 
 Left, the confidence in each trial's task after the trial, its best hypothesis's posterior share
-(below 0.5 Leo acts tentatively); right,
-the posterior of the most probable hypotheses of one task after each trial (the transparency of
-the paper: what Leo believes, and how sure it is).
+(below 0.5 Leo acts tentatively); right, the posterior of the most probable hypotheses of one
+task after each trial (the transparency of the paper: what Leo believes, and how sure it is).
 """
 
 from __future__ import annotations

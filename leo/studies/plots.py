@@ -59,11 +59,14 @@ def _judged(rows: Iterable[dict]) -> list[dict]:
     return [row for row in rows if row["failure"] is None and row["mastered"] is not None]
 
 
-def summary_table(sessions: Sequence[dict]) -> str:
-    """One line per condition: sessions, failures, mastery rate, turns to mastery and more."""
-    header = (f"{'condition':<40} {'cells':>5} {'failed':>6} {'mastered':>16} "
-              f"{'turns to mastery':>22} {'examples':>8} {'questions':>9}")
-    lines = [header]
+SUMMARY_COLUMNS = ("condition", "cells", "failed", "mastered", "turns to mastery", "examples",
+                   "questions")
+"""The columns of the summary table (rates and means with their 95 % intervals)."""
+
+
+def summary_rows(sessions: Sequence[dict]) -> list[tuple[str, ...]]:
+    """One row per condition: sessions, failures, mastery rate, turns to mastery and more."""
+    found = []
     for (condition,), rows in _by(sessions, "condition").items():
         judged = _judged(rows)
         mastered = [row for row in judged if row["mastered"]]
@@ -72,11 +75,33 @@ def summary_table(sessions: Sequence[dict]) -> str:
         ran = [row for row in rows if row["failure"] is None]
         examples = mean_interval([row["examples"] or 0 for row in ran])
         asked = mean_interval([row["questions_asked"] or 0 for row in ran])
-        lines.append(
-            f"{condition:<40} {len(rows):>5} {len(rows) - len(ran):>6} "
-            f"{_rate(rate):>16} {_mean(turns):>22} "
-            f"{(examples or (0,))[0]:>8.2f} {(asked or (0,))[0]:>9.2f}")
-    return "\n".join(lines)
+        found.append((condition, str(len(rows)), str(len(rows) - len(ran)), _rate(rate),
+                      _mean(turns), f"{(examples or (0,))[0]:.2f}", f"{(asked or (0,))[0]:.2f}"))
+    return found
+
+
+def summary_table(sessions: Sequence[dict]) -> str:
+    """The summary rows as text, one line per condition."""
+    widths = (40, 5, 6, 16, 22, 8, 9)
+    lines = [(SUMMARY_COLUMNS, "header"), *((row, "") for row in summary_rows(sessions))]
+    return "\n".join(
+        " ".join(value.ljust(width) if number == 0 else value.rjust(width)
+                 for number, (value, width) in enumerate(zip(row, widths, strict=True)))
+        for row, _ in lines)
+
+
+def table_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
+    """The summary table as a picture."""
+    rows = summary_rows(sessions)
+    figure, axes = plt.subplots(figsize=(12, 0.45 * len(rows) + 1.0))
+    axes.axis("off")
+    table = axes.table(cellText=[list(row) for row in rows] or [["-"] * len(SUMMARY_COLUMNS)],
+                       colLabels=SUMMARY_COLUMNS, loc="center", cellLoc="center")
+    table.auto_set_font_size(False)
+    table.set_fontsize(9)
+    table.auto_set_column_width(list(range(len(SUMMARY_COLUMNS))))
+    table.scale(1, 1.4)
+    return _save(figure, out)
 
 
 def _rate(rate: tuple[float, float, float] | None) -> str:
@@ -179,5 +204,6 @@ PLOTS: dict[str, Callable[[Sequence[dict], Sequence[dict], Path], Path]] = {
     "turns-to-mastery.png": turns_plot,
     "mastery-vs-faults.png": mastery_plot,
     "confidence-per-trial.png": confidence_plot,
+    "summary.png": table_plot,
 }
 """The plots of a study by file name, each drawn from the session and trial rows."""

@@ -131,7 +131,7 @@ def test_plots_are_written_and_not_blank(quick, tmp_path) -> None:
     for name, plot in PLOTS.items():
         path = plot(sessions, trials, tmp_path / name)
         image = np.asarray(Image.open(path).convert("L"), dtype=float)
-        assert image.shape[0] >= 400 and image.shape[1] >= 600
+        assert image.shape[0] >= 200 and image.shape[1] >= 600
         assert path.stat().st_size > 10_000 and image.std() > 10
 
 
