@@ -68,6 +68,17 @@ class Dynamics:
         mass = np.triu(mass) + np.triu(mass, 1).T
         return mass if self._identity else mass[np.ix_(self._pin_of_mj, self._pin_of_mj)]
 
+    def bias_and_mass(self, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """At many states (rows): the torques rnea(q, qd, 0) (gravity and velocity terms) and
+        the inertia matrices, armature on the diagonal; for planning whole runs at once."""
+        model, data, p = self.model, self.data, self._mj_of_pin
+        zero = np.zeros(model.nv)
+        bias = np.array([pin.rnea(model, data, a, b, zero) for a, b in zip(q[:, p], qd[:, p],
+                                                                          strict=True)])
+        upper = np.array([pin.crba(model, data, a) for a in q[:, p]])  # upper triangles
+        mass = upper.reshape(len(upper), -1)[:, self._mass_order]
+        return (bias if self._identity else bias[:, self._pin_of_mj]), mass
+
     def linearize(
         self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -1,9 +1,13 @@
 """Execute a joint reference in a MuJoCo scene with the tracking controller, and log it.
 
-Every physics step: sample the reference at the sim time, tick the tracker, mj_step, then call
-the caller's `on_step` (the world's button latch lives outside control and is driven from
-there). The log holds what tests and the world need: joint and task errors over time, torques,
-Leo's contacts with the world and itself, and each button's plunger travel.
+By default a run steps in C (`mujoco.rollout`): the tracking feedback runs in Leo's motors as
+PD servos (`control.servo`) with every step's command computed before the run, and the caller's
+`on_step` (the world's button latch lives outside control and is driven from there; a video
+takes its frames there) is called after each chunk of at most `CHUNK_STEPS` steps and at every
+time `next_stop` asks for. With ``law="exact"`` (or ``"planned"``) the tracker's law runs in
+Python at every step and `on_step` sees every step. The log holds what tests and the world
+need: joint and task errors over time, torques, Leo's contacts with the world and itself, and
+each button's plunger travel.
 """
 
 import math
@@ -11,19 +15,33 @@ import re
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import mujoco
 import numpy as np
+from mujoco import rollout
 
 from control.dynamics import Dynamics
 from control.errors import ControlError
 from control.limits import N_JOINTS, joint_limits
-from control.tracking import Tracker
+from control.servo import Servo, ServoPlan
+from control.tracking import KNOT_STRIDE, Tracker
 from control.trajectory import JointTrajectory, Motion, Part, plan
 from description.scene import PLUNGER_TRAVEL, build_scene
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
-"""Called after every mj_step with the model and the data."""
+"""Called with the model and the data after every step (exact law) or chunk of steps (servo)."""
+
+NextStop = Callable[[], float]
+"""The next sim time (s) at which `on_step` must see the state, e.g. a video's next frame."""
+
+Law = Literal["servo", "exact", "planned"]
+"""How a run is tracked: servos in MuJoCo (in C), the exact law or the planned law (Python)."""
+
+CHUNK_STEPS = KNOT_STRIDE
+"""Most steps a servo run takes between two calls of `on_step` (20 ms of sim)."""
+
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 START_TOLERANCE = math.radians(3.0)
 """Largest gap (rad) allowed between the reference's start and Leo's joint positions."""
@@ -125,11 +143,12 @@ class Runner:
         model: The scene (or Leo alone).
         tracker: The controller; by default a `Tracker` with default gains on `dynamics`.
         dynamics: Leo's dynamics for the default tracker (built from the model if omitted).
-        planned: Compute the reference and the law linearised about it before each run and
-            apply it at each step (`Tracker.plan`: 0.14 of an mj_step per step, but Pinocchio
-            linearisations every `KNOT_STRIDE` steps before the run); by default the exact law
-            through Pinocchio at every step (`Tracker.tick`), which costs less over a teaching
-            session's many short gestures (measured by `leo bench`).
+        law: "servo" (default): PD servos in MuJoCo's motors, every step's command planned
+            before the run, stepped in C with the tracker's gains and dynamics (`Servo`);
+            contacts are then logged at the end of each chunk of steps. "exact": the tracker's
+            law through Pinocchio at every step in Python (`Tracker.tick`; what a tracker that
+            senses with delay or noise needs). "planned": the law linearised about the
+            reference before the run, applied in Python at every step (`Tracker.plan`).
     """
 
     def __init__(
@@ -137,11 +156,14 @@ class Runner:
         model: mujoco.MjModel,
         tracker: Tracker | None = None,
         dynamics: Dynamics | None = None,
-        planned: bool = False,
+        law: Law = "servo",
     ) -> None:
+        if law not in ("servo", "exact", "planned"):
+            raise RunError(f"law must be 'servo', 'exact' or 'planned', got {law!r}")
         self.model = model
-        self.planned = planned
+        self.law = law
         self.tracker = tracker or Tracker(model, dynamics or Dynamics(model))
+        self.servo = Servo(model, self.tracker) if law == "servo" else None
         self.joint_names = joint_limits(model).names
         leo = model.body("base").id
         self._is_leo_geom = model.body_rootid[model.geom_bodyid] == leo
@@ -154,6 +176,8 @@ class Runner:
         self._plunger_qpos = np.array([model.jnt_qposadr[j] for _, j in plungers], dtype=int)
         self._scratch = mujoco.MjData(model)
         self._force = np.zeros(6)
+        self._rollout = rollout.Rollout(nthread=0)
+        self._no_sensors = np.empty((1, CHUNK_STEPS, model.nsensordata))
 
     def run(
         self,
@@ -163,6 +187,7 @@ class Runner:
         settle: float = 0.0,
         on_step: StepCallback | None = None,
         sites: Sequence[str] = (),
+        next_stop: NextStop | None = None,
     ) -> RunLog:
         """Execute a reference from the current sim time, then hold its end for `settle` s.
 
@@ -175,7 +200,7 @@ class Runner:
             reference = Motion(data.qpos[:N_JOINTS], [Part(reference)])
         self._check_start(data, reference)
         steps = math.ceil((reference.duration + settle) / self.model.opt.timestep - 1e-9)
-        return self._execute(data, reference, steps, on_step, tuple(sites))
+        return self._execute(data, reference, steps, on_step, tuple(sites), next_stop)
 
     def hold(
         self,
@@ -185,12 +210,13 @@ class Runner:
         q: np.ndarray | None = None,
         on_step: StepCallback | None = None,
         sites: Sequence[str] = (),
+        next_stop: NextStop | None = None,
     ) -> RunLog:
         """Hold Leo at q (its current joint positions by default) for `duration` s."""
         target = data.qpos[:N_JOINTS].copy() if q is None else np.asarray(q, dtype=float)
         motion = Motion(target, [])
         steps = math.ceil(duration / self.model.opt.timestep - 1e-9)
-        return self._execute(data, motion, steps, on_step, tuple(sites))
+        return self._execute(data, motion, steps, on_step, tuple(sites), next_stop)
 
     def _check_start(self, data: mujoco.MjData, reference: Reference) -> None:
         gap = np.abs(reference.sample(0.0)[0] - data.qpos[:N_JOINTS])
@@ -208,8 +234,11 @@ class Runner:
         steps: int,
         on_step: StepCallback | None,
         sites: tuple[str, ...],
+        next_stop: NextStop | None,
     ) -> RunLog:
-        if self.planned:
+        if self.law == "servo":
+            return self._execute_servo(data, reference, steps, on_step, sites, next_stop)
+        if self.law == "planned":
             return self._execute_planned(data, reference, steps, on_step, sites)
         model, tracker = self.model, self.tracker
         site_ids = [model.site(s).id for s in sites]
@@ -223,6 +252,79 @@ class Runner:
             log.record(k, data, self._plunger_qpos)
             self._step(data, k, log, site_ids, contacts, on_step)
         return log.finish(self.joint_names, sites, self.buttons, contacts)
+
+    def _execute_servo(
+        self,
+        data: mujoco.MjData,
+        reference: Reference,
+        steps: int,
+        on_step: StepCallback | None,
+        sites: tuple[str, ...],
+        next_stop: NextStop | None,
+    ) -> RunLog:
+        """Every step's command planned before the run; the steps in C, a chunk at a time."""
+        assert self.servo is not None
+        model = self.model
+        log = _Buffers(steps, len(sites), len(self.buttons))
+        log.q_ref, log.qd_ref, log.qdd_ref = reference.sample_many(
+            np.arange(steps) * model.opt.timestep
+        )
+        plan = self.servo.plan(log.q_ref, log.qd_ref, log.qdd_ref)
+        ctrl = np.tile(data.ctrl, (steps, 1))
+        ctrl[:, self.servo.actuators] = plan.ctrl
+        contacts: list[Contact] = []
+        states = np.empty((steps + 1, mujoco.mj_stateSize(model, _STATE)))
+        mujoco.mj_getState(model, data, states[0], _STATE)
+        t0, k = data.time, 0
+        with self.servo.engaged(model) as servos:
+            while k < steps:
+                end = self._chunk_end(k, steps, plan.stride, t0, next_stop)
+                servos.use(plan, k // plan.stride)
+                self._rollout.rollout(
+                    [model], [data], states[None, k], ctrl[None, k:end], skip_checks=True,
+                    nstep=end - k, initial_warmstart=data.qacc_warmstart[None].copy(),
+                    state=states[None, k + 1:end + 1], sensordata=self._no_sensors[:, :end - k],
+                )
+                if data.ncon:
+                    contacts.extend(self._contacts(data, data.time - model.opt.timestep))
+                if on_step is not None:
+                    on_step(model, data)
+                k = end
+        self._log_states(log, states[:steps], plan, sites)
+        # As plain motors again, the motors hold the torque of the last step.
+        last = plan.torques(steps - 1, data.qpos[None, :N_JOINTS], data.qvel[None, :N_JOINTS],
+                            self.servo.gear)[0]
+        data.ctrl[self.servo.actuators] = np.clip(last, self.tracker.lower,
+                                                  self.tracker.upper) / self.servo.gear
+        return log.finish(self.joint_names, sites, self.buttons, contacts)
+
+    def _chunk_end(self, k: int, steps: int, stride: int, t0: float,
+                   next_stop: NextStop | None) -> int:
+        """Where the chunk from step k ends: its knot's end, `CHUNK_STEPS` or the next stop."""
+        end = min(steps, k + CHUNK_STEPS, (k // stride + 1) * stride)
+        if next_stop is not None:
+            reach = math.ceil((next_stop() - t0) / self.model.opt.timestep - 1e-6)
+            end = min(end, max(reach, k + 1))
+        return end
+
+    def _log_states(self, log: "_Buffers", states: np.ndarray, plan: ServoPlan,
+                    sites: tuple[str, ...]) -> None:
+        """The log's rows from the state before each step (time, qpos, qvel, ...)."""
+        nq = self.model.nq
+        log.time[:] = states[:, 0]
+        log.q[:] = states[:, 1:1 + N_JOINTS]
+        log.qd[:] = states[:, 1 + nq:1 + nq + N_JOINTS]
+        log.travel[:] = -states[:, 1 + self._plunger_qpos]
+        tau = plan.torques(0, log.q, log.qd, self.servo.gear)
+        log.tau[:] = np.clip(tau, self.tracker.lower, self.tracker.upper)
+        if sites:
+            site_ids = [self.model.site(s).id for s in sites]
+            scratch = self._scratch
+            for k, row in enumerate(states):
+                scratch.qpos[:] = row[1:1 + nq]
+                mujoco.mj_kinematics(self.model, scratch)
+                log.site_pos[k] = scratch.site_xpos[site_ids]
+                log.site_ref[k] = self._site_positions(log.q_ref[k], site_ids)
 
     def _execute_planned(
         self,

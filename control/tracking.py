@@ -94,7 +94,8 @@ class Tracker:
         """The actuator of each of Leo's joints, MuJoCo joint order."""
         self._inv_gear = 1.0 / gear
         self.lower, self.upper = _torque_bounds(mj_model, self.actuators, gear)
-        self._damping = mj_model.dof_damping[:N_JOINTS].copy()
+        self.damping = mj_model.dof_damping[:N_JOINTS].copy()
+        """The joint damping the law compensates (of the controller's model)."""
         self._friction = mj_model.dof_frictionloss[:N_JOINTS].copy()
         self._implicit_step = _implicit_damping_step(mj_model)
         self._timestep = mj_model.opt.timestep
@@ -108,7 +109,7 @@ class Tracker:
         """Clipped joint torques for state (q, qd) and the reference (q_ref, qd_ref, qdd_ref)."""
         a = qdd_ref + self.kp * (q_ref - q) + self.kd * (qd_ref - qd)
         tau = self.dynamics.inverse_dynamics(q, qd, a)
-        tau += self._damping * (qd + self._implicit_step * a) + self._friction_torque(qd_ref)
+        tau += self.damping * (qd + self._implicit_step * a) + self.friction_torque(qd_ref)
         return np.clip(tau, self.lower, self.upper, out=tau)
 
     def tick(
@@ -139,9 +140,9 @@ class Tracker:
         knots = [self.dynamics.linearize(q[k], qd[k], zero) for k in at]
         bias, mass, d_q, d_qd = (np.array(part) for part in zip(*knots, strict=True))
         rate = _matvec(d_q, qd[at]) + _matvec(d_qd, qdd[at])
-        mass_h = mass[:-1] + np.diag(self._implicit_step * self._damping)
+        mass_h = mass[:-1] + np.diag(self._implicit_step * self.damping)
         gain_q = mass_h * self.kp - d_q[:-1]
-        gain_qd = mass_h * self.kd - np.diag(self._damping) - d_qd[:-1]
+        gain_qd = mass_h * self.kd - np.diag(self.damping) - d_qd[:-1]
 
         def per_chunk(x: np.ndarray) -> np.ndarray:
             return x[:-1].reshape(chunks, stride, x.shape[1])
@@ -156,8 +157,8 @@ class Tracker:
                   + per_chunk(q) @ _transposed(gain_q)
                   + per_chunk(qd) @ _transposed(gain_qd))
         offset = offset.reshape(-1, N_JOINTS)[:steps]
-        offset += self._damping * (qd_ref + self._implicit_step * qdd_ref)
-        offset += self._friction_torque(qd_ref)
+        offset += self.damping * (qd_ref + self._implicit_step * qdd_ref)
+        offset += self.friction_torque(qd_ref)
         return TorquePlan(offset, gain_q, gain_qd, stride)
 
     def tick_planned(self, data: mujoco.MjData, plan: TorquePlan, k: int) -> np.ndarray:
@@ -174,7 +175,8 @@ class Tracker:
         """Leo's joint positions and velocities as the controller reads them (here: exactly)."""
         return data.qpos[:N_JOINTS], data.qvel[:N_JOINTS]
 
-    def _friction_torque(self, qd_ref: np.ndarray) -> np.ndarray:
+    def friction_torque(self, qd_ref: np.ndarray) -> np.ndarray:
+        """The dry-friction feed-forward of a reference velocity (Nm)."""
         return self._friction * np.tanh(qd_ref / FRICTION_VELOCITY)
 
     @staticmethod

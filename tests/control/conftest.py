@@ -11,6 +11,7 @@ from control.dynamics import Dynamics
 from control.limits import N_JOINTS, Limits, joint_limits
 from control.runner import Runner
 from control.sensing import SensedTracker, Sensing
+from control.tracking import Tracker
 from description.scene import build_scene
 
 
@@ -99,9 +100,11 @@ def perturbed_plant(colors: Sequence[str], perturbation: Perturbation) -> mujoco
 @pytest.fixture(scope="module", params=sorted(PERTURBATIONS))
 def perturbed(request, scene3: mujoco.MjModel, dynamics: Dynamics):
     """(name, index, plant, runner): the 3-button scene's plant perturbed, a runner driving it
-    with a controller on the nominal model (its dynamics, damping, friction) and perturbed
-    sensing."""
+    with a controller on the nominal model (its dynamics, damping, friction): the servos in C,
+    or the exact law in Python where the sensing is perturbed (delay, noise)."""
     perturbation = PERTURBATIONS[request.param]
     plant = perturbed_plant(["red", "green", "blue"], perturbation)
+    if perturbation.sensing == Sensing():
+        return request.param, request.param_index, plant, Runner(plant, Tracker(scene3, dynamics))
     tracker = SensedTracker(scene3, dynamics, perturbation.sensing)
-    return request.param, request.param_index, plant, Runner(plant, tracker)
+    return request.param, request.param_index, plant, Runner(plant, tracker, law="exact")

@@ -6,6 +6,7 @@ import pytest
 
 from control.limits import N_JOINTS
 from control.runner import (
+    CHUNK_STEPS,
     SHOWCASE_POSES,
     RunError,
     Runner,
@@ -93,11 +94,41 @@ def test_tracking_holds_under_the_contact_load(press):
     assert log.task_error("index_tip_r").max() < 2e-3
 
 
-def test_on_step_follows_every_physics_step(press, scene3):
+def test_on_step_follows_every_chunk_of_a_servo_run(press, scene3):
+    """In C, on_step comes after each chunk of at most CHUNK_STEPS steps, and at the end."""
     _, log, steps = press
-    assert len(steps) == len(log.time)
+    h = scene3.opt.timestep
+    gaps = np.diff([log.time[0], *steps])
+    assert gaps.max() == pytest.approx(CHUNK_STEPS * h) and gaps.min() > 0.0
+    assert steps[-1] == pytest.approx(log.time[-1] + h)
+    np.testing.assert_allclose(np.diff(log.time), h, atol=1e-12)
+
+
+def test_a_servo_run_stops_where_next_stop_asks(scene3, dynamics, ready_data):
+    """A video's frames at 30 fps: on_step sees the first step at or after each frame time."""
+    frames = iter(np.arange(1, 100) / 30.0)
+    wanted = [next(frames)]
+    seen = []
+
+    def on_step(model, data):
+        seen.append(data.time)
+        if data.time >= wanted[-1] - 1e-9:
+            wanted.append(next(frames))
+
+    Runner(scene3, dynamics=dynamics).hold(ready_data, 0.5, on_step=on_step,
+                                           next_stop=lambda: wanted[-1])
+    h = scene3.opt.timestep
+    for frame in wanted[:-1]:
+        first = min(t for t in seen if t >= frame - 1e-9)
+        assert first - frame < h, f"frame at {frame:.4f} s seen only at {first:.4f} s"
+
+
+def test_on_step_follows_every_physics_step_of_the_exact_law(scene3, dynamics, ready_data):
+    steps = []
+    log = Runner(scene3, dynamics=dynamics, law="exact").hold(
+        ready_data, 0.1, on_step=lambda m, d: steps.append(d.time))
+    assert len(steps) == len(log.time) == 50
     np.testing.assert_allclose(np.array(steps) - log.time, scene3.opt.timestep, atol=1e-12)
-    np.testing.assert_allclose(np.diff(log.time), scene3.opt.timestep, atol=1e-12)
 
 
 def test_hold_keeps_the_pose(scene3, dynamics, ready_data):
@@ -137,18 +168,20 @@ def test_bench_functions_return_per_sample_seconds():
         assert all(0.0 < s < 0.5 for s in samples)
 
 
-def test_a_planned_run_tracks_as_tightly_as_the_exact_law(scene3, limits, dynamics):
-    """The law linearised about the reference (Tracker.plan) against Tracker.tick, per step."""
+@pytest.mark.parametrize("law", ["planned", "servo"])
+def test_a_run_tracks_as_tightly_as_the_exact_law(scene3, limits, dynamics, law):
+    """The planned law (Tracker.plan) and the servos in C against Tracker.tick, per step."""
     q0 = ready_pose(scene3)
     move = plan(q0, [pose(scene3, SHOWCASE_POSES["arms_up_head_turned"]), q0], limits)
     logs = []
-    for planned in (False, True):
+    for each in ("exact", law):
         data = mujoco.MjData(scene3)
         mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("home").id)
         mujoco.mj_forward(scene3, data)
-        logs.append(Runner(scene3, dynamics=dynamics, planned=planned).run(data, move, settle=0.1))
-    exact, planned_log = logs
-    assert planned_log.rms_error_deg().max() <= 0.5 and planned_log.max_error_deg().max() <= 2.0
-    assert np.degrees(np.abs(planned_log.q - exact.q).max()) < 0.05
-    q = planned_log.q
-    assert np.all(q >= limits.lower - 1e-6) and np.all(q <= limits.upper + 1e-6)
+        logs.append(Runner(scene3, dynamics=dynamics, law=each).run(data, move, settle=0.1))
+    exact, other = logs
+    assert other.rms_error_deg().max() <= 0.5 and other.max_error_deg().max() <= 2.0
+    assert np.degrees(np.abs(other.q - exact.q).max()) < 0.05
+    np.testing.assert_allclose(other.time, exact.time)
+    q, soft = other.q, np.radians(0.02)  # a joint driven onto its (soft) limit sinks into it
+    assert np.all(q >= limits.lower - soft) and np.all(q <= limits.upper + soft)
