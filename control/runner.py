@@ -42,6 +42,7 @@ CHUNK_STEPS = KNOT_STRIDE
 """Most steps a servo run takes between two calls of `on_step` (20 ms of sim)."""
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_INPUTS = mujoco.mjtState.mjSTATE_USER
 
 START_TOLERANCE = math.radians(3.0)
 """Largest gap (rad) allowed between the reference's start and Leo's joint positions."""
@@ -270,7 +271,11 @@ class Runner:
             np.arange(steps) * model.opt.timestep
         )
         plan = self.servo.plan(log.q_ref, log.qd_ref, log.qdd_ref)
-        ctrl = np.tile(data.ctrl, (steps, 1))
+        # The inputs rollout sets at every step: the motors' commands, and the rest (mocap
+        # bodies, applied forces) as the caller left them; ctrl comes first in mjSTATE_USER.
+        inputs = np.empty(mujoco.mj_stateSize(model, _INPUTS))
+        mujoco.mj_getState(model, data, inputs, _INPUTS)
+        ctrl = np.tile(inputs, (steps, 1))
         ctrl[:, self.servo.actuators] = plan.ctrl
         contacts: list[Contact] = []
         states = np.empty((steps + 1, mujoco.mj_stateSize(model, _STATE)))
@@ -281,7 +286,8 @@ class Runner:
                 end = self._chunk_end(k, steps, plan.stride, t0, next_stop)
                 servos.use(plan, k // plan.stride)
                 self._rollout.rollout(
-                    [model], [data], states[None, k], ctrl[None, k:end], skip_checks=True,
+                    [model], [data], states[None, k], ctrl[None, k:end], control_spec=_INPUTS,
+                    skip_checks=True,
                     nstep=end - k, initial_warmstart=data.qacc_warmstart[None].copy(),
                     state=states[None, k + 1:end + 1], sensordata=self._no_sensors[:, :end - k],
                 )
@@ -302,8 +308,9 @@ class Runner:
                    next_stop: NextStop | None) -> int:
         """Where the chunk from step k ends: its knot's end, `CHUNK_STEPS` or the next stop."""
         end = min(steps, k + CHUNK_STEPS, (k // stride + 1) * stride)
-        if next_stop is not None:
-            reach = math.ceil((next_stop() - t0) / self.model.opt.timestep - 1e-6)
+        stop = math.inf if next_stop is None else next_stop()
+        if stop < math.inf:
+            reach = math.ceil((stop - t0) / self.model.opt.timestep - 1e-6)
             end = min(end, max(reach, k + 1))
         return end
 

@@ -128,7 +128,8 @@ class LiveSession:
         name: The session's name in the report (``scenario``) and the video's title card.
         description: The video's subtitle.
         video: A recorder to film the session with, if any.
-        on_step: Called after every physics step (a viewer hooks in here).
+        on_step: Called after every chunk of physics steps, at least every 20 ms of sim (a
+            viewer hooks in here).
         pace: None runs as fast as possible; 1.0 keeps sim time at wall time, 0.5 half speed.
         log: Called with each transcript event as it happens.
         trials: How many trials are planned, for the video's "Trial i/n" caption.
@@ -270,7 +271,8 @@ class LiveSession:
             self._index += 1
             seed = self.seed * 1000 + self._index
             world = World(buttons, FaultModel(fault_rate, seed, fail_presses), self._leo)
-            body = Body(world, self._dynamics, self._callbacks(world))
+            stops = [self.video.next_frame_time] if self.video is not None else []
+            body = Body(world, self._dynamics, self._callbacks(world), stops)
             self._world = world
             self.agent.enter(body)
             self.agent.recognizer = Recognizer(speech_failure_rate, seed)

@@ -1,8 +1,9 @@
 """Leo's body in one trial's world: gestures performed in physics through control.
 
 Every gesture is planned from Leo's joint state as it is now, timed by ruckig and tracked by
-the Pinocchio controller while MuJoCo steps; the world's latches (and the video, if one is
-recorded) see every physics step.
+Leo's servos while MuJoCo steps in C; the world's latches (and the video, if one is recorded)
+see the state after every chunk of at most 20 ms of steps, and at every time a stop asks for
+(a video's frames).
 """
 
 from collections.abc import Callable, Sequence
@@ -11,7 +12,7 @@ import mujoco
 
 from control.dynamics import Dynamics
 from control.gestures import Gesture, motion
-from control.runner import RunLog, Runner
+from control.runner import NextStop, RunLog, Runner
 from leo.sim.world import World
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
@@ -21,14 +22,23 @@ SETTLE = 0.05
 
 
 class Body:
-    """Performs gestures and waits, in one world, with every step seen by the callbacks."""
+    """Performs gestures and waits, in one world, the callbacks called between chunks of steps.
+
+    Args:
+        world: The trial's world (its latches are the first callback).
+        dynamics: Leo's dynamics for the tracking controller.
+        callbacks: Called with (model, data) after every chunk of steps.
+        stops: Each gives the next sim time at which the callbacks must see the state.
+    """
 
     def __init__(
-        self, world: World, dynamics: Dynamics, callbacks: Sequence[StepCallback] = ()
+        self, world: World, dynamics: Dynamics, callbacks: Sequence[StepCallback] = (),
+        stops: Sequence[NextStop] = (),
     ) -> None:
         self.world = world
         self.runner = Runner(world.model, dynamics=dynamics)
         self._callbacks = (world.on_step, *callbacks)
+        self._stops = tuple(stops)
 
     @property
     def time(self) -> float:
@@ -39,11 +49,16 @@ class Body:
         """Run gestures in parallel (each from its own start time) until all have ended."""
         data = self.world.data
         reference = motion(self.world.model, data.qpos, gestures)
-        return self.runner.run(data, reference, settle=settle, on_step=self._on_step)
+        return self.runner.run(data, reference, settle=settle, on_step=self._on_step,
+                               next_stop=self._next_stop)
 
     def wait(self, seconds: float) -> RunLog:
         """Hold the current posture for a while (listening, thinking)."""
-        return self.runner.hold(self.world.data, seconds, on_step=self._on_step)
+        return self.runner.hold(self.world.data, seconds, on_step=self._on_step,
+                                next_stop=self._next_stop)
+
+    def _next_stop(self) -> float:
+        return min((stop() for stop in self._stops), default=float("inf"))
 
     def _on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         for callback in self._callbacks:

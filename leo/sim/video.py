@@ -192,9 +192,14 @@ class VideoRecorder:
         """Film a new trial's scene from here on."""
         self._render.submit(self._open, copy.copy(model))
 
+    def next_frame_time(self) -> float:
+        """The sim time of the next frame to take (s): the runner stops there for it."""
+        return self._sim_frames / self.fps
+
     def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Take every frame whose time has come; call after each physics step. The frame's
-        state is handed to the render thread, and the simulation steps on."""
+        """Take every frame whose time has come; call after physics steps, at the first step
+        reaching each `next_frame_time`. The frame's state is handed to the render thread,
+        and the simulation steps on."""
         while self._sim_frames / self.fps <= data.time + 1e-9:
             state = _State.of(model, data, dataclasses.replace(self.captions),
                               self._sim_frames / self.fps)

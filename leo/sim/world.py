@@ -72,7 +72,8 @@ class _Latch:
 class World:
     """The simulated scene of one trial and its buttons' latches.
 
-    Call :meth:`on_step` after every physics step (the control runner does so).
+    Call :meth:`on_step` after every chunk of physics steps (the control runner does so, at
+    least every 20 ms of sim: a press holds its plunger down far longer).
     """
 
     buttons: tuple[ButtonSpec, ...]
@@ -111,7 +112,7 @@ class World:
         return self._latches[button].on
 
     def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Advance every latch from its plunger's depth after a physics step."""
+        """Advance every latch from its plunger's depth after a chunk of physics steps."""
         depths = -data.qpos[self._plunger_qpos] / PLUNGER_TRAVEL
         if self._all_armed and depths.max() <= PRESS_DEPTH:
             return  # no plunger is down: the common case, one array test per step

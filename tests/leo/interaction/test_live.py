@@ -6,6 +6,7 @@ import time
 
 import pytest
 
+from control.runner import CHUNK_STEPS
 from learning import TaskLearner
 from leo.cli import main
 from leo.interaction.live import MAX_TEXT, LiveSession, LiveSessionError, Turn
@@ -169,17 +170,15 @@ def test_a_new_trial_ends_the_open_one_and_keeps_its_entry() -> None:
     assert states(turn) == ["ON", "OFF", "OFF"] and live.trial_index == 2
 
 
-def test_on_step_sees_every_physics_step() -> None:
+def test_on_step_sees_the_state_at_least_every_20_ms() -> None:
     steps: list[float] = []
     live = LiveSession(on_step=lambda model, data: steps.append(data.time))
     live.new_trial(buttons("red:OFF,green:OFF"))
-    start, count = live.time, len(steps)
+    start = live.time
     live.say("Look at the green button")
-    timestep = live.world.model.opt.timestep
-    assert len(steps) - count == round((live.time - start) / timestep)
+    gaps = [b - a for a, b in itertools.pairwise([start, *[t for t in steps if t > start]])]
     assert steps[-1] == live.time
-    gaps = [b - a for a, b in itertools.pairwise(steps)]
-    assert max(gaps) == pytest.approx(timestep) and min(gaps) == pytest.approx(timestep)
+    assert max(gaps) <= CHUNK_STEPS * live.world.model.opt.timestep + 1e-9 and min(gaps) > 0
 
 
 def test_pace_one_keeps_sim_time_behind_wall_time() -> None:

@@ -5,6 +5,7 @@ import pytest
 
 from control import gestures as g
 from control.dynamics import Dynamics
+from control.runner import CHUNK_STEPS
 from leo.scenarios.format import ButtonSpec
 from leo.sim.body import SETTLE, Body
 from leo.sim.world import World
@@ -24,7 +25,9 @@ def test_a_gesture_advances_sim_time_by_its_duration(body: Body) -> None:
     duration = g.motion(body.world.model, qpos, [nod]).duration
     log = body.perform([nod])
     assert body.time == pytest.approx(duration + SETTLE, abs=2 * body.world.model.opt.timestep)
-    assert len(steps) == len(log.time)
+    gaps = np.diff([log.time[0], *steps])
+    assert gaps.max() <= CHUNK_STEPS * body.world.model.opt.timestep + 1e-9
+    assert steps[-1] == pytest.approx(body.time)
     assert log.rms_error_deg().max() < 0.5
 
 
