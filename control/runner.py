@@ -515,6 +515,22 @@ def bench_planned_tick(samples: int = 3000) -> list[float]:
     return _timed(lambda: tracker.tick_planned(data, torque_plan, next(ticks) % steps), samples)
 
 
+def bench_servo_step(runs: int = 5) -> list[float]:
+    """Wall time per physics step of a servo run (planning included): a full-body move from
+    `home` through `arms_up_head_turned` and back, one sample per run."""
+    model = build_scene(BENCH_COLORS)
+    runner = Runner(model)
+    q0 = ready_pose(model)
+    move = plan(q0, [pose(model, SHOWCASE_POSES["arms_up_head_turned"]), q0], joint_limits(model))
+    samples = []
+    for _ in range(runs + 1):
+        data = _ready_data(model)
+        start = time.perf_counter()
+        log = runner.run(data, move)
+        samples.append((time.perf_counter() - start) / len(log.time))
+    return samples[1:]
+
+
 def bench_mj_step(samples: int = 3000) -> list[float]:
     """One mj_step of the 3-button scene, Leo held in `home` by the tracker (untimed)."""
     model, data, hold = _holding_ready()

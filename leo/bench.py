@@ -109,6 +109,10 @@ def control_rows(samples: int = 3000, presses: int = 3) -> list[Row]:
         share = float(np.median(tick) / np.median(step))
         rows.append(Row(name, median, p95, "µs", "", None, "mj_step, 3-button scene (µs)",
                         float(np.median(step)) * 1e6, share))
+    median, p95 = _stats(runner.bench_servo_step(), 1e6)
+    rows.append(Row("servo run per step (commands planned, steps in C)", median, p95, "µs", "",
+                    None, "mj_step, 3-button scene (µs)", float(np.median(step)) * 1e6,
+                    median / (float(np.median(step)) * 1e6)))
     rows.append(Row("press gesture, sim time / wall time", float(np.median(factors)),
                     min(factors), "x", "at least 10x", min(factors) >= 10.0))
     return rows
