@@ -1,10 +1,12 @@
 """The study runner's rows of `leo bench`: sessions per second on two local workers against one,
 on Ray with two workers against the local pool of two, and the runner's own cost per session.
 
-Each figure is a ratio of two runs of one small study (the built-in just-do-it lesson, scripted,
-eight seeds) measured in the same `leo bench`. Worker start-up is part of every run; a Ray
-instance is started before its run is timed, as a cluster would be running already. Two
-workers can only be faster than one on idle cores: the row shows the machine's load average.
+Each figure is a ratio of two runs of one study measured in the same `leo bench`: a small study
+shaped like a real one, 24 sessions of lessons from short to long (a scripted built-in, four
+generated families taught by the demonstrating teacher, a two-level lesson about three times
+as long as the others), 3 seeds. Worker start-up is part of every run; a Ray instance is
+started before its run is timed, as a cluster would be running already. Two workers can only
+be faster than one on idle cores: the row shows the machine's load average.
 """
 
 from __future__ import annotations
@@ -20,12 +22,19 @@ from leo.studies.study import parse_study
 
 BENCH_STUDY = """\
 name = "bench"
-seeds = 8
+seeds = 3
 [lessons]
 builtin = ["just-do-it"]
-[conditions]
+generated = { all-on = 1, color-on = 2, label-on = 1, just-do-it = 2, two-level = 1 }
+[[conditions]]
+lessons = ["builtin"]
 learner = ["default"]
 teacher = ["scripted"]
+[[conditions]]
+lessons = ["generated"]
+learner = ["default"]
+questions = [true]
+teacher = ["demonstrating"]
 """
 
 
@@ -33,10 +42,11 @@ def _timed(folder: Path, name: str, workers: int, ray_address: str | None = None
     """One run of the bench study: wall time, sessions per second, and the arrival times."""
     study = parse_study(BENCH_STUDY, "bench.toml")
     store = Store(folder / f"{name}.sqlite")
-    arrivals: list[float] = []
+    arrivals: list[tuple[float, float]] = []
     start = time.perf_counter()
     run_study(study, store, workers=workers, ray_address=ray_address, progress=False,
-              on_result=lambda result: arrivals.append(time.perf_counter()))
+              on_result=lambda result: arrivals.append(
+                  (time.perf_counter(), result["session"]["wall_time_s"])))
     wall = time.perf_counter() - start
     sessions = store.sessions(study.name)
     store.close()
@@ -48,13 +58,12 @@ def _timed(folder: Path, name: str, workers: int, ray_address: str | None = None
 
 
 def _overhead(run: dict) -> float:
-    """The runner's share of a session on one worker: the time between two results beyond
-    the later cell's own time (dispatch, transfer, storing), over the mean cell time."""
+    """The runner's share of a session on one worker: the time between the first result and
+    the last beyond the cells' own times (dispatch, transfer, storing), over the mean cell."""
     arrivals = run["arrivals"]
     cells = list(run["cells"].values())
-    own = sum(cells) / len(cells)
-    between = (arrivals[-1] - arrivals[0]) / (len(arrivals) - 1)
-    return max(0.0, between - own) / own
+    between = arrivals[-1][0] - arrivals[0][0] - sum(wall for _, wall in arrivals[1:])
+    return max(0.0, between / (len(arrivals) - 1)) / (sum(cells) / len(cells))
 
 
 def study_rows() -> list[dict]:

@@ -21,7 +21,7 @@ class LearnerMode:
 
     description: str
     asks: bool
-    """Whether it can ask questions (``questions = true`` is dropped for one that cannot)."""
+    """Whether it can ask questions (``questions = true`` reads as false for one that cannot)."""
     make: Callable[[bool], TaskLearner]
 
 

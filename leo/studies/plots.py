@@ -18,6 +18,8 @@ import matplotlib.pyplot as plt
 
 Z95 = 1.96
 """The normal quantile of a two-sided 95 % interval."""
+DODGE = 0.004
+"""How far apart (in rate) the lines of one rate are drawn, so that equal ones stay visible."""
 
 
 def mean_interval(values: Sequence[float]) -> tuple[float, float, float] | None:
@@ -141,31 +143,55 @@ def turns_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> P
 
 
 def mastery_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
-    """Mastery rate against the fault rate and the speech failure rate, one line per
-    learner and teacher, with Wilson 95 % intervals."""
-    figure, panels = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    """The mastery rate (Wilson 95 % intervals) and the turns to mastery (mean, 95 % interval)
+    against the fault rate, the speech failure rate held at its lowest, and against the speech
+    failure rate, the fault rate held at its lowest: one line per learner and teacher that the
+    study varies along the axis."""
+    figure, panels = plt.subplots(2, 2, figsize=(11, 8), sharex="col", sharey="row")
     judged = _judged(sessions)
-    for axes, axis, label in ((panels[0], "fault_rate", "press fault rate"),
-                              (panels[1], "speech_failure_rate", "speech failure rate")):
-        lines = defaultdict(list)
-        for row in judged:
-            lines[_learner(row)].append(row)
-        for number, (name, rows) in enumerate(sorted(lines.items())):
-            points = []
-            for (x,), group in _by(rows, axis).items():
-                rate = rate_interval(sum(bool(row["mastered"]) for row in group), len(group))
-                points.append((x, *rate))
-            xs, ps, lows, highs = zip(*points, strict=True)
-            axes.errorbar(xs, ps, yerr=[[p - lo for p, lo in zip(ps, lows, strict=True)],
-                                        [hi - p for p, hi in zip(ps, highs, strict=True)]],
-                          marker="o", capsize=4, label=name, color=f"C{number % 10}")
-        axes.set_xlabel(label)
-        axes.set_ylim(-0.05, 1.05)
-        axes.grid(alpha=0.3)
-    panels[0].set_ylabel("mastery rate")
-    panels[0].legend(fontsize=8)
-    figure.suptitle("Mastery rate (Wilson 95 % intervals)")
+    for column, (axis, other) in enumerate((("fault_rate", "speech_failure_rate"),
+                                            ("speech_failure_rate", "fault_rate"))):
+        held = min((row[other] for row in judged), default=0.0)
+        lines = _varied(_by([row for row in judged if row[other] == held], "learner",
+                            "questions", "teacher"), axis)
+        for number, rows in enumerate(lines):
+            groups = _by(rows, axis)
+            rates = [rate_interval(sum(bool(r["mastered"]) for r in group), len(group))
+                     for group in groups.values()]
+            turns = [mean_interval([r["turns_to_mastery"] for r in group if r["mastered"]])
+                     for group in groups.values()]
+            for axes, values in ((panels[0][column], rates), (panels[1][column], turns)):
+                points = [(x, *value) for (x,), value in zip(groups, values, strict=True)
+                          if value is not None]
+                if points:
+                    shift = DODGE * (number - (len(lines) - 1) / 2)
+                    _interval_line(axes, [(x + shift, *rest) for x, *rest in points],
+                                   _learner(rows[0]), f"C{number % 10}")
+        names = {"fault_rate": "press fault rate", "speech_failure_rate": "speech failure rate"}
+        panels[1][column].set_xlabel(f"{names[axis]} ({names[other]} {held:g})")
+        panels[0][column].legend(fontsize=8)
+        for axes in panels[:, column]:
+            axes.grid(alpha=0.3)
+    panels[0][0].set_ylim(-0.05, 1.05)
+    panels[0][0].set_ylabel("mastery rate (Wilson 95 %)")
+    panels[1][0].set_ylabel("teacher turns to mastery (95 %)")
+    figure.suptitle("Mastery and teacher turns to mastery against faults")
     return _save(figure, out)
+
+
+def _interval_line(axes: plt.Axes, points: list[tuple[float, float, float, float]],
+                   label: str, color: str) -> None:
+    """A line through (x, value) with the interval (low, high) as error bars."""
+    xs, values, lows, highs = zip(*points, strict=True)
+    axes.errorbar(xs, values, yerr=[[v - lo for v, lo in zip(values, lows, strict=True)],
+                                    [hi - v for v, hi in zip(values, highs, strict=True)]],
+                  marker="o", capsize=4, label=label, color=color)
+
+
+def _varied(groups: dict[tuple, list[dict]], axis: str) -> list[list[dict]]:
+    """The groups with two or more values of ``axis``, or all of them if none has."""
+    varied = [rows for rows in groups.values() if len({row[axis] for row in rows}) > 1]
+    return varied or list(groups.values())
 
 
 def confidence_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:

@@ -3,7 +3,9 @@
 Cells go to the workers as plain data and come back in completion order (``as_completed`` for
 the local pool, ``ray.wait`` on Ray); each is written to the store as soon as it arrives, in
 its own transaction, so a killed study loses no finished cell and a re-run skips them. A cell
-that raises comes back as a row with its error; the study goes on.
+that raises comes back as a row with its error; the study goes on. The cells are handed out in
+the study's order (seed by seed), except that the last seed's go longest first: the workers
+then end on short cells together instead of one running a long lesson alone.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from tqdm import tqdm
 
 from leo.errors import UsageError
 from leo.studies.store import Store
-from leo.studies.study import Study
+from leo.studies.study import Cell, Study
 from leo.studies.worker import prepare, run_cell
 
 RAY_INSTALL = "pip install 'leo-tutelage[cluster]'"
@@ -63,7 +65,7 @@ def run_study(study: Study, store: Store, *, workers: int | None = None,
         raise RunnerError(f"--workers {workers}: at least one worker is needed")
     cells = study.cells
     done = store.done(study.name)
-    todo = [cell.to_json() for cell in cells if cell.key not in done]
+    todo = [cell.to_json() for cell in dispatch_order(study) if cell.key not in done]
     if ray_address is not None:
         results = ray_results(todo, ray_address, workers)
     else:
@@ -79,6 +81,18 @@ def run_study(study: Study, store: Store, *, workers: int | None = None,
             if on_result is not None:
                 on_result(result)
     return RunSummary(ran=len(todo), skipped=len(cells) - len(todo), failed=failed)
+
+
+def dispatch_order(study: Study) -> list[Cell]:
+    """The study's cells in its order, but those of the last seed longest first (by the
+    lessons' :attr:`~leo.studies.study.Study.lengths`): a study stopped early still has every
+    lesson under every condition for its first seeds, and no worker idles at the end while
+    another runs a long lesson alone."""
+    cells = study.cells
+    last = cells[-1].seed if cells else None
+    ending = sorted((cell for cell in cells if cell.seed == last),
+                    key=lambda cell: -study.lengths.get(cell.lesson, 0))
+    return [cell for cell in cells if cell.seed != last] + ending
 
 
 def local_results(specs: Sequence[dict], workers: int) -> Iterator[dict]:

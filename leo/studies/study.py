@@ -14,7 +14,7 @@ generator_seed = 0              # lesson i of a family is generated from seed ge
 
 [conditions]                    # each a list; the conditions are their product
 learner = ["default", "paper"]  # learner modes (leo.studies.conditions.LEARNERS)
-questions = [true, false]       # whether Leo may ask (dropped for learners that never ask)
+questions = [true, false]       # whether Leo may ask (a learner that never asks: false)
 teacher = ["demonstrating"]     # teacher strategies (leo.studies.conditions.TEACHERS)
 fault_rate = [0.0, 0.2]         # probability that a press fails to light
 speech_failure_rate = [0.0]     # probability that an utterance is not recognised
@@ -153,6 +153,9 @@ class Study:
     """The kinds of lesson (``LessonRef.kind``) each condition applies to (default: all)."""
     judged: frozenset[LessonRef] = frozenset()
     """The lessons with a ground truth (found when the study was checked)."""
+    lengths: Mapping[LessonRef, int] = field(default_factory=dict)
+    """Each lesson's utterances in its script: its length before it runs (a two-level
+    lesson's are about three times a one-level one's, as are its sessions with any teacher)."""
     turn_budget: int = DEFAULT_TURN_BUDGET
     source: str = "<string>"
 
@@ -225,12 +228,15 @@ class _StudyChecker(TomlChecker):
         seeds = self.seeds(document.get("seeds", 1))
         budget = self.whole(document.get("turn_budget", DEFAULT_TURN_BUDGET), ("turn_budget",),
                             minimum=1)
+        loaded = {lesson: lesson.load() for lesson in lessons}
         return Study(
             name=self.string(document, (), "name", Path(self._file).stem),
             description=self.string(document, (), "description", ""),
             lessons=lessons, conditions=tuple(applies), seeds=seeds, turn_budget=budget,
             applies=applies,
-            judged=frozenset(lesson for lesson in lessons if lesson.load()[1] is not None),
+            judged=frozenset(lesson for lesson, (_, truth) in loaded.items() if truth is not None),
+            lengths={lesson: sum(len(trial.say) for trial in scenario.trials)
+                     for lesson, (scenario, _) in loaded.items()},
             source=self._file,
         )
 
@@ -267,12 +273,11 @@ class _StudyChecker(TomlChecker):
                      for i, value in enumerate(self.items(table, path, "questions", [False]))]
         faults = self.rates(table, path, "fault_rate")
         speech = self.rates(table, path, "speech_failure_rate")
-        return tuple(
-            Condition(learner, asks, teacher, fault, misheard)
+        return tuple(dict.fromkeys(
+            Condition(learner, asks and LEARNERS[learner].asks, teacher, fault, misheard)
             for learner, asks, teacher, fault, misheard in itertools.product(
                 learners, questions, teachers, faults, speech)
-            if LEARNERS[learner].asks or not asks
-        )
+        ))
 
     def seeds(self, value: Any) -> tuple[int, ...]:
         if isinstance(value, int) and not isinstance(value, bool):

@@ -16,9 +16,9 @@ from PIL import Image
 
 from leo.cli import main
 from leo.studies.plots import PLOTS, summary_table
-from leo.studies.runner import run_study
+from leo.studies.runner import dispatch_order, run_study
 from leo.studies.store import Store
-from leo.studies.study import load_study
+from leo.studies.study import load_study, parse_study
 
 RUN_DEPENDENT = ("wall_time_s",)
 """The only columns that may differ between two runs of one cell."""
@@ -153,3 +153,15 @@ def test_bad_arguments_exit_2_before_anything_runs(tmp_path, capsys, monkeypatch
     assert err == ("leo study: --ray needs Ray, which is not installed: "
                    "pip install 'leo-tutelage[cluster]'")
     assert not db.exists()
+
+
+def test_the_last_seed_is_handed_out_longest_first() -> None:
+    study = parse_study('seeds = 2\n[lessons]\nbuiltin = ["just-do-it"]\n'
+                        'generated = { all-on = 1, two-level = 1 }\n'
+                        '[conditions]\nlearner = ["default"]\nteacher = ["demonstrating"]\n')
+    assert study.lengths == {lesson: length for lesson, length in zip(
+        study.lessons, (5, 8, 20), strict=True)}  # utterances of the scripts
+    order = dispatch_order(study)
+    assert sorted(order, key=study.cells.index) == study.cells
+    assert [(cell.lesson.label, cell.seed) for cell in order] == [
+        ("all-on-0", 0), ("two-level-0", 0), ("two-level-0", 1), ("all-on-0", 1)]

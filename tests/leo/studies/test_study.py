@@ -49,14 +49,31 @@ def test_conditions_tables_can_apply_to_kinds_of_lesson() -> None:
     assert len(cells) == 2 * 2 * 2 + 3 * 1 * 2
 
 
+def test_a_learner_that_never_asks_is_taught_without_questions() -> None:
+    text = GOOD.replace('learner = ["default"]', 'learner = ["default", "paper"]').replace(
+        "questions = [false]", "questions = [true, false]")
+    names = [c.name for c in parse_study(text, "asks.toml").conditions]
+    assert [name for name in names if name.endswith("demonstrating/f0/s0")] == [
+        "default+q/demonstrating/f0/s0", "default/demonstrating/f0/s0",
+        "paper/demonstrating/f0/s0"]
+    only = parse_study(text.replace("questions = [true, false]", "questions = [true]"), "q.toml")
+    assert {c.name.split("/")[0] for c in only.conditions} == {"default+q", "paper"}
+
+
 def test_builtin_studies_load() -> None:
-    assert {"quick", "paper-vs-ours"} <= set(builtin_studies())
+    assert {"quick", "paper-vs-ours", "faults"} <= set(builtin_studies())
     quick = load_study("quick")
     assert 2 <= len(quick.cells) <= 6
     paper = load_study("paper-vs-ours")
     generated = [lesson for lesson in paper.lessons if lesson.kind == "generated"]
     assert len(generated) >= 100 and len(paper.seeds) == 3
     assert {c.name.split("/")[0] for c in paper.conditions} == {"default+q", "default", "paper"}
+    faults = load_study("faults")
+    assert {c.fault_rate for c in faults.conditions} == {0, 0.1, 0.25, 0.4}
+    assert {c.speech_failure_rate for c in faults.conditions} == {0, 0.2, 0.4}
+    assert {c.teacher for c in faults.conditions} == {
+        "demonstrating", "random-order", "disambiguating", "noisy-answers"}
+    assert {c.name.split("/")[0] for c in faults.conditions} == {"default+q", "paper"}
 
 
 @pytest.mark.parametrize(
