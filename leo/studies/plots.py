@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from collections import defaultdict
 from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -142,33 +143,60 @@ def turns_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> P
     return _save(figure, out)
 
 
-def mastery_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
-    """The mastery rate (Wilson 95 % intervals) and the turns to mastery (mean, 95 % interval)
-    against the fault rate, the speech failure rate held at its lowest, and against the speech
-    failure rate, the fault rate held at its lowest: one line per learner and teacher that the
-    study varies along the axis."""
-    figure, panels = plt.subplots(2, 2, figsize=(11, 8), sharex="col", sharey="row")
+FAULT_AXES = (("fault_rate", "speech_failure_rate"), ("speech_failure_rate", "fault_rate"))
+"""The rates mastery is plotted against, each with the rate held at its lowest meanwhile."""
+RATE_NAMES = {"fault_rate": "press fault rate", "speech_failure_rate": "speech failure rate"}
+
+Interval = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class FaultSeries:
+    """One line of the mastery-vs-faults plot: a learner and teacher along one rate, the other
+    rate held; per value of the rate, the mastery rate (Wilson) and the turns to mastery (mean),
+    each with its 95 % interval (None: no judged or no mastered session there)."""
+
+    label: str
+    axis: str
+    held: float
+    points: tuple[tuple[float, Interval | None, Interval | None], ...]
+
+
+def fault_series(sessions: Sequence[dict]) -> list[FaultSeries]:
+    """The lines of the mastery-vs-faults plot: for each rate, the learners and teachers that
+    the study varies along it (all of them if none), the other rate at its lowest."""
     judged = _judged(sessions)
-    for column, (axis, other) in enumerate((("fault_rate", "speech_failure_rate"),
-                                            ("speech_failure_rate", "fault_rate"))):
+    found = []
+    for axis, other in FAULT_AXES:
         held = min((row[other] for row in judged), default=0.0)
-        lines = _varied(_by([row for row in judged if row[other] == held], "learner",
-                            "questions", "teacher"), axis)
-        for number, rows in enumerate(lines):
-            groups = _by(rows, axis)
-            rates = [rate_interval(sum(bool(r["mastered"]) for r in group), len(group))
-                     for group in groups.values()]
-            turns = [mean_interval([r["turns_to_mastery"] for r in group if r["mastered"]])
-                     for group in groups.values()]
-            for axes, values in ((panels[0][column], rates), (panels[1][column], turns)):
-                points = [(x, *value) for (x,), value in zip(groups, values, strict=True)
-                          if value is not None]
+        groups = _by([row for row in judged if row[other] == held],
+                     "learner", "questions", "teacher")
+        varied = [rows for rows in groups.values() if len({row[axis] for row in rows}) > 1]
+        for rows in varied or groups.values():
+            points = tuple(
+                (x, rate_interval(sum(bool(r["mastered"]) for r in group), len(group)),
+                 mean_interval([r["turns_to_mastery"] for r in group if r["mastered"]]))
+                for (x,), group in _by(rows, axis).items())
+            found.append(FaultSeries(_learner(rows[0]), axis, held, points))
+    return found
+
+
+def mastery_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
+    """The mastery rate and the turns to mastery against the fault rate and against the speech
+    failure rate (:func:`fault_series`), with their 95 % intervals."""
+    figure, panels = plt.subplots(2, 2, figsize=(11, 8), sharex="col", sharey="row")
+    series = fault_series(sessions)
+    for column, (axis, other) in enumerate(FAULT_AXES):
+        lines = [line for line in series if line.axis == axis]
+        for number, line in enumerate(lines):
+            shift = DODGE * (number - (len(lines) - 1) / 2)
+            for row in (0, 1):  # the mastery rates, then the turns
+                points = [(point[0] + shift, *point[1 + row]) for point in line.points
+                          if point[1 + row] is not None]
                 if points:
-                    shift = DODGE * (number - (len(lines) - 1) / 2)
-                    _interval_line(axes, [(x + shift, *rest) for x, *rest in points],
-                                   _learner(rows[0]), f"C{number % 10}")
-        names = {"fault_rate": "press fault rate", "speech_failure_rate": "speech failure rate"}
-        panels[1][column].set_xlabel(f"{names[axis]} ({names[other]} {held:g})")
+                    _interval_line(panels[row][column], points, line.label, f"C{number % 10}")
+        held = lines[0].held if lines else 0.0
+        panels[1][column].set_xlabel(f"{RATE_NAMES[axis]} ({RATE_NAMES[other]} {held:g})")
         panels[0][column].legend(fontsize=8)
         for axes in panels[:, column]:
             axes.grid(alpha=0.3)
@@ -186,12 +214,6 @@ def _interval_line(axes: plt.Axes, points: list[tuple[float, float, float, float
     axes.errorbar(xs, values, yerr=[[v - lo for v, lo in zip(values, lows, strict=True)],
                                     [hi - v for v, hi in zip(values, highs, strict=True)]],
                   marker="o", capsize=4, label=label, color=color)
-
-
-def _varied(groups: dict[tuple, list[dict]], axis: str) -> list[list[dict]]:
-    """The groups with two or more values of ``axis``, or all of them if none has."""
-    varied = [rows for rows in groups.values() if len({row[axis] for row in rows}) > 1]
-    return varied or list(groups.values())
 
 
 def confidence_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
