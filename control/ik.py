@@ -15,11 +15,12 @@ import importlib.util
 import sys
 import time
 import weakref
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from types import ModuleType
 from xml.etree import ElementTree
 
+import daqp
 import mujoco
 import numpy as np
 
@@ -221,7 +222,8 @@ class ReducedModel:
     """Leo's kinematics with only `joints` free, the rest baked in at their values in `qpos`.
 
     `scene` is any compiled model holding Leo (the bare robot or a scene); the world's collision
-    geoms in it are copied in at their current poses as obstacles.
+    geoms in it are copied in at their current poses as obstacles. `pose` re-freezes the model in
+    place for another posture or scene, so one compile serves every gesture on these joints.
     """
 
     def __init__(
@@ -231,23 +233,28 @@ class ReducedModel:
         joints: Sequence[str],
         strip_visuals: bool = True,
     ) -> None:
-        unknown = [j for j in joints if j not in GROUP_OF]
-        if unknown:
-            raise ValueError(f"not Leo's joints: {unknown}")
-        self.joints = tuple(j for j in JOINT_NAMES if j in set(joints))
-        self.scene_qposadr = np.array([scene.joint(j).qposadr[0] for j in self.joints])
-        obstacles = obstacle_geoms(scene)
-        key = (self.joints, strip_visuals, _layout(scene, obstacles))
-        if key not in _COMPILED:
+        self.joints = _leo_joints(joints)
+        self.key = _reduced_key(scene, self.joints, strip_visuals)
+        if self.key not in _COMPILED:
             spec = _leo_spec_with(strip_visuals, set(self.joints))
+            obstacles = _scene_geoms(scene).obstacles
             _add_obstacles(spec, scene, obstacles)
             model = spec.compile()
             # Posed after compiling: their frames are their own, not their body's.
             model.geom_sameframe[[model.geom(n).id for n in obstacles]] = 0
-            _COMPILED[key] = model
-        self.model = copy.copy(_COMPILED[key])
-        _pose(self.model, scene, qpos, obstacles, set(self.joints))
+            _COMPILED[self.key] = model
+        self.model = copy.copy(_COMPILED[self.key])
         self.qposadr = np.array([self.model.joint(j).qposadr[0] for j in self.joints])
+        self.pose(scene, qpos)
+
+    def pose(self, scene: mujoco.MjModel, qpos: np.ndarray) -> None:
+        """Freeze the other joints at their values in `qpos` and put the obstacles where `scene`
+        has them; `scene` must hold the obstacles this model was compiled with."""
+        if _reduced_key(scene, self.joints, self.key[1]) != self.key:
+            raise ValueError("the scene's obstacles differ from the reduced model's")
+        posing = _posing(scene, self.model, self.key)
+        self.scene_qposadr = posing.scene_qposadr
+        posing.apply(scene, self.model, qpos)
 
     def reduce(self, qpos: np.ndarray) -> np.ndarray:
         """The reduced joint vector from a full (scene) one."""
@@ -260,6 +267,14 @@ class ReducedModel:
         out = np.array(qpos, dtype=float, copy=True)
         out[self.scene_qposadr] = q[self.qposadr]
         return out
+
+
+def _leo_joints(joints: Sequence[str]) -> tuple[str, ...]:
+    """`joints` in table order; ValueError for a name that is not one of Leo's joints."""
+    unknown = [j for j in joints if j not in GROUP_OF]
+    if unknown:
+        raise ValueError(f"not Leo's joints: {unknown}")
+    return tuple(j for j in JOINT_NAMES if j in set(joints))
 
 
 _LEO_XML: dict[bool, str] = {}
@@ -310,19 +325,36 @@ def _leo_spec_with(strip_visuals: bool, free: set[str]) -> mujoco.MjSpec:
 
 
 _COMPILED: dict[tuple, mujoco.MjModel] = {}
-_SCRATCH: weakref.WeakKeyDictionary[mujoco.MjModel, mujoco.MjData] = weakref.WeakKeyDictionary()
-"""A data of each scene to pose obstacles with (making one zeroes the scene's whole arena)."""
 """Reduced models compiled so far, by free joints, visuals stripped and obstacle layout: the
-posture of the frozen joints and the obstacles' poses are written into a copy (`_pose`)."""
+posture of the frozen joints and the obstacles' poses are written into a copy (`_Posing`)."""
 
 
-def _layout(scene: mujoco.MjModel, obstacles: Sequence[str]) -> tuple:
-    """What of the world's obstacles a compiled reduced model holds: names, shapes, sizes."""
-    return tuple((n, int(scene.geom(n).type[0]), tuple(scene.geom(n).size)) for n in obstacles)
+@dataclass(frozen=True)
+class _SceneGeoms:
+    """What a scene's geoms mean to the IK, found once per scene."""
+
+    obstacles: tuple[str, ...]
+    layout: tuple
+    """Names, shapes and sizes of the obstacles: what a compiled reduced model holds of them."""
+    data: mujoco.MjData
+    """A data of the scene to pose obstacles with (making one zeroes the scene's whole arena)."""
+
+
+_SCENES: weakref.WeakKeyDictionary[mujoco.MjModel, _SceneGeoms] = weakref.WeakKeyDictionary()
+
+
+def _scene_geoms(scene: mujoco.MjModel) -> _SceneGeoms:
+    if scene not in _SCENES:
+        obstacles = obstacle_geoms(scene)
+        layout = tuple(
+            (n, int(scene.geom(n).type[0]), tuple(scene.geom(n).size)) for n in obstacles
+        )
+        _SCENES[scene] = _SceneGeoms(obstacles, layout, mujoco.MjData(scene))
+    return _SCENES[scene]
 
 
 def _add_obstacles(spec: mujoco.MjSpec, scene: mujoco.MjModel, obstacles: Sequence[str]) -> None:
-    """Copy the world's collision geoms of `scene` as static geoms (posed by `_pose`)."""
+    """Copy the world's collision geoms of `scene` as static geoms (posed by `_Posing`)."""
     for name in obstacles:
         geom = scene.geom(name)
         spec.worldbody.add_geom(
@@ -331,31 +363,66 @@ def _add_obstacles(spec: mujoco.MjSpec, scene: mujoco.MjModel, obstacles: Sequen
         )
 
 
-def _pose(
-    model: mujoco.MjModel, scene: mujoco.MjModel, qpos: np.ndarray, obstacles: Sequence[str],
-    free: set[str],
-) -> None:
-    """Turn the body of every frozen hinge by the joint's value in `qpos` (about the joint's
-    pivot), and put the obstacles where `scene` has them at `qpos`."""
-    frozen = [j for j in JOINT_NAMES if j not in free]
-    joints = np.array([scene.joint(j).id for j in frozen], dtype=int)
-    bodies = scene.jnt_bodyid[joints]
-    half = 0.5 * qpos[scene.jnt_qposadr[joints]][:, None]
-    turn = np.hstack([np.cos(half), np.sin(half) * scene.jnt_axis[joints]])
-    pivot = scene.jnt_pos[joints]
-    offset = _rotate(scene.body_quat[bodies], pivot - _rotate(turn, pivot))
-    own = np.array([model.body(scene.body(b).name).id for b in bodies], dtype=int)
-    model.body_pos[own] = scene.body_pos[bodies] + offset
-    model.body_quat[own] = _multiply(scene.body_quat[bodies], turn)
-    if scene not in _SCRATCH:
-        _SCRATCH[scene] = mujoco.MjData(scene)
-    data = _SCRATCH[scene]
-    data.qpos[:] = qpos
-    mujoco.mj_kinematics(scene, data)
-    for name in obstacles:
-        geom = model.geom(name)
-        geom.pos = data.geom(name).xpos
-        mujoco.mju_mat2Quat(geom.quat, data.geom(name).xmat)
+def _reduced_key(scene: mujoco.MjModel, joints: tuple[str, ...], strip_visuals: bool) -> tuple:
+    return (joints, strip_visuals, _scene_geoms(scene).layout)
+
+
+@dataclass(frozen=True)
+class _Posing:
+    """Where a scene's frozen hinges and obstacles go in a reduced model: ids, found once."""
+
+    scene_qposadr: np.ndarray
+    joints: np.ndarray
+    """The scene's frozen hinges."""
+    bodies: np.ndarray
+    """Their bodies in the scene, and (`own`) in the reduced model."""
+    own: np.ndarray
+    obstacles: np.ndarray
+    """The obstacles' geoms in the scene, and (`own_obstacles`) in the reduced model."""
+    own_obstacles: np.ndarray
+
+    def apply(self, scene: mujoco.MjModel, model: mujoco.MjModel, qpos: np.ndarray) -> None:
+        """Turn the body of every frozen hinge by the joint's value in `qpos` (about the
+        joint's pivot), and put the obstacles where `scene` has them at `qpos`."""
+        joints, bodies = self.joints, self.bodies
+        half = 0.5 * qpos[scene.jnt_qposadr[joints]][:, None]
+        turn = np.hstack([np.cos(half), np.sin(half) * scene.jnt_axis[joints]])
+        pivot = scene.jnt_pos[joints]
+        offset = _rotate(scene.body_quat[bodies], pivot - _rotate(turn, pivot))
+        model.body_pos[self.own] = scene.body_pos[bodies] + offset
+        model.body_quat[self.own] = _multiply(scene.body_quat[bodies], turn)
+        data = _scene_geoms(scene).data
+        data.qpos[:] = qpos
+        mujoco.mj_kinematics(scene, data)
+        model.geom_pos[self.own_obstacles] = data.geom_xpos[self.obstacles]
+        for own, geom in zip(self.own_obstacles, self.obstacles, strict=True):
+            mujoco.mju_mat2Quat(model.geom_quat[own], data.geom_xmat[geom])
+
+
+_POSINGS: weakref.WeakKeyDictionary[mujoco.MjModel, dict[tuple, _Posing]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+def _posing(scene: mujoco.MjModel, model: mujoco.MjModel, key: tuple) -> _Posing:
+    """The `_Posing` of a scene for the reduced models compiled under `key` (`_reduced_key`):
+    ids by name, so every copy of that compile shares it."""
+    per_scene = _POSINGS.setdefault(scene, {})
+    if key not in per_scene:
+        free = key[0]
+        frozen = [j for j in JOINT_NAMES if j not in set(free)]
+        joints = np.array([scene.joint(j).id for j in frozen], dtype=int)
+        bodies = scene.jnt_bodyid[joints]
+        obstacles = _scene_geoms(scene).obstacles
+        per_scene[key] = _Posing(
+            scene_qposadr=np.array([scene.joint(j).qposadr[0] for j in free], dtype=int),
+            joints=joints,
+            bodies=bodies,
+            own=np.array([model.body(scene.body(b).name).id for b in bodies], dtype=int),
+            obstacles=np.array([scene.geom(n).id for n in obstacles], dtype=int),
+            own_obstacles=np.array([model.geom(n).id for n in obstacles], dtype=int),
+        )
+    return per_scene[key]
 
 
 def _rotate(quat: np.ndarray, vec: np.ndarray) -> np.ndarray:
@@ -372,11 +439,143 @@ def _multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.hstack([w, wa * ub + wb * ua + np.cross(ua, ub)])
 
 
+class BoundedStep:
+    """One IK tick's QP solved with daqp: the objective and constraints of `mink.solve_ik` on
+    the same tasks and limits, built for less.
+
+    mink writes the joint-range and joint-speed limits as four rows of inequalities per joint;
+    here they are bounds on the step, which daqp treats natively, and the collision rows that
+    are inactive (no geom within the detection distance: an infinite bound) are left out. Same
+    objective, same feasible set, so the same step (to round-off).
+    """
+
+    NO_BOUND = 1e30
+    """daqp's infinity."""
+
+    def __init__(self, model: mujoco.MjModel, limits: Sequence[mink.Limit], dt: float) -> None:
+        if model.nq != model.nv:
+            raise ValueError("BoundedStep takes hinges and slides only (nq == nv)")
+        # Without ball or free joints a ConfigurationLimit is a box on the step.
+        nv = model.nv
+        self.dt = dt
+        self._gain = np.zeros(nv)
+        self._upper = np.full(nv, self.NO_BOUND)
+        self._lower = np.full(nv, -self.NO_BOUND)
+        self._speed = np.full(nv, self.NO_BOUND)
+        self._rows: list[mink.Limit] = []
+        self._no_rows = np.zeros((0, nv))
+        for limit in limits:
+            if isinstance(limit, mink.ConfigurationLimit):
+                if np.any(self._gain[limit.indices]):
+                    raise ValueError("BoundedStep takes one ConfigurationLimit per joint")
+                self._gain[limit.indices] = limit.gain
+                self._upper[limit.indices] = limit.gain * limit.upper[limit.indices]
+                self._lower[limit.indices] = limit.gain * limit.lower[limit.indices]
+            elif isinstance(limit, mink.VelocityLimit):
+                speed = self._speed[limit.indices]
+                self._speed[limit.indices] = np.minimum(speed, dt * limit.limit)
+            else:
+                self._rows.append(limit)
+
+    def velocity(
+        self, configuration: mink.Configuration, tasks: Sequence[mink.Task], damping: float
+    ) -> np.ndarray:
+        """The joint velocity of one tick towards `tasks` (as `mink.solve_ik` returns it)."""
+        nv = configuration.model.nv
+        jacobians, errors, mu = [], [], damping
+        for task in tasks:
+            residual = task.compute_qp_residual(configuration)
+            if residual is None:
+                raise ValueError(f"{type(task).__name__} has no least-squares residual")
+            jacobians.append(residual[0])
+            errors.append(residual[1])
+            mu += residual[2]
+        weighted = np.vstack(jacobians)
+        hessian = weighted.T @ weighted
+        hessian.flat[:: nv + 1] += mu
+        linear = -(np.concatenate(errors) @ weighted)
+        step_q = self._gain * configuration.data.qpos
+        upper = np.minimum(self._upper - step_q, self._speed)
+        lower = np.maximum(self._lower - step_q, -self._speed)
+        rows, bounds = [], []
+        for limit in self._rows:
+            constraint = limit.compute_qp_inequalities(configuration, self.dt)
+            if constraint.G is not None:
+                active = np.isfinite(constraint.h)
+                if active.any():
+                    rows.append(constraint.G[active])
+                    bounds.append(constraint.h[active])
+        if rows:
+            table = np.vstack(rows)
+            upper = np.concatenate([upper, *bounds])
+            lower = np.concatenate([lower, np.full(table.shape[0], -self.NO_BOUND)])
+        else:
+            table = self._no_rows
+        x, _, flag, _ = daqp.solve(
+            hessian, linear, table, upper, lower, np.zeros(upper.size, np.intc)
+        )
+        if flag <= 0:
+            raise UnreachableTargetError("IK step", {"solver": f"daqp exit flag {flag}"})
+        return x / self.dt
+
+
+@dataclass
+class _Kit:
+    """A reduced model with its mink configuration, posture task, limits and QP: what an `IK`
+    needs, built once per joint subset, obstacle layout, avoidance pairs and options and
+    re-posed for each use (`_take_kit`)."""
+
+    reduced: ReducedModel
+    configuration: mink.Configuration
+    posture: mink.PostureTask
+    limits: list[mink.Limit]
+    step: BoundedStep
+
+
+_KITS: dict[tuple, list[_Kit]] = {}
+"""Kits not in use, by what they were built for; an `IK` takes one and gives it back when it
+is collected (a kit is never shared by two live IKs)."""
+
+
+def _take_kit(
+    scene: mujoco.MjModel, qpos: np.ndarray, joints: Sequence[str],
+    pairs: tuple[tuple[tuple[str, ...], tuple[str, ...]], ...], options: IKOptions,
+    strip_visuals: bool,
+) -> tuple[tuple, _Kit]:
+    """A free kit for these joints posed at `qpos` in `scene` (built if none is free), and the
+    key to give it back under."""
+    key = (_reduced_key(scene, _leo_joints(joints), strip_visuals), pairs, options)
+    if _KITS.get(key):
+        kit = _KITS[key].pop()
+        kit.reduced.pose(scene, qpos)
+        kit.configuration.update(kit.reduced.reduce(qpos))
+        kit.posture.set_target_from_configuration(kit.configuration)
+        return key, kit
+    reduced = ReducedModel(scene, qpos, joints, strip_visuals)
+    model = reduced.model
+    configuration = mink.Configuration(model, reduced.reduce(qpos))
+    posture = mink.PostureTask(model, cost=options.posture_cost)
+    posture.set_target_from_configuration(configuration)
+    speeds = {j: group_limits(j).velocity for j in reduced.joints}
+    limits: list[mink.Limit] = [mink.ConfigurationLimit(model), mink.VelocityLimit(model, speeds)]
+    if pairs:
+        limits.append(
+            mink.CollisionAvoidanceLimit(
+                model, pairs,
+                minimum_distance_from_collisions=options.collision_margin,
+                collision_detection_distance=options.collision_margin + 0.02,
+            )
+        )
+    step = BoundedStep(model, limits, options.dt)
+    return key, _Kit(reduced, configuration, posture, limits, step)
+
+
 class IK:
     """mink on a `ReducedModel`: solve target sets for the free joints, one after another.
 
     Each `solve` starts where the previous one ended (or at `q_init`), so a gesture's keyframes
-    chain smoothly. Nothing here touches a caller's MjData.
+    chain smoothly. Nothing here touches a caller's MjData. The reduced model and mink's set-up
+    are kept between IKs on the same joints (`_Kit`): only the frozen posture is written anew.
     """
 
     def __init__(
@@ -393,25 +592,14 @@ class IK:
             raise InvalidTargetError(f"start configuration must be {scene.nq} finite numbers")
         self.options = options or IKOptions()
         self.qpos = qpos.copy()
-        self.reduced = ReducedModel(scene, qpos, joints, strip_visuals)
-        model = self.reduced.model
-        self.configuration = mink.Configuration(model, self.reduced.reduce(qpos))
-        self.posture = mink.PostureTask(model, cost=self.options.posture_cost)
-        self.posture.set_target_from_configuration(self.configuration)
-        speeds = {j: group_limits(j).velocity for j in self.reduced.joints}
-        self.limits: list[mink.Limit] = [
-            mink.ConfigurationLimit(model),
-            mink.VelocityLimit(model, speeds),
-        ]
-        pairs = [(a, b) for a, b in avoid if a and b]
-        if pairs:
-            self.limits.append(
-                mink.CollisionAvoidanceLimit(
-                    model, pairs,
-                    minimum_distance_from_collisions=self.options.collision_margin,
-                    collision_detection_distance=self.options.collision_margin + 0.02,
-                )
-            )
+        pairs = tuple((tuple(a), tuple(b)) for a, b in avoid if a and b)
+        key, kit = _take_kit(scene, qpos, joints, pairs, self.options, strip_visuals)
+        weakref.finalize(self, _KITS.setdefault(key, []).append, kit)
+        self.reduced = kit.reduced
+        self.configuration = kit.configuration
+        self.posture = kit.posture
+        self.limits = kit.limits
+        self._step = kit.step
 
     @property
     def joints(self) -> tuple[str, ...]:
@@ -419,16 +607,20 @@ class IK:
         return self.reduced.joints
 
     def tick(self, tasks: Sequence[mink.Task]) -> float:
-        """One mink step towards `tasks`; returns the largest joint move (rad)."""
+        """One mink step towards `tasks`; returns the largest joint move (rad). With daqp the
+        step's QP is built by `BoundedStep`, with the other solvers by `mink.solve_ik`."""
         opts = self.options
-        vel = mink.solve_ik(
-            self.configuration, [*tasks, self.posture], opts.dt, opts.solver,
-            damping=opts.damping, limits=self.limits,
-        )
-        if not np.all(np.isfinite(vel)):
-            raise UnreachableTargetError("IK step", {"solver": f"{opts.solver} returned NaN"})
+        if opts.solver == "daqp":  # daqp's answer is finite whenever it finds one
+            vel = self._step.velocity(self.configuration, [*tasks, self.posture], opts.damping)
+        else:
+            vel = mink.solve_ik(
+                self.configuration, [*tasks, self.posture], opts.dt, opts.solver,
+                damping=opts.damping, limits=self.limits,
+            )
+            if not np.all(np.isfinite(vel)):
+                raise UnreachableTargetError("IK step", {"solver": f"{opts.solver} returned NaN"})
         self.configuration.integrate_inplace(vel, opts.dt)
-        return float(np.max(np.abs(vel)) * opts.dt)
+        return float(np.abs(vel).max()) * opts.dt
 
     def solve(self, targets: Sequence[Target], what: str = "IK") -> np.ndarray:
         """Drive the free joints until every required target is met; the full joint vector.
@@ -468,22 +660,24 @@ BENCH_BUTTON = 0
 """The button whose press the benchmarks solve."""
 
 
-def bench_ik(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[float]:
-    """IK ticks of the press task set on the reduced model (one arm and its index finger)."""
-    return _bench_press_ticks("reduced", solver, samples)
+BENCH_MODES = ("reduced", "frozen", "stock")
+"""The IK's own tick on the reduced model, and mink's on the full model with
+`DofFreezingTask` holding the other joints, and on all 65 joints free (stock)."""
 
 
-def bench_ik_stock(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[float]:
-    """The same ticks with stock mink: the full model, all 65 joints free."""
-    return _bench_press_ticks("stock", solver, samples)
+def bench_ik(solver: str = DEFAULT_SOLVER, samples: int = 500) -> dict[str, list[float]]:
+    """Wall times of one tick of the press task set, by `BENCH_MODES`: one tick of each mode in
+    turn, so that the machine's load weighs on every mode alike."""
+    ticks = {mode: _press_tick(mode, solver) for mode in BENCH_MODES}
+    times: dict[str, list[float]] = {mode: [] for mode in BENCH_MODES}
+    for _ in range(samples + 1):
+        for mode, tick in ticks.items():
+            times[mode].append(tick())
+    return {mode: spent[1:] for mode, spent in times.items()}
 
 
-def bench_ik_frozen(solver: str = DEFAULT_SOLVER, samples: int = 500) -> list[float]:
-    """The same ticks on the full model with mink's DofFreezingTask holding the other joints."""
-    return _bench_press_ticks("frozen", solver, samples)
-
-
-def _bench_press_ticks(mode: str, solver: str, samples: int) -> list[float]:
+def _press_tick(mode: str, solver: str) -> Callable[[], float]:
+    """A function timing one tick of the press task set from the same start, in `mode`."""
     scene = build_scene(BENCH_COLORS)
     data = mujoco.MjData(scene)
     mujoco.mj_resetDataKeyframe(scene, data, scene.key("home").id)
@@ -503,19 +697,25 @@ def _bench_press_ticks(mode: str, solver: str, samples: int) -> list[float]:
         constraints = [mink.DofFreezingTask(model, frozen)]
     tip = f"index_tip_{side}"
     press = top - np.array([0.0, 0.0, PLUNGER_TRAVEL + 0.002])
-    tasks = [reach(tip, press).task, align(tip, (0.0, 0.0, -1.0)).task, solver_ik.posture]
+    targets = [reach(tip, press).task, align(tip, (0.0, 0.0, -1.0)).task]
     config = solver_ik.configuration
     q_start = config.q
     opts = solver_ik.options
-    times = []
-    for _ in range(samples + 1):
-        config.update(q_start)
-        start = time.perf_counter()
+
+    def tick() -> None:
+        if mode == "reduced":  # the IK's own tick, as `IK.solve` runs it
+            solver_ik.tick(targets)
+            return
         vel = mink.solve_ik(
-            config, tasks, opts.dt, solver, damping=opts.damping, limits=solver_ik.limits,
-            constraints=constraints,
+            config, [*targets, solver_ik.posture], opts.dt, solver, damping=opts.damping,
+            limits=solver_ik.limits, constraints=constraints,
         )
         config.integrate_inplace(vel, opts.dt)
-        times.append(time.perf_counter() - start)
-    return times[1:]
 
+    def timed() -> float:
+        config.update(q_start)
+        begin = time.perf_counter()
+        tick()
+        return time.perf_counter() - begin
+
+    return timed

@@ -84,9 +84,8 @@ def ik_rows(samples: int = 800) -> list[Row]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # osqp: qpsolvers' dense-to-sparse notices
         for solver in ik.SOLVERS:
-            reduced = ik.bench_ik(solver, samples)
-            frozen = ik.bench_ik_frozen(solver, samples)
-            stock = ik.bench_ik_stock(solver, samples)
+            ticks = ik.bench_ik(solver, samples)
+            reduced, frozen, stock = (ticks[mode] for mode in ik.BENCH_MODES)
             default = solver == ik.DEFAULT_SOLVER
             label = f"{solver} (default)" if default else solver
             rows.append(_faster(f"IK tick, press tasks, {label}", reduced,

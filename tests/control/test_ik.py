@@ -1,5 +1,6 @@
 """The IK on its own, kinematically: reduced model, press/point/gaze solves, errors, speed."""
 
+import mink
 import mujoco
 import numpy as np
 import pytest
@@ -107,3 +108,57 @@ def test_collision_avoidance_keeps_the_hand_off_the_table(
     small.qpos[:] = solver.configuration.q
     mujoco.mj_kinematics(solver.reduced.model, small)
     assert small.site(tip).xpos[2] > 0.66
+
+
+def test_bounded_step_is_minks_step(scene3: mujoco.MjModel, ready_data: mujoco.MjData) -> None:
+    """The IK's own QP (limits as bounds, inactive collision rows dropped) gives the step
+    mink.solve_ik gives on the same tasks and limits, tick by tick down onto a button cap,
+    with joints on their speed limits and collision rows active."""
+    side = "l" if ready_data.site("button0_cap_top").xpos[1] > 0 else "r"  # as _press_ik
+    hand = ik.hand_geoms(scene3, side)
+    solver, tip, top = _press_ik(
+        scene3, ready_data.qpos, 0, avoid=[(hand, ik.obstacle_geoms(scene3))]
+    )
+    opts = solver.options
+    step = ik.BoundedStep(solver.reduced.model, solver.limits, opts.dt)
+    tasks = [ik.reach(tip, top - (0.0, 0.0, 0.01)).task, ik.align(tip, (0, 0, -1)).task,
+             solver.posture]
+    (velocity,) = [lim for lim in solver.limits if isinstance(lim, mink.VelocityLimit)]
+    collision = solver.limits[-1]
+    worst, fast, near = 0.0, 0, 0
+    for _ in range(120):
+        want = mink.solve_ik(solver.configuration, tasks, opts.dt, "daqp",
+                             damping=opts.damping, limits=solver.limits)
+        got = step.velocity(solver.configuration, tasks, opts.damping)
+        worst = max(worst, float(np.abs(got - want).max()))
+        fast += bool(np.any(np.abs(want) > 0.999 * velocity.limit))
+        rows = collision.compute_qp_inequalities(solver.configuration, opts.dt)
+        near += bool(np.isfinite(rows.h).any())
+        solver.configuration.integrate_inplace(want, opts.dt)
+    print(f"largest difference {worst:.2e} rad/s; {fast} ticks at a speed limit, {near} with "
+          "collision rows")
+    assert worst < 1e-8
+    assert fast >= 10 and near >= 10
+
+
+def test_ik_set_up_is_reused_and_reposed(scene3: mujoco.MjModel) -> None:
+    """A second IK on the same joints takes the first one's reduced model and mink set-up once
+    the first is gone, re-frozen at its own posture (kinematics as the full model's there);
+    two live IKs never share one."""
+    first = ik.IK(scene3, _random_pose(scene3, 1), arm_joints("r"))
+    model = first.reduced.model
+    del first
+    q = _random_pose(scene3, 2)
+    second = ik.IK(scene3, q, arm_joints("r"))
+    assert second.reduced.model is model
+    full = mujoco.MjData(scene3)
+    full.qpos[:] = q
+    mujoco.mj_kinematics(scene3, full)
+    small = second.configuration.data
+    for site in ("index_tip_r", "palm_r", "gaze_l", "head_gaze"):
+        np.testing.assert_allclose(small.site(site).xpos, full.site(site).xpos, atol=1e-9)
+        np.testing.assert_allclose(small.site(site).xmat, full.site(site).xmat, atol=1e-9)
+    np.testing.assert_allclose(small.geom("button1_cap").xpos, full.geom("button1_cap").xpos,
+                               atol=1e-9)
+    third = ik.IK(scene3, q, arm_joints("r"))
+    assert third.reduced.model is not second.reduced.model
