@@ -92,11 +92,11 @@
       <site name="teacher_fingertip" pos="0.58 0 0" size="0.005" group="4"/>
     </body>
 
-    <!-- front: Leo's face and hands at the buttons, close. room: Leo, the buttons and the
-         teacher's head and arm in one frame, from above the table's side (the video's). -->
-    <camera name="front" pos="0.9 -0.62 1.2" xyaxes="0.7071 0.7071 0 -0.2453 0.2453 0.9379"
+    <!-- front: Leo, the buttons and the teacher's head and arm in one frame, from above the
+         table's side (the video's). close: Leo's face and hands at the buttons. -->
+    <camera name="close" pos="0.9 -0.62 1.2" xyaxes="0.7071 0.7071 0 -0.2453 0.2453 0.9379"
       fovy="50"/>
-    <camera name="room" pos="0.95 -1.15 2.0" xyaxes="0.9252 0.3796 0 -0.2397 0.5843 0.7754"
+    <camera name="front" pos="0.95 -1.15 2.0" xyaxes="0.9252 0.3796 0 -0.2397 0.5843 0.7754"
       fovy="50"/>
   </worldbody>
 </mujoco>

@@ -36,7 +36,7 @@ QUICK_SCENARIO = "just-do-it"
 """A short session for `--quick`."""
 VIDEO_SIZE = (640, 480)
 VIDEO_FPS = 30
-VIDEO_CAMERA = "room"
+VIDEO_CAMERA = "front"
 QUICK_VIDEO = ((160, 120), 10)
 """Video size and rate for `--quick`."""
 

@@ -30,7 +30,7 @@ from leo.scenarios.format import ButtonSpec
 from leo.sim.video import VideoRecorder
 
 PROMPT = "teacher> "
-VIDEO = ("room", (640, 480), 30)
+VIDEO = ("front", (640, 480), 30)
 """Camera, size and frames per second of ``--video``."""
 BUTTONS = buttons_list()
 SEED = int_in(0, MAX_SEED)

@@ -264,8 +264,8 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     teach.add_argument("--seed", type=SEED, default=None,
                        help=f"seed, {SEED} (default: the scenario's)")
     teach.add_argument("--video", help="render the session offscreen to this .mp4")
-    teach.add_argument("--camera", type=CAMERA, default="room",
-                       help=f"the video's camera, one of {CAMERA} (default: room, which shows "
+    teach.add_argument("--camera", type=CAMERA, default="front",
+                       help=f"the video's camera, one of {CAMERA} (default: front, which shows "
                        "Leo, the buttons and the teacher)")
     teach.add_argument("--size", type=VIDEO_FRAME, default="640x480",
                        help=f"video WIDTHxHEIGHT, {VIDEO_FRAME} (default: 640x480)")

@@ -76,7 +76,7 @@ def project(
 
 def landmark_motion(
     model: mujoco.MjModel, before: np.ndarray, after: np.ndarray,
-    cameras: tuple[str, ...] = ("face", "front"), size: tuple[int, int] = (640, 480),
+    cameras: tuple[str, ...] = ("face", "close"), size: tuple[int, int] = (640, 480),
 ) -> dict[str, dict[str, np.ndarray | float]]:
     """How each landmark moves from joint vector `before` to `after`.
 

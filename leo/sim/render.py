@@ -14,7 +14,7 @@ if TYPE_CHECKING:  # imported where frames are made, so that the names load at o
     import mujoco
     import numpy as np
 
-CAMERAS = ("room", "front", "leo_eye", "face")
+CAMERAS = ("front", "close", "leo_eye", "face")
 
 
 class RenderError(LeoError):

@@ -2,7 +2,7 @@
 
 Every expression and facial cue runs in physics from neutral (tracked by the controller); each
 check names landmarks, the head-frame axis they move along and the least signed motion in mm,
-and the least image motion in pixels in the `face` and `front` cameras at 640x480. The face
+and the least image motion in pixels in the `face` and `close` cameras at 640x480. The face
 camera's image must also change where the landmark was.
 """
 
@@ -84,11 +84,11 @@ def test_landmarks_move_the_right_way_and_show(posed: dict, face: str) -> None:
     data.qpos[:] = q0
     mujoco.mj_kinematics(model, data)
     mujoco.mj_camlight(model, data)
-    for marks, axis, mm, face_px, front_px in CHECKS[face]:
+    for marks, axis, mm, face_px, close_px in CHECKS[face]:
         for mark in marks:
             moved = motion[mark]["mm"][AXES[axis]]
             assert moved * np.sign(mm) >= abs(mm), f"{face}: {mark} moved {moved:.1f} mm in {axis}"
-            for camera, least in (("face", face_px), ("front", front_px)):
+            for camera, least in (("face", face_px), ("close", close_px)):
                 px = motion[mark][camera]
                 assert px >= least, f"{face}: {mark} moved {px:.1f} px in {camera}"
             col, row = f.project(model, data, "face", data.site(mark).xpos).round().astype(int)

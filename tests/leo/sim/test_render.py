@@ -25,7 +25,7 @@ def test_unknown_camera_is_refused() -> None:
         check_camera("top")
 
 
-@pytest.mark.parametrize("camera", ["front", "leo_eye"])
+@pytest.mark.parametrize("camera", ["close", "leo_eye"])
 def test_frames_have_the_asked_size_and_show_the_scene(camera: str) -> None:
     world = World((ButtonSpec("red", "ON"), ButtonSpec("green", "OFF")))
     renderer = FrameRenderer(world.model, camera, (160, 120))
@@ -40,7 +40,7 @@ def test_a_lit_button_reads_at_640x480_from_the_video_camera() -> None:
     frames = []
     for state in ("OFF", "ON"):
         world = World((ButtonSpec("green", state), ButtonSpec("red", "OFF")))
-        renderer = FrameRenderer(world.model, "room", (640, 480))
+        renderer = FrameRenderer(world.model, "front", (640, 480))
         frames.append(renderer.render(world.data).astype(int))
         renderer.close()
     changed = np.abs(frames[1] - frames[0]).max(axis=2) > 60
@@ -53,7 +53,7 @@ def test_a_lit_button_reads_at_640x480_from_the_video_camera() -> None:
 def test_the_room_camera_shows_leo_the_buttons_and_the_teacher() -> None:
     world = World((ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF"), ButtonSpec("blue", "ON")))
     model, data = world.model, world.data
-    cam = model.camera("room").id
+    cam = model.camera("front").id
     rot = data.cam_xmat[cam].reshape(3, 3)
     half_y = np.tan(np.radians(model.cam_fovy[cam]) / 2)
     points = [data.site("head_gaze").xpos, data.site("teacher_face").xpos,

@@ -38,7 +38,7 @@ say = ["Press the red button"]
 @pytest.fixture(scope="module")
 def filmed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Session, dict, list[np.ndarray]]:
     path = tmp_path_factory.mktemp("video") / "one-press.mp4"
-    video = VideoRecorder(path, "room", SIZE, FPS)
+    video = VideoRecorder(path, "front", SIZE, FPS)
     session = Session(parse_scenario(SCENARIO, "one-press.toml"), video=video)
     try:
         report = session.run()
@@ -49,8 +49,8 @@ def filmed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Session, dict, lis
 
 
 def _pixel(model: mujoco.MjModel, data: mujoco.MjData, point: np.ndarray) -> tuple[int, int]:
-    """Where a world point lands in the room camera's image (row, column)."""
-    cam = model.camera("room").id
+    """Where a world point lands in the front camera's image (row, column)."""
+    cam = model.camera("front").id
     rot = data.cam_xmat[cam].reshape(3, 3)
     x, y, z = rot.T @ (point - data.cam_xpos[cam])
     focal = SIZE[1] / 2 / np.tan(np.radians(model.cam_fovy[cam]) / 2)
