@@ -236,7 +236,7 @@ class ReducedModel:
         self.joints = _leo_joints(joints)
         self.key = _reduced_key(scene, self.joints, strip_visuals)
         if self.key not in _COMPILED:
-            spec = _leo_spec_with(strip_visuals, set(self.joints))
+            spec = _leo_spec_with(strip_visuals, self.joints)
             obstacles = _scene_geoms(scene).obstacles
             _add_obstacles(spec, scene, obstacles)
             model = spec.compile()
@@ -314,14 +314,21 @@ def _tree(body: ElementTree.Element) -> Iterator[ElementTree.Element]:
         yield from _tree(child)
 
 
-def _leo_spec_with(strip_visuals: bool, free: set[str]) -> mujoco.MjSpec:
-    """Leo's spec (see `_leo_xml`) with only the hinges in `free`."""
-    root = ElementTree.fromstring(_leo_xml(strip_visuals))
-    for body in _tree(root.find("worldbody")):
-        for joint in body.findall("joint"):
-            if joint.get("name") not in free:
-                body.remove(joint)
-    return mujoco.MjSpec.from_string(ElementTree.tostring(root, encoding="unicode"))
+def _leo_spec_with(strip_visuals: bool, free: tuple[str, ...]) -> mujoco.MjSpec:
+    """Leo's spec (see `_leo_xml`) with only the hinges in `free`: a copy of one parsed once
+    per joint subset."""
+    key = (strip_visuals, free)
+    if key not in _SPECS:
+        root = ElementTree.fromstring(_leo_xml(strip_visuals))
+        for body in _tree(root.find("worldbody")):
+            for joint in body.findall("joint"):
+                if joint.get("name") not in free:
+                    body.remove(joint)
+        _SPECS[key] = mujoco.MjSpec.from_string(ElementTree.tostring(root, encoding="unicode"))
+    return _SPECS[key].copy()
+
+
+_SPECS: dict[tuple[bool, tuple[str, ...]], mujoco.MjSpec] = {}
 
 
 _COMPILED: dict[tuple, mujoco.MjModel] = {}
@@ -428,15 +435,21 @@ def _posing(scene: mujoco.MjModel, model: mujoco.MjModel, key: tuple) -> _Posing
 def _rotate(quat: np.ndarray, vec: np.ndarray) -> np.ndarray:
     """Each vector turned by its unit quaternion (w, x, y, z), row by row."""
     w, u = quat[:, :1], quat[:, 1:]
-    twice = 2.0 * np.cross(u, vec)
-    return vec + w * twice + np.cross(u, twice)
+    twice = 2.0 * _cross(u, vec)
+    return vec + w * twice + _cross(u, twice)
 
 
 def _multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Quaternion products a b, row by row."""
     wa, ua, wb, ub = a[:, :1], a[:, 1:], b[:, :1], b[:, 1:]
     w = wa * wb - np.sum(ua * ub, axis=1, keepdims=True)
-    return np.hstack([w, wa * ub + wb * ua + np.cross(ua, ub)])
+    return np.hstack([w, wa * ub + wb * ua + _cross(ua, ub)])
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross products a x b, row by row (np.cross costs tens of µs on a few rows)."""
+    (a1, a2, a3), (b1, b2, b3) = a.T, b.T
+    return np.column_stack([a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1])
 
 
 class BoundedStep:
