@@ -418,18 +418,24 @@ def _posing(scene: mujoco.MjModel, model: mujoco.MjModel, key: tuple) -> _Posing
     if key not in per_scene:
         free = key[0]
         frozen = [j for j in JOINT_NAMES if j not in set(free)]
-        joints = np.array([scene.joint(j).id for j in frozen], dtype=int)
+        joints = _ids(scene, mujoco.mjtObj.mjOBJ_JOINT, frozen)
         bodies = scene.jnt_bodyid[joints]
+        names = [mujoco.mj_id2name(scene, mujoco.mjtObj.mjOBJ_BODY, b) for b in bodies]
         obstacles = _scene_geoms(scene).obstacles
         per_scene[key] = _Posing(
-            scene_qposadr=np.array([scene.joint(j).qposadr[0] for j in free], dtype=int),
+            scene_qposadr=scene.jnt_qposadr[_ids(scene, mujoco.mjtObj.mjOBJ_JOINT, free)],
             joints=joints,
             bodies=bodies,
-            own=np.array([model.body(scene.body(b).name).id for b in bodies], dtype=int),
-            obstacles=np.array([scene.geom(n).id for n in obstacles], dtype=int),
-            own_obstacles=np.array([model.geom(n).id for n in obstacles], dtype=int),
+            own=_ids(model, mujoco.mjtObj.mjOBJ_BODY, names),
+            obstacles=_ids(scene, mujoco.mjtObj.mjOBJ_GEOM, obstacles),
+            own_obstacles=_ids(model, mujoco.mjtObj.mjOBJ_GEOM, obstacles),
         )
     return per_scene[key]
+
+
+def _ids(model: mujoco.MjModel, kind: mujoco.mjtObj, names: Sequence[str]) -> np.ndarray:
+    """The ids of named objects of one kind (mj_name2id: cheaper than a named accessor)."""
+    return np.array([mujoco.mj_name2id(model, kind, n) for n in names], dtype=int)
 
 
 def _rotate(quat: np.ndarray, vec: np.ndarray) -> np.ndarray:
