@@ -501,8 +501,18 @@ class BoundedStep:
     ) -> np.ndarray:
         """The joint velocity of one tick towards `tasks` (as `mink.solve_ik` returns it)."""
         nv = configuration.model.nv
+        q = configuration.data.qpos
         jacobians, errors, mu = [], [], damping
+        diagonal, linear = np.zeros(nv), np.zeros(nv)
         for task in tasks:
+            if isinstance(task, mink.PostureTask):
+                # Hinges and slides: its Jacobian is the identity, its residual its cost times
+                # the gain times q - target, read off the task rather than built as matrices.
+                error = task.cost * (-task.gain) * (q - task.target_q)
+                diagonal += task.cost * task.cost
+                linear -= error * task.cost
+                mu += task.lm_damping * float(error @ error)
+                continue
             residual = task.compute_qp_residual(configuration)
             if residual is None:
                 raise ValueError(f"{type(task).__name__} has no least-squares residual")
@@ -511,9 +521,9 @@ class BoundedStep:
             mu += residual[2]
         weighted = np.vstack(jacobians)
         hessian = weighted.T @ weighted
-        hessian.flat[:: nv + 1] += mu
-        linear = -(np.concatenate(errors) @ weighted)
-        step_q = self._gain * configuration.data.qpos
+        hessian.flat[:: nv + 1] += mu + diagonal
+        linear -= np.concatenate(errors) @ weighted
+        step_q = self._gain * q
         upper = np.minimum(self._upper - step_q, self._speed)
         lower = np.maximum(self._lower - step_q, -self._speed)
         rows, bounds = [], []
