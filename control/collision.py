@@ -183,8 +183,10 @@ class PathChecker:
         # Every pair this motion moves, each closing rate once: what pairs beyond reach allow.
         beyond = np.unique(closing[:, closing.any(axis=0)], axis=1)
         least = self.margin + SLACK
+        rates = np.hstack([beyond, closing])  # the pairs beyond reach, then every pair
+        accel_rates = accel @ rates
+        beyond_columns = np.arange(beyond.shape[1])
         beyond_room = np.full(beyond.shape[1], self._reach_m - least)
-        beyond_accel, pair_accel = accel @ beyond, accel @ closing
         # Distances are measured to `SCAN_REACH` from the geoms the motion moves (a pair's
         # margin is the larger of its geoms'): pairs of still geoms keep their distance.
         self._far.geom_margin[:] = self.margin
@@ -200,11 +202,10 @@ class PathChecker:
                 hit = self._nearest(allowed_ids, float(times[i]))
                 if hit is not None and hit.distance < self.margin:
                     return hit
-            speed = np.abs(qd[moving])
-            clear_for = min(
-                _time_to_close(speed @ beyond, beyond_accel, beyond_room),
-                _time_to_close((speed @ closing)[pairs], pair_accel[pairs], room - least),
-            )
+            columns = np.concatenate([beyond_columns, beyond.shape[1] + pairs])
+            speed = np.abs(qd[moving]) @ rates
+            spare = np.concatenate([beyond_room, room - least])
+            clear_for = _time_to_close(speed[columns], accel_rates[columns], spare)
             i = int(np.searchsorted(times, times[i] + clear_for, side="right"))
         return None
 
@@ -292,9 +293,8 @@ def _time_to_close(speed: np.ndarray, accel: np.ndarray, spare: np.ndarray) -> f
     (none left: 0; neither closing nor speeding up: never)."""
     spare = np.maximum(spare, 0.0)
     rate = speed + np.sqrt(speed * speed + 2.0 * accel * spare)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        times = np.where(rate > 0.0, 2.0 * spare / rate, np.where(accel > 0.0, 0.0, np.inf))
-    return float(times.min(initial=np.inf))
+    stuck = np.where(accel > 0.0, 0.0, np.inf)  # no rate: no room left, or never closing
+    return float(np.divide(2.0 * spare, rate, out=stuck, where=rate > 0.0).min(initial=np.inf))
 
 
 def _pairs_and_closing(model: mujoco.MjModel) -> tuple[np.ndarray, np.ndarray]:
