@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import abc
 import copy
+import functools
 import importlib.util
 import sys
 import time
@@ -56,6 +57,24 @@ COLLISION_GEOM_GROUP = 3
 """Geom group of the collision geoms, Leo's and the world's."""
 
 
+def _per_model(function: Callable[..., tuple[str, ...]]) -> Callable[..., tuple[str, ...]]:
+    """`function` of a model (and more hashable arguments) remembered while the model lives:
+    gestures ask for the same geom lists of their scene every time."""
+    cache: weakref.WeakKeyDictionary[mujoco.MjModel, dict[tuple, tuple[str, ...]]] = (
+        weakref.WeakKeyDictionary()
+    )
+
+    @functools.wraps(function)
+    def remembered(model: mujoco.MjModel, *args: object) -> tuple[str, ...]:
+        known = cache.setdefault(model, {})
+        if args not in known:
+            known[args] = function(model, *args)
+        return known[args]
+
+    return remembered
+
+
+@_per_model
 def hand_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
     """Names of the collision geoms of one hand (palm, thumb and fingers) and its forearm."""
     roots = (model.body(f"wrist_yaw_{side}_link").id, model.body(f"elbow_{side}_link").id)
@@ -66,12 +85,14 @@ def hand_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
     )
 
 
+@_per_model
 def body_geoms(model: mujoco.MjModel) -> tuple[str, ...]:
     """Names of the collision geoms of Leo's trunk and head: the chest, the head, the ears."""
     names = ("chest_collision", "head_collision", "ear_l_collision", "ear_r_collision")
     return tuple(n for n in names if _has_geom(model, n))
 
 
+@_per_model
 def arm_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
     """Names of the collision geoms of one whole arm: upper arm, forearm and hand."""
     root = (model.body(f"shoulder_yaw_{side}_link").id,)
@@ -82,6 +103,7 @@ def arm_geoms(model: mujoco.MjModel, side: str) -> tuple[str, ...]:
     )
 
 
+@_per_model
 def obstacle_geoms(model: mujoco.MjModel) -> tuple[str, ...]:
     """Names of the world's geoms that Leo can touch: the table top, button caps and housings."""
     leo_root = model.body("base").id
