@@ -303,7 +303,8 @@ _LEO_XML: dict[bool, str] = {}
 
 
 def _leo_xml(strip_visuals: bool) -> str:
-    """Leo's MJCF without actuators or keyframes (and visual geoms), edited once as XML."""
+    """Leo's MJCF without actuators or keyframes (and visual geoms, textures and materials),
+    edited once as XML."""
     if strip_visuals not in _LEO_XML:
         root = ElementTree.parse(LEO_XML).getroot()
         for section in [*root.findall("actuator"), *root.findall("keyframe")]:
@@ -325,6 +326,12 @@ def _leo_xml(strip_visuals: bool) -> str:
             for (body, geom), group in zip(owned, groups, strict=True):
                 if group != COLLISION_GEOM_GROUP:
                     body.remove(geom)
+            # Textures and materials only colour; generating the textures is most of a compile.
+            for asset in root.findall("asset"):
+                for look in [*asset.findall("texture"), *asset.findall("material")]:
+                    asset.remove(look)
+            for element in root.iter():
+                element.attrib.pop("material", None)
         _LEO_XML[strip_visuals] = ElementTree.tostring(root, encoding="unicode")
     return _LEO_XML[strip_visuals]
 
