@@ -52,6 +52,12 @@ def _by(rows: Iterable[dict], *keys: str) -> dict[tuple, list[dict]]:
     return dict(sorted(groups.items(), key=lambda item: tuple(map(str, item[0]))))
 
 
+def _conditions(sessions: Iterable[dict]) -> list[list[dict]]:
+    """The sessions by condition: by learner, teacher, then the rates in numeric order."""
+    return list(_by(sessions, "learner", "questions", "teacher", "fault_rate",
+                    "speech_failure_rate").values())
+
+
 def _learner(row: dict) -> str:
     """The condition without its fault rates: learner[+q]/teacher."""
     return f"{row['learner']}{'+q' if row['questions'] else ''}/{row['teacher']}"
@@ -70,7 +76,8 @@ SUMMARY_COLUMNS = ("condition", "cells", "failed", "mastered", "turns to mastery
 def summary_rows(sessions: Sequence[dict]) -> list[tuple[str, ...]]:
     """One row per condition: sessions, failures, mastery rate, turns to mastery and more."""
     found = []
-    for (condition,), rows in _by(sessions, "condition").items():
+    for rows in _conditions(sessions):
+        condition = rows[0]["condition"]
         judged = _judged(rows)
         mastered = [row for row in judged if row["mastered"]]
         rate = rate_interval(len(mastered), len(judged))
@@ -121,9 +128,9 @@ def _mean(mean: tuple[float, float, float] | None) -> str:
 
 def turns_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
     """Teacher turns to mastery per condition (mean, 95 % interval), mastery rate on top."""
-    groups = _by(sessions, "condition")
+    groups = _conditions(sessions)
     figure, axes = plt.subplots(figsize=(max(6.0, 1.2 * len(groups) + 2), 4.5))
-    for x, rows in enumerate(groups.values()):
+    for x, rows in enumerate(groups):
         judged = _judged(rows)
         mastered = [row["turns_to_mastery"] for row in judged if row["mastered"]]
         turns = mean_interval(mastered)
@@ -135,7 +142,8 @@ def turns_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> P
         axes.annotate(f"{100 * len(mastered) / len(judged):.0f} % mastered\nn={len(judged)}",
                       (x, high), textcoords="offset points", xytext=(0, 6), ha="center",
                       fontsize=8)
-    axes.set_xticks(range(len(groups)), [c for (c,) in groups], rotation=20, ha="right",
+    axes.set_xticks(range(len(groups)), [rows[0]["condition"] for rows in groups], rotation=20,
+                    ha="right",
                     fontsize=8)
     axes.set_ylabel("teacher turns to mastery")
     axes.set_title("Teacher turns to mastery (mean, 95 % interval; mastered sessions)")
