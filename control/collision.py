@@ -22,6 +22,7 @@ posed and refused, with the same pair, time and distance (`first_contact` is the
 from __future__ import annotations
 
 import copy
+import threading
 import weakref
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -99,6 +100,7 @@ class PathChecker:
         self._leo = leo_collision_geoms(model)
         self._moved_by = joint_reach(model) > 0.0
         """Per Leo joint (rows), the collision geoms of Leo it moves."""
+        self._lock = threading.Lock()  # one scan at a time: they share the data and margins
         self._plungers = np.array(
             [model.jnt_qposadr[j] for j in range(N_JOINTS, model.njnt)], dtype=int
         )
@@ -112,7 +114,8 @@ class PathChecker:
         times = self.times(motion)
         if not len(times):
             return
-        hit = self._first_contact_skipping(motion, times, qpos, allowed)
+        with self._lock:
+            hit = self._first_contact_skipping(motion, times, qpos, allowed)
         if hit is not None:
             raise CollisionError(what, hit.pair, hit.time, hit.distance)
 
@@ -122,9 +125,10 @@ class PathChecker:
     ) -> Closest | None:
         """The first sample of a path of (time, Leo's 65 joints) within the margin, every
         sample posed; None if there is none."""
-        for hit in self._scan(path, qpos, self._allowed_ids(allowed)):
-            if hit.distance < self.margin:
-                return hit
+        with self._lock:
+            for hit in self._scan(path, qpos, self._allowed_ids(allowed)):
+                if hit.distance < self.margin:
+                    return hit
         return None
 
     def closest(
@@ -134,9 +138,10 @@ class PathChecker:
         """The least distance along a path of (time, Leo's 65 joints) between geoms that may
         not touch; `margin` if nothing comes nearer."""
         best = Closest(self.margin, ("", ""), 0.0)
-        for hit in self._scan(path, qpos, self._allowed_ids(allowed)):
-            if hit.distance < best.distance:
-                best = hit
+        with self._lock:
+            for hit in self._scan(path, qpos, self._allowed_ids(allowed)):
+                if hit.distance < best.distance:
+                    best = hit
         return best
 
     def times(self, motion: Motion) -> np.ndarray:

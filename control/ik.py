@@ -603,8 +603,11 @@ def _take_kit(
     """A free kit for these joints posed at `qpos` in `scene` (built if none is free), and the
     key to give it back under."""
     key = (_reduced_key(scene, _leo_joints(joints), strip_visuals), pairs, options)
-    if _KITS.get(key):
-        kit = _KITS[key].pop()
+    try:
+        kit = _KITS.get(key, []).pop()  # one step: sessions in other threads take kits too
+    except IndexError:
+        pass
+    else:
         kit.reduced.pose(scene, qpos)
         kit.configuration.update(kit.reduced.reduce(qpos))
         kit.posture.set_target_from_configuration(kit.configuration)
