@@ -73,10 +73,11 @@ class Dynamics:
         the inertia matrices, armature on the diagonal; for planning whole runs at once."""
         model, data, p = self.model, self.data, self._mj_of_pin
         zero = np.zeros(model.nv)
-        bias = np.array([pin.rnea(model, data, a, b, zero) for a, b in zip(q[:, p], qd[:, p],
-                                                                          strict=True)])
-        upper = np.array([pin.crba(model, data, a) for a in q[:, p]])  # upper triangles
-        mass = upper.reshape(len(upper), -1)[:, self._mass_order]
+        bias, upper = np.empty((len(q), model.nv)), np.empty((len(q), model.nv, model.nv))
+        for k, (a, b) in enumerate(zip(q[:, p], qd[:, p], strict=True)):
+            bias[k] = pin.rnea(model, data, a, b, zero)
+            upper[k] = pin.crba(model, data, a)  # the upper triangle
+        mass = upper.reshape(len(q), -1)[:, self._mass_order]
         return (bias if self._identity else bias[:, self._pin_of_mj]), mass
 
     def linearize(

@@ -25,7 +25,7 @@ from control.dynamics import Dynamics
 from control.errors import ControlError
 from control.limits import N_JOINTS, joint_limits
 from control.servo import Servo, ServoPlan
-from control.tracking import KNOT_STRIDE, Tracker
+from control.tracking import Tracker
 from control.trajectory import JointTrajectory, Motion, Part, plan
 from description.scene import PLUNGER_TRAVEL, build_scene
 
@@ -38,8 +38,9 @@ NextStop = Callable[[], float]
 Law = Literal["servo", "exact", "planned"]
 """How a run is tracked: servos in MuJoCo (in C), the exact law or the planned law (Python)."""
 
-CHUNK_STEPS = KNOT_STRIDE
-"""Most steps a servo run takes between two calls of `on_step` (20 ms of sim)."""
+CHUNK_STEPS = 10
+"""Most steps a servo run takes between two calls of `on_step` (20 ms of sim: the world's
+latches, a viewer, pacing)."""
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _INPUTS = mujoco.mjtState.mjSTATE_USER

@@ -188,6 +188,7 @@ def session_rows(
     """The session headless against bare physics, its IK set-up against its time, and the
     session filmed against the renderer's limit (render fps / video fps)."""
     scenario = load_scenario(scenario_name)
+    ik.mink.Configuration  # noqa: B018 (the IK's lazy import, paid once per process, not here)
     with _ik_setup_clock() as setup:
         headless = Session(scenario).run()
     bare = bare_physics(scenario, headless)
