@@ -66,11 +66,32 @@ class Segment:
             return q, qd, qdd
         q[running] = self.q_from
         if self.profile is not None:
-            at = self.profile.at_time
-            states = np.array([at(tau) for tau in np.maximum(taus[running], 0.0).tolist()])
             rows = np.ix_(running, self.moving)
-            q[rows], qd[rows], qdd[rows] = states[:, 0], states[:, 1], states[:, 2]
+            q[rows], qd[rows], qdd[rows] = _evaluate(self.profile,
+                                                     np.maximum(taus[running], 0.0))
         return q, qd, qdd
+
+
+def _evaluate(profile: Trajectory, taus: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`profile.at_time` at many times at once (rows), from its jerk phases: each degree of
+    freedom is a cubic in time within each phase (ruckig's brake phases first). A segment has
+    one section (no intermediate waypoints) and ends at rest, so no final acceleration phase."""
+    out = tuple(np.empty((len(taus), profile.degrees_of_freedom)) for _ in range(3))
+    for dof, phases in enumerate(profile.profiles[0]):
+        brake = phases.brake if phases.brake.duration > 0.0 else None
+        durations = [*(brake.t if brake else []), *phases.t]
+        j = [*(brake.j if brake else []), *phases.j]
+        a = [*(brake.a if brake else []), *phases.a[:7]]
+        v = [*(brake.v if brake else []), *phases.v[:7]]
+        x = [*(brake.p if brake else []), *phases.p[:7]]
+        starts = np.concatenate([[0.0], np.cumsum(durations)[:-1]])
+        k = np.clip(np.searchsorted(starts, taus, side="right") - 1, 0, len(starts) - 1)
+        dt = taus - starts[k]
+        jk, ak, vk = np.take(j, k), np.take(a, k), np.take(v, k)
+        out[0][:, dof] = np.take(x, k) + dt * (vk + dt * (ak / 2 + dt * jk / 6))
+        out[1][:, dof] = vk + dt * (ak + dt * jk / 2)
+        out[2][:, dof] = ak + dt * jk
+    return out
 
 
 @dataclass(frozen=True)

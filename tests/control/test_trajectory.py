@@ -209,3 +209,21 @@ def test_motion_refuses_overlaps_and_jumps(limits):
         Motion(base, [Part(back)])
     with pytest.raises(TrajectoryError, match="base has 2 values"):
         Motion([0.0, 0.0], [Part(out)])
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_sampling_many_times_at_once_is_sampling_each(limits, seed):
+    """The vectorised phases of sample_many against ruckig's own at_time, through sample:
+    starts at rest, with a velocity to brake from, and several waypoints."""
+    rng = np.random.default_rng(seed)
+    joints = limits.subset(list(limits.names[:12]))
+    middle = (joints.lower + joints.upper) / 2
+    span = (joints.upper - joints.lower) / 4
+    waypoints = middle + rng.uniform(-1, 1, (3, len(joints))) * span
+    start_velocity = rng.uniform(-1, 1, len(joints)) * joints.velocity * 1.5 * (seed > 0)
+    trajectory = plan(middle, waypoints, joints, qd_start=start_velocity)
+    times = np.sort(rng.uniform(0.0, trajectory.duration * 1.05, 400))
+    many = trajectory.sample_many(times)
+    for k, t in enumerate(times):
+        for array, one in zip(many, trajectory.sample(t), strict=True):
+            np.testing.assert_allclose(array[k], one, atol=1e-12)
