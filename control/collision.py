@@ -22,8 +22,8 @@ posed and refused, with the same pair, time and distance (`first_contact` is the
 from __future__ import annotations
 
 import copy
+import functools
 import threading
-import weakref
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -64,7 +64,9 @@ def leo_collision_geoms(model: mujoco.MjModel) -> np.ndarray:
     )
 
 
-_CHECKERS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+SCENES_KEPT = 8
+"""Scenes whose checker is kept for reuse (a teaching session uses one per trial). A cache
+keyed weakly would keep every scene forever: the checker's data holds its model alive."""
 
 
 def check_path(
@@ -73,9 +75,12 @@ def check_path(
 ) -> None:
     """Refuse (CollisionError) a motion from `qpos` in `model` whose path touches anything but
     the `allowed` pairs; one checker per model, made on first use."""
-    if model not in _CHECKERS:
-        _CHECKERS[model] = PathChecker(model)
-    _CHECKERS[model].check(motion, qpos, allowed, what)
+    _checker(model).check(motion, qpos, allowed, what)
+
+
+@functools.lru_cache(maxsize=SCENES_KEPT)
+def _checker(model: mujoco.MjModel) -> PathChecker:
+    return PathChecker(model)
 
 
 class PathChecker:

@@ -376,17 +376,16 @@ class _SceneGeoms:
     """A data of the scene to pose obstacles with (making one zeroes the scene's whole arena)."""
 
 
-_SCENES: weakref.WeakKeyDictionary[mujoco.MjModel, _SceneGeoms] = weakref.WeakKeyDictionary()
+SCENES_KEPT = 8
+"""Scenes whose `_SceneGeoms` are kept for reuse (a teaching session uses one per trial). A
+cache keyed weakly would keep every scene forever: the data it holds keeps its model alive."""
 
 
+@functools.lru_cache(maxsize=SCENES_KEPT)
 def _scene_geoms(scene: mujoco.MjModel) -> _SceneGeoms:
-    if scene not in _SCENES:
-        obstacles = obstacle_geoms(scene)
-        layout = tuple(
-            (n, int(scene.geom(n).type[0]), tuple(scene.geom(n).size)) for n in obstacles
-        )
-        _SCENES[scene] = _SceneGeoms(obstacles, layout, mujoco.MjData(scene))
-    return _SCENES[scene]
+    obstacles = obstacle_geoms(scene)
+    layout = tuple((n, int(scene.geom(n).type[0]), tuple(scene.geom(n).size)) for n in obstacles)
+    return _SceneGeoms(obstacles, layout, mujoco.MjData(scene))
 
 
 def _add_obstacles(spec: mujoco.MjSpec, scene: mujoco.MjModel, obstacles: Sequence[str]) -> None:

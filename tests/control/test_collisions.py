@@ -8,17 +8,21 @@ from the leaning and looking postures in the 3-button scene, where the only cont
 the pressing fingertip on its cap. Least distances are printed (pytest -s) for the report.
 """
 
+import gc
 import itertools
+import weakref
 
 import mujoco
 import numpy as np
 import pytest
 
+from control import collision, ik
 from control import gestures as g
-from control import ik
 from control.collision import CLEARANCE, PathChecker
 from control.errors import CollisionError
+from control.limits import N_JOINTS, joint_limits
 from control.runner import Runner
+from control.trajectory import Motion, Part, plan
 from description.scene import build_scene
 
 ROOM = 0.05
@@ -166,3 +170,21 @@ def test_the_ik_avoids_buttons_body_head_ears_and_the_other_arm(scene3: mujoco.M
     assert {"chest_collision", "head_collision", "ear_l_collision", "ear_r_collision"} <= set(
         ik.body_geoms(scene3))
     assert "forearm_l_collision" in ik.arm_geoms(scene3, "l")
+
+
+def test_checked_scenes_are_let_go() -> None:
+    """Path checkers and the IK's scene data are kept for the last few scenes only: a study
+    worker builds thousands of scenes, and each kept one holds its model and data."""
+    refs = []
+    for _ in range(collision.SCENES_KEPT + 4):
+        scene = build_scene(["red", "green"])
+        home = scene.key("home").qpos.copy()
+        jaw = joint_limits(scene).subset(["jaw"])
+        motion = Motion(home[:N_JOINTS], [Part(plan(home[jaw.joints], [[0.2]], jaw))])
+        collision.check_path(scene, motion, home)
+        ik.IK(scene, home, ik.arm_joints("r"))
+        refs.append(weakref.ref(scene))
+        del scene
+    gc.collect()
+    alive = sum(ref() is not None for ref in refs)
+    assert alive <= max(collision.SCENES_KEPT, ik.SCENES_KEPT) < len(refs)
