@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import os
 import warnings
 from functools import cache
 from pathlib import Path
@@ -16,10 +15,6 @@ if TYPE_CHECKING:  # imported where frames are made, so that the names load at o
     import numpy as np
 
 CAMERAS = ("front", "close", "leo_eye", "face")
-RASTER_THREADS = 1
-"""Mesa llvmpipe's rasteriser threads (LP_NUM_THREADS, unless set): one renders a 640x480
-frame with a seventh less CPU than a thread per core, and leaves the other core to the physics,
-the captions and the encoder that run beside it."""
 
 
 class RenderError(LeoError):
@@ -46,7 +41,6 @@ def check_gl() -> None:
                           f"({', '.join(leo.GL_BACKENDS)}); {hint}")
     import mujoco
 
-    os.environ.setdefault("LP_NUM_THREADS", str(RASTER_THREADS))  # read at the first context
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # glfw warns before it fails
