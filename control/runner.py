@@ -43,7 +43,10 @@ CHUNK_STEPS = 10
 latches, a viewer, pacing)."""
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
-_INPUTS = mujoco.mjtState.mjSTATE_USER
+_INPUTS = (mujoco.mjtState.mjSTATE_CTRL | mujoco.mjtState.mjSTATE_MOCAP_POS
+           | mujoco.mjtState.mjSTATE_MOCAP_QUAT)
+"""The inputs a servo run carries through `mujoco.rollout`, which resets the others: the motors'
+commands and the mocap bodies (the teacher), ctrl first; with forces applied, all of them."""
 
 START_TOLERANCE = math.radians(3.0)
 """Largest gap (rad) allowed between the reference's start and Leo's joint positions."""
@@ -272,10 +275,11 @@ class Runner:
             np.arange(steps) * model.opt.timestep
         )
         plan = self.servo.plan(log.q_ref, log.qd_ref, log.qdd_ref)
-        # The inputs rollout sets at every step: the motors' commands, and the rest (mocap
-        # bodies, applied forces) as the caller left them; ctrl comes first in mjSTATE_USER.
-        inputs = np.empty(mujoco.mj_stateSize(model, _INPUTS))
-        mujoco.mj_getState(model, data, inputs, _INPUTS)
+        spec = _INPUTS
+        if np.any(data.qfrc_applied) or np.any(data.xfrc_applied):
+            spec = mujoco.mjtState.mjSTATE_USER
+        inputs = np.empty(mujoco.mj_stateSize(model, spec))
+        mujoco.mj_getState(model, data, inputs, spec)
         ctrl = np.tile(inputs, (steps, 1))
         ctrl[:, self.servo.actuators] = plan.ctrl
         contacts: list[Contact] = []
@@ -287,9 +291,9 @@ class Runner:
                 end = self._chunk_end(k, steps, plan.stride, t0, next_stop)
                 servos.use(plan, k // plan.stride)
                 self._rollout.rollout(
-                    [model], [data], states[None, k], ctrl[None, k:end], control_spec=_INPUTS,
-                    skip_checks=True,
-                    nstep=end - k, initial_warmstart=data.qacc_warmstart[None].copy(),
+                    [model], [data], states[None, k], ctrl[None, k:end], control_spec=spec,
+                    skip_checks=True, nstep=end - k,
+                    initial_warmstart=data.qacc_warmstart[None].copy(),
                     state=states[None, k + 1:end + 1], sensordata=self._no_sensors[:, :end - k],
                 )
                 if data.ncon:

@@ -76,22 +76,29 @@ def _evaluate(profile: Trajectory, taus: np.ndarray) -> tuple[np.ndarray, np.nda
     """`profile.at_time` at many times at once (rows), from its jerk phases: each degree of
     freedom is a cubic in time within each phase (ruckig's brake phases first). A segment has
     one section (no intermediate waypoints) and ends at rest, so no final acceleration phase."""
-    out = tuple(np.empty((len(taus), profile.degrees_of_freedom)) for _ in range(3))
-    for dof, phases in enumerate(profile.profiles[0]):
-        brake = phases.brake if phases.brake.duration > 0.0 else None
-        durations = [*(brake.t if brake else []), *phases.t]
-        j = [*(brake.j if brake else []), *phases.j]
-        a = [*(brake.a if brake else []), *phases.a[:7]]
-        v = [*(brake.v if brake else []), *phases.v[:7]]
-        x = [*(brake.p if brake else []), *phases.p[:7]]
-        starts = np.concatenate([[0.0], np.cumsum(durations)[:-1]])
-        k = np.clip(np.searchsorted(starts, taus, side="right") - 1, 0, len(starts) - 1)
-        dt = taus - starts[k]
-        jk, ak, vk = np.take(j, k), np.take(a, k), np.take(v, k)
-        out[0][:, dof] = np.take(x, k) + dt * (vk + dt * (ak / 2 + dt * jk / 6))
-        out[1][:, dof] = vk + dt * (ak + dt * jk / 2)
-        out[2][:, dof] = ak + dt * jk
-    return out
+    phases = [_phases(dof) for dof in profile.profiles[0]]
+    width = max(len(durations) for durations, *_ in phases)
+    # One row per degree of freedom; a profile without brake phases is padded at its end.
+    durations, j, a, v, x = (np.array([np.pad(p[i], (0, width - len(p[i])), mode="edge")
+                                       for p in phases]) for i in range(5))
+    starts = np.concatenate([np.zeros((len(phases), 1)), np.cumsum(durations, axis=1)[:, :-1]],
+                            axis=1)
+    k = np.stack([np.searchsorted(row, taus, side="right") - 1 for row in starts], axis=1)
+    k = np.clip(k, 0, width - 1)
+    dofs = np.arange(len(phases))
+    dt = taus[:, None] - starts[dofs, k]
+    jk, ak, vk = j[dofs, k], a[dofs, k], v[dofs, k]
+    return (x[dofs, k] + dt * (vk + dt * (ak / 2 + dt * jk / 6)), vk + dt * (ak + dt * jk / 2),
+            ak + dt * jk)
+
+
+def _phases(dof) -> tuple[list[float], ...]:
+    """Durations, jerks and start accelerations, velocities and positions of one degree of
+    freedom's phases (a ruckig Profile), its brake phases first."""
+    brake = dof.brake if dof.brake.duration > 0.0 else None
+    return ([*(brake.t if brake else []), *dof.t], [*(brake.j if brake else []), *dof.j],
+            [*(brake.a if brake else []), *dof.a[:7]], [*(brake.v if brake else []), *dof.v[:7]],
+            [*(brake.p if brake else []), *dof.p[:7]])
 
 
 @dataclass(frozen=True)

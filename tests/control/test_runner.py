@@ -185,3 +185,22 @@ def test_a_run_tracks_as_tightly_as_the_exact_law(scene3, limits, dynamics, law)
     np.testing.assert_allclose(other.time, exact.time)
     q, soft = other.q, np.radians(0.02)  # a joint driven onto its (soft) limit sinks into it
     assert np.all(q >= limits.lower - soft) and np.all(q <= limits.upper + soft)
+
+
+def test_a_servo_run_keeps_the_inputs_the_caller_set(scene3, dynamics, ready_data):
+    """Mocap poses and applied forces hold through a run (mujoco.rollout resets what it is not
+    given): a joint pushed by qfrc_applied is pushed as it would be under the exact law."""
+    ready_data.mocap_quat[0] = [0.0, 1.0, 0.0, 0.0]
+    j = scene3.joint("jaw").id
+    ends = []
+    for law in ("servo", "exact"):
+        data = mujoco.MjData(scene3)
+        mujoco.mj_resetDataKeyframe(scene3, data, scene3.key("home").id)
+        data.qfrc_applied[j] = 0.05
+        Runner(scene3, dynamics=dynamics, law=law).hold(data, 0.1)
+        assert data.qfrc_applied[j] == 0.05
+        ends.append(data.qpos[j])
+    pushed = [abs(end - ready_pose(scene3)[j]) for end in ends]
+    assert min(pushed) > 5e-3 and abs(pushed[0] - pushed[1]) < 0.1 * pushed[1]
+    Runner(scene3, dynamics=dynamics).hold(ready_data, 0.05)
+    np.testing.assert_array_equal(ready_data.mocap_quat[0], [0.0, 1.0, 0.0, 0.0])
