@@ -217,11 +217,13 @@ def mastery_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) ->
 
 def _interval_line(axes: plt.Axes, points: list[tuple[float, float, float, float]],
                    label: str, color: str) -> None:
-    """A line through (x, value) with the interval (low, high) as error bars."""
+    """A line through (x, value) with the interval (low, high) as error bars (an interval
+    that rounding leaves a hair short of its value, as at a 100 % rate, draws as none)."""
     xs, values, lows, highs = zip(*points, strict=True)
-    axes.errorbar(xs, values, yerr=[[v - lo for v, lo in zip(values, lows, strict=True)],
-                                    [hi - v for v, hi in zip(values, highs, strict=True)]],
-                  marker="o", capsize=4, label=label, color=color)
+    below = [max(0.0, v - lo) for v, lo in zip(values, lows, strict=True)]
+    above = [max(0.0, hi - v) for v, hi in zip(values, highs, strict=True)]
+    axes.errorbar(xs, values, yerr=[below, above], marker="o", capsize=4, label=label,
+                  color=color)
 
 
 def confidence_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:

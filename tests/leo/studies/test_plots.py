@@ -1,7 +1,7 @@
 """The mastery-vs-faults lines hold what the rows say: each rate with the other at its lowest,
 only the learners and teachers the study varies along it, rates and turns with intervals."""
 
-from leo.studies.plots import fault_series
+from leo.studies.plots import fault_series, mastery_plot
 
 
 def session(learner: str, teacher: str, fault: float, speech: float, mastered: int,
@@ -44,3 +44,11 @@ def test_a_study_without_faults_still_has_its_points() -> None:
     assert {line.label for line in lines} == {"default+q/demonstrating", "paper/demonstrating",
                                               "default+q/disambiguating"}
     assert all(len(line.points) == 1 for line in lines)
+
+
+def test_rates_mastered_every_time_plot_with_their_intervals(tmp_path) -> None:
+    """300 of 300 mastered: the Wilson interval's top rounds a hair below 100 %."""
+    rows = [session(learner, "demonstrating", fault, 0.0, 1, 4)
+            for learner in ("default", "paper") for fault in (0.0, 0.4) for _ in range(300)]
+    out = mastery_plot(rows, [], tmp_path / "mastery.png")
+    assert out.stat().st_size > 10_000
