@@ -22,6 +22,7 @@ added since it last read the file). Two sessions teaching into one file therefor
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import re
@@ -30,9 +31,6 @@ from collections.abc import Collection, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
-
-import filelock
-import jsonschema
 
 from learning import atomic
 from learning.errors import TaskFileError
@@ -178,7 +176,15 @@ SCHEMA = {
     },
 }
 """The JSON Schema of a task file (what the schema can say; :func:`validate` checks the rest)."""
-_VALIDATOR = jsonschema.Draft202012Validator(SCHEMA)
+
+
+@functools.cache
+def _validator() -> Any:
+    """The schema's validator, made at the first task file read: jsonschema takes a tenth of a
+    second to import, which the CLI's start does not pay."""
+    import jsonschema
+
+    return jsonschema.Draft202012Validator(SCHEMA)
 
 
 @dataclass(frozen=True)
@@ -228,6 +234,8 @@ def save_tasks(
         TaskFileError: the file cannot be locked, read back (refused as by :func:`load_tasks`)
             or written.
     """
+    import filelock  # at the first save, not at the CLI's start
+
     target = atomic.resolve(path)
     base = base or {}
     try:
@@ -404,7 +412,9 @@ def validate(document: Any, primitives: Collection[str] | None = None) -> str | 
     if document.get("version") not in READS:
         return (f"$.version: format version {document.get('version')!r}, this build reads "
                 f"{' and '.join(map(str, READS))}")
-    error = jsonschema.exceptions.best_match(_VALIDATOR.iter_errors(document))
+    from jsonschema.exceptions import best_match
+
+    error = best_match(_validator().iter_errors(document))
     if error is not None:
         return f"{error.json_path}: {_short(error.message)}"
     names = {}
