@@ -32,6 +32,8 @@ from leo.studies.bench import study_rows
 
 SESSION_SCENARIO = "fig2-buttons-on"
 """The session the loop figures are taken on (the paper's Fig. 2)."""
+SESSION_REPEATS = 3
+"""Headless sessions (each beside its bare physics) whose medians the loop figures are."""
 QUICK_SCENARIO = "just-do-it"
 """A short session for `--quick`."""
 VIDEO_SIZE = (640, 480)
@@ -183,16 +185,25 @@ def _ik_setup_clock() -> Iterator[list[float]]:
 
 def session_rows(
     scenario_name: str = SESSION_SCENARIO, size: tuple[int, int] = VIDEO_SIZE,
-    fps: int = VIDEO_FPS, frames: int = 120,
+    fps: int = VIDEO_FPS, frames: int = 120, repeats: int = SESSION_REPEATS,
 ) -> list[Row]:
     """The session headless against bare physics, its IK set-up against its time, and the
-    session filmed against the renderer's limit (render fps / video fps)."""
+    session filmed against the renderer's limit (render fps / video fps). Each figure and its
+    reference are taken in turn, `repeats` times (the renderer before and after the film), and
+    the medians compared: this machine's speed drifts by a third within minutes."""
     scenario = load_scenario(scenario_name)
     ik.mink.Configuration  # noqa: B018 (the IK's lazy import, paid once per process, not here)
-    with _ik_setup_clock() as setup:
-        headless = Session(scenario).run()
-    bare = bare_physics(scenario, headless)
-    limit = 1.0 / float(np.median(render_fps(frames, size))) / fps
+    loops, bares, shares, walls, setups = [], [], [], [], []
+    for _ in range(repeats):
+        with _ik_setup_clock() as setup:
+            headless = Session(scenario).run()
+        sim, wall = headless["sim_time_s"], headless["wall_time_s"]
+        loops.append(sim / wall)
+        bares.append(sim / bare_physics(scenario, headless))
+        shares.append(100.0 * sum(setup) / wall)
+        walls.append(wall)
+        setups.append(len(setup))
+    renders = render_fps(frames // 2, size)
     with tempfile.TemporaryDirectory() as tmp:
         video = VideoRecorder(Path(tmp) / "session.mp4", VIDEO_CAMERA, size, fps,
                               progress=False)
@@ -202,18 +213,19 @@ def session_rows(
         finally:
             video.close()  # the last frames are still being rendered and encoded
         filmed_wall = time.perf_counter() - start
-    sim, wall = headless["sim_time_s"], headless["wall_time_s"]
-    loop, bare_rtf = sim / wall, sim / bare
-    share = 100.0 * sum(setup) / wall
+    renders += render_fps(frames // 2, size)
+    limit = 1.0 / float(np.median(renders)) / fps
+    loop, bare_rtf = float(np.median(loops)), float(np.median(bares))
+    share = shares[0]  # the first session builds the IK's reduced models; later ones reuse them
     film = filmed["sim_time_s"] / filmed_wall
     shown = f"{size[0]}x{size[1]}@{fps}"
     return [
-        Row(f"{scenario.name} headless, sim / wall", loop, loop, "x", "at least 0.7x bare",
-            loop / bare_rtf >= 0.7, "bare mj_step, same scenes, zero control (x)", bare_rtf,
-            loop / bare_rtf),
-        Row(f"{scenario.name} IK set-up, share of the session", share, share, "%",
-            "under 2 %", share < 2.0, f"session wall time (s), {len(setup)} IK set-ups", wall,
-            share / 100.0),
+        Row(f"{scenario.name} headless, sim / wall", loop, min(loops), "x",
+            "at least 0.7x bare", loop / bare_rtf >= 0.7,
+            "bare mj_step, same scenes, zero control (x)", bare_rtf, loop / bare_rtf),
+        Row(f"{scenario.name} IK set-up, share of the first session", share, max(shares), "%",
+            "under 2 %", share < 2.0, f"session wall time (s), {setups[0]} IK set-ups",
+            walls[0], share / 100.0),
         Row(f"{scenario.name} with video {shown}, sim / wall", film, film, "x",
             "at least 0.9x the renderer", film / limit >= 0.9,
             f"renderer's limit, render fps / {fps} (x)", limit, film / limit),
@@ -278,7 +290,7 @@ def run(quick: bool = False) -> list[Row]:
         return [row for section in SECTIONS for row in section()]
     size, fps = QUICK_VIDEO
     return [*ik_rows(30), *control_rows(100, presses=1),
-            *session_rows(QUICK_SCENARIO, size, fps, 10), *cli_rows(1)]
+            *session_rows(QUICK_SCENARIO, size, fps, 10, repeats=1), *cli_rows(1)]
 
 
 def format_table(rows: list[Row]) -> str:

@@ -46,7 +46,7 @@ def test_quick_bench_holds_every_goal_figure_to_a_reference(quick: list[Row]) ->
             "leo --help", "leo scenarios", "leo teach with a bad argument",
             "leo teach, first transcript line"} <= names
     assert {f"{bench.QUICK_SCENARIO} headless, sim / wall",
-            f"{bench.QUICK_SCENARIO} IK set-up, share of the session"} <= names
+            f"{bench.QUICK_SCENARIO} IK set-up, share of the first session"} <= names
     assert any(n.startswith(f"{bench.QUICK_SCENARIO} with video") for n in names)
     references = [r.reference for r in held if r.name.startswith("IK tick, press tasks, daqp")]
     assert references == ["mink DofFreezingTask (µs)", "stock mink, 65 joints (µs)"]
