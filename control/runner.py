@@ -38,9 +38,10 @@ NextStop = Callable[[], float]
 Law = Literal["servo", "exact", "planned"]
 """How a run is tracked: servos in MuJoCo (in C), the exact law or the planned law (Python)."""
 
-CHUNK_STEPS = 10
-"""Most steps a servo run takes between two calls of `on_step` (20 ms of sim: the world's
-latches, a viewer, pacing)."""
+CHUNK_STEPS = 16
+"""Most steps a servo run takes between two calls of `on_step` (32 ms of sim): often enough for
+a viewer at 30 frames a second and for the world's latches (a press holds its plunger past the
+latch's threshold for about 370 ms); each chunk costs a rollout call and the callbacks."""
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _INPUTS = (mujoco.mjtState.mjSTATE_CTRL | mujoco.mjtState.mjSTATE_MOCAP_POS

@@ -79,7 +79,7 @@ def _evaluate(profile: Trajectory, taus: np.ndarray) -> tuple[np.ndarray, np.nda
     phases = [_phases(dof) for dof in profile.profiles[0]]
     width = max(len(durations) for durations, *_ in phases)
     # One row per degree of freedom; a profile without brake phases is padded at its end.
-    durations, j, a, v, x = (np.array([np.pad(p[i], (0, width - len(p[i])), mode="edge")
+    durations, j, a, v, x = (np.array([[*p[i], *p[i][-1:] * (width - len(p[i]))]
                                        for p in phases]) for i in range(5))
     starts = np.concatenate([np.zeros((len(phases), 1)), np.cumsum(durations, axis=1)[:, :-1]],
                             axis=1)

@@ -128,7 +128,7 @@ class LiveSession:
         name: The session's name in the report (``scenario``) and the video's title card.
         description: The video's subtitle.
         video: A recorder to film the session with, if any.
-        on_step: Called after every chunk of physics steps, at least every 20 ms of sim (a
+        on_step: Called after every chunk of physics steps, at least every 32 ms of sim (a
             viewer hooks in here).
         pace: None runs as fast as possible; 1.0 keeps sim time at wall time, 0.5 half speed.
         log: Called with each transcript event as it happens.

@@ -2,7 +2,7 @@
 
 Every gesture is planned from Leo's joint state as it is now, timed by ruckig and tracked by
 Leo's servos while MuJoCo steps in C; the world's latches (and the video, if one is recorded)
-see the state after every chunk of at most 20 ms of steps, and at every time a stop asks for
+see the state after every chunk of at most 32 ms of steps, and at every time a stop asks for
 (a video's frames).
 """
 

@@ -73,7 +73,7 @@ class World:
     """The simulated scene of one trial and its buttons' latches.
 
     Call :meth:`on_step` after every chunk of physics steps (the control runner does so, at
-    least every 20 ms of sim: a press holds its plunger down far longer).
+    least every 32 ms of sim: a press holds its plunger down for about 370 ms).
     """
 
     buttons: tuple[ButtonSpec, ...]

@@ -170,7 +170,7 @@ def test_a_new_trial_ends_the_open_one_and_keeps_its_entry() -> None:
     assert states(turn) == ["ON", "OFF", "OFF"] and live.trial_index == 2
 
 
-def test_on_step_sees_the_state_at_least_every_20_ms() -> None:
+def test_on_step_sees_the_state_at_least_every_chunk() -> None:
     steps: list[float] = []
     live = LiveSession(on_step=lambda model, data: steps.append(data.time))
     live.new_trial(buttons("red:OFF,green:OFF"))
