@@ -244,17 +244,34 @@ class Runner:
     ) -> RunLog:
         if self.law == "servo":
             return self._execute_servo(data, reference, steps, on_step, sites, next_stop)
-        if self.law == "planned":
-            return self._execute_planned(data, reference, steps, on_step, sites)
+        return self._execute_in_python(data, reference, steps, on_step, sites)
+
+    def _execute_in_python(
+        self,
+        data: mujoco.MjData,
+        reference: Reference,
+        steps: int,
+        on_step: StepCallback | None,
+        sites: tuple[str, ...],
+    ) -> RunLog:
+        """The tracker's law at every step in Python: exact (the reference sampled at the sim
+        time) or planned (the reference and the law linearised about it before the run)."""
         model, tracker = self.model, self.tracker
         site_ids = [model.site(s).id for s in sites]
         log = _Buffers(steps, len(sites), len(self.buttons))
+        if self.law == "planned":
+            log.q_ref, log.qd_ref, log.qdd_ref = reference.sample_many(
+                np.arange(steps) * model.opt.timestep
+            )
+            plan = tracker.plan(log.q_ref, log.qd_ref, log.qdd_ref)
         contacts: list[Contact] = []
         t0 = data.time
         for k in range(steps):
-            q_ref, qd_ref, qdd_ref = reference.sample(data.time - t0)
-            log.q_ref[k], log.qd_ref[k], log.qdd_ref[k] = q_ref, qd_ref, qdd_ref
-            log.tau[k] = tracker.tick(data, q_ref, qd_ref, qdd_ref)
+            if self.law == "planned":
+                log.tau[k] = tracker.tick_planned(data, plan, k)
+            else:
+                log.q_ref[k], log.qd_ref[k], log.qdd_ref[k] = reference.sample(data.time - t0)
+                log.tau[k] = tracker.tick(data, log.q_ref[k], log.qd_ref[k], log.qdd_ref[k])
             log.record(k, data, self._plunger_qpos)
             self._step(data, k, log, site_ids, contacts, on_step)
         return log.finish(self.joint_names, sites, self.buttons, contacts)
@@ -338,29 +355,6 @@ class Runner:
                 mujoco.mj_kinematics(self.model, scratch)
                 log.site_pos[k] = scratch.site_xpos[site_ids]
                 log.site_ref[k] = self._site_positions(log.q_ref[k], site_ids)
-
-    def _execute_planned(
-        self,
-        data: mujoco.MjData,
-        reference: Reference,
-        steps: int,
-        on_step: StepCallback | None,
-        sites: tuple[str, ...],
-    ) -> RunLog:
-        """The reference and its dynamics computed before the run; per step, the feedback."""
-        model, tracker = self.model, self.tracker
-        site_ids = [model.site(s).id for s in sites]
-        log = _Buffers(steps, len(sites), len(self.buttons))
-        log.q_ref, log.qd_ref, log.qdd_ref = reference.sample_many(
-            np.arange(steps) * model.opt.timestep
-        )
-        plan = tracker.plan(log.q_ref, log.qd_ref, log.qdd_ref)
-        contacts: list[Contact] = []
-        for k in range(steps):
-            log.tau[k] = tracker.tick_planned(data, plan, k)
-            log.record(k, data, self._plunger_qpos)
-            self._step(data, k, log, site_ids, contacts, on_step)
-        return log.finish(self.joint_names, sites, self.buttons, contacts)
 
     def _step(
         self,

@@ -193,16 +193,15 @@ def session_rows(
     the medians compared: this machine's speed drifts by a third within minutes."""
     scenario = load_scenario(scenario_name)
     ik.mink.Configuration  # noqa: B018 (the IK's lazy import, paid once per process, not here)
-    loops, bares, shares, walls, setups = [], [], [], [], []
+    loops, bares, first = [], [], None
     for _ in range(repeats):
         with _ik_setup_clock() as setup:
             headless = Session(scenario).run()
         sim, wall = headless["sim_time_s"], headless["wall_time_s"]
         loops.append(sim / wall)
         bares.append(sim / bare_physics(scenario, headless))
-        shares.append(100.0 * sum(setup) / wall)
-        walls.append(wall)
-        setups.append(len(setup))
+        if first is None:  # it builds the IK's reduced models; later sessions reuse them
+            first = (100.0 * sum(setup) / wall, wall, len(setup))
     renders = render_fps(frames // 2, size)
     with tempfile.TemporaryDirectory() as tmp:
         video = VideoRecorder(Path(tmp) / "session.mp4", VIDEO_CAMERA, size, fps,
@@ -216,16 +215,16 @@ def session_rows(
     renders += render_fps(frames // 2, size)
     limit = 1.0 / float(np.median(renders)) / fps
     loop, bare_rtf = float(np.median(loops)), float(np.median(bares))
-    share = shares[0]  # the first session builds the IK's reduced models; later ones reuse them
+    share, first_wall, first_setups = first
     film = filmed["sim_time_s"] / filmed_wall
     shown = f"{size[0]}x{size[1]}@{fps}"
     return [
         Row(f"{scenario.name} headless, sim / wall", loop, min(loops), "x",
             "at least 0.7x bare", loop / bare_rtf >= 0.7,
             "bare mj_step, same scenes, zero control (x)", bare_rtf, loop / bare_rtf),
-        Row(f"{scenario.name} IK set-up, share of the first session", share, max(shares), "%",
-            "under 2 %", share < 2.0, f"session wall time (s), {setups[0]} IK set-ups",
-            walls[0], share / 100.0),
+        Row(f"{scenario.name} IK set-up, share of the first session", share, share, "%",
+            "under 2 %", share < 2.0, f"session wall time (s), {first_setups} IK set-ups",
+            first_wall, share / 100.0),
         Row(f"{scenario.name} with video {shown}, sim / wall", film, film, "x",
             "at least 0.9x the renderer", film / limit >= 0.9,
             f"renderer's limit, render fps / {fps} (x)", limit, film / limit),
