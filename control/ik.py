@@ -13,6 +13,7 @@ import abc
 import copy
 import functools
 import importlib.util
+import re
 import sys
 import time
 import weakref
@@ -316,9 +317,9 @@ def _leo_xml(strip_visuals: bool) -> str:
         # Kinematics and distances need little memory; a small arena makes MjData cheap.
         ElementTree.SubElement(root, "size", memory=IK_MEMORY)
         if strip_visuals:
-            # The compiled model gives each geom's group (defaults resolved); its geoms come
-            # body by body in tree order, each body's in document order.
-            groups = mujoco.MjModel.from_xml_path(str(LEO_XML)).geom_group
+            # The parsed spec gives each geom's group (defaults resolved, no compile); its geoms
+            # come body by body in tree order, each body's in document order.
+            groups = [geom.group for geom in mujoco.MjSpec.from_file(str(LEO_XML)).geoms]
             owned = [(body, geom) for body in _tree(root.find("worldbody"))
                      for geom in body.findall("geom")]
             if len(owned) != len(groups):
@@ -345,18 +346,20 @@ def _tree(body: ElementTree.Element) -> Iterator[ElementTree.Element]:
 
 def _leo_spec_with(strip_visuals: bool, free: tuple[str, ...]) -> mujoco.MjSpec:
     """Leo's spec (see `_leo_xml`) with only the hinges in `free`: a copy of one parsed once
-    per joint subset."""
+    per joint subset. The other joints' tags are cut from the text (`_JOINT_TAG`), a tenth of
+    the time of editing a parsed tree and writing it out again."""
     key = (strip_visuals, free)
     if key not in _SPECS:
-        root = ElementTree.fromstring(_leo_xml(strip_visuals))
-        for body in _tree(root.find("worldbody")):
-            for joint in body.findall("joint"):
-                if joint.get("name") not in free:
-                    body.remove(joint)
-        _SPECS[key] = mujoco.MjSpec.from_string(ElementTree.tostring(root, encoding="unicode"))
+        kept = set(free)
+        text = _JOINT_TAG.sub(lambda tag: tag[0] if tag["name"] in kept else "",
+                              _leo_xml(strip_visuals))
+        _SPECS[key] = mujoco.MjSpec.from_string(text)
     return _SPECS[key].copy()
 
 
+_JOINT_TAG = re.compile(r'<joint\b[^>]*\bname="(?P<name>[^"]+)"[^>]*/>')
+"""A named joint's tag as ElementTree writes it (one self-closing tag; the unnamed ones are
+the defaults' and stay)."""
 _SPECS: dict[tuple[bool, tuple[str, ...]], mujoco.MjSpec] = {}
 
 

@@ -183,14 +183,50 @@ def _ik_setup_clock() -> Iterator[list[float]]:
         ik.IK.__init__ = build
 
 
+@dataclass(frozen=True)
+class Film:
+    """A filmed session beside the renderer alone."""
+
+    rtf: float
+    """Sim time over wall time, until the video is closed."""
+    limit: float
+    """The renderer's limit: render fps / video fps, the renderer alone."""
+    busy: float
+    """Share of the film's wall time the render thread spent rendering."""
+    frame_s: float
+    """Wall seconds a frame took to render during the film."""
+    alone_s: float
+    """Wall seconds a frame takes to render alone (median)."""
+
+
+def _film(scenario: Scenario, size: tuple[int, int], fps: int, frames: int) -> Film:
+    """The session filmed and the renderer alone beside it (`frames` timed, half before and
+    half after the film)."""
+    renders = render_fps(frames // 2, size)
+    with tempfile.TemporaryDirectory() as tmp:
+        video = VideoRecorder(Path(tmp) / "session.mp4", VIDEO_CAMERA, size, fps,
+                              progress=False)
+        start = time.perf_counter()
+        try:
+            filmed = Session(scenario, video=video).run()
+        finally:
+            video.close()  # the last frames are still being rendered and encoded
+        wall = time.perf_counter() - start
+    renders += render_fps(frames // 2, size)
+    alone = float(np.median(renders))
+    return Film(filmed["sim_time_s"] / wall, 1.0 / alone / fps, video.render_seconds / wall,
+                video.render_seconds / (video.frames - video.title_frames), alone)
+
+
 def session_rows(
     scenario_name: str = SESSION_SCENARIO, size: tuple[int, int] = VIDEO_SIZE,
-    fps: int = VIDEO_FPS, frames: int = 120, repeats: int = SESSION_REPEATS,
+    fps: int = VIDEO_FPS, frames: int = 400, repeats: int = SESSION_REPEATS,
 ) -> list[Row]:
     """The session headless against bare physics, its IK set-up against its time, and the
     session filmed against the renderer's limit (render fps / video fps). Each figure and its
-    reference are taken in turn, `repeats` times (the renderer before and after the film), and
-    the medians compared: this machine's speed drifts by a third within minutes."""
+    reference are taken in turn, `repeats` times (the renderer before and after each film), and
+    the medians compared (for the film, the median of each film against its own renderer):
+    this machine's speed drifts by a third within minutes."""
     scenario = load_scenario(scenario_name)
     ik.mink.Configuration  # noqa: B018 (the IK's lazy import, paid once per process, not here)
     loops, bares, first = [], [], None
@@ -202,21 +238,14 @@ def session_rows(
         bares.append(sim / bare_physics(scenario, headless))
         if first is None:  # it builds the IK's reduced models; later sessions reuse them
             first = (100.0 * sum(setup) / wall, wall, len(setup))
-    renders = render_fps(frames // 2, size)
-    with tempfile.TemporaryDirectory() as tmp:
-        video = VideoRecorder(Path(tmp) / "session.mp4", VIDEO_CAMERA, size, fps,
-                              progress=False)
-        start = time.perf_counter()
-        try:
-            filmed = Session(scenario, video=video).run()
-        finally:
-            video.close()  # the last frames are still being rendered and encoded
-        filmed_wall = time.perf_counter() - start
-    renders += render_fps(frames // 2, size)
-    limit = 1.0 / float(np.median(renders)) / fps
+    films = [_film(scenario, size, fps, frames) for _ in range(repeats)]
     loop, bare_rtf = float(np.median(loops)), float(np.median(bares))
     share, first_wall, first_setups = first
-    film = filmed["sim_time_s"] / filmed_wall
+    film, limit = (float(np.median([getattr(f, key) for f in films])) for key in ("rtf", "limit"))
+    paired = float(np.median([f.rtf / f.limit for f in films]))
+    busy = float(np.median([f.busy for f in films]))
+    frame_ms, alone_ms = (1e3 * float(np.median([getattr(f, key) for f in films]))
+                          for key in ("frame_s", "alone_s"))
     shown = f"{size[0]}x{size[1]}@{fps}"
     return [
         Row(f"{scenario.name} headless, sim / wall", loop, min(loops), "x",
@@ -225,9 +254,14 @@ def session_rows(
         Row(f"{scenario.name} IK set-up, share of the first session", share, share, "%",
             "under 2 %", share < 2.0, f"session wall time (s), {first_setups} IK set-ups",
             first_wall, share / 100.0),
-        Row(f"{scenario.name} with video {shown}, sim / wall", film, film, "x",
-            "at least 0.9x the renderer", film / limit >= 0.9,
-            f"renderer's limit, render fps / {fps} (x)", limit, film / limit),
+        Row(f"{scenario.name} with video {shown}, sim / wall", film, min(f.rtf for f in films),
+            "x", "at least 0.9x the renderer", paired >= 0.9,
+            f"renderer's limit, render fps / {fps} (x)", limit, paired),
+        Row(f"{scenario.name} with video: render thread busy", 100.0 * busy,
+            100.0 * min(f.busy for f in films), "%"),
+        Row(f"{scenario.name} with video: a frame's render", frame_ms,
+            1e3 * max(f.frame_s for f in films), "ms", reference="the renderer alone (ms)",
+            reference_value=alone_ms, ratio=alone_ms / frame_ms),
     ]
 
 

@@ -7,13 +7,14 @@ sim time. The top band shows the trial, a clock that changes every frame, and th
 hypothesis with its confidence as a bar; the bottom band shows what the teacher said, Leo's
 current cue or action, and Leo's words or questions (held for ``SPEECH_HOLD`` s). Text is set
 in DejaVu Sans when the system has it (else Pillow's own font); a character the font cannot
-draw is shown as "?" rather than as an empty box. Encoding is H.264 through imageio-ffmpeg,
-with a tqdm progress bar on stderr when asked.
+draw is shown as "?" rather than as an empty box. Encoding is H.264 by ffmpeg
+(`leo.sim.encoder`), with a tqdm progress bar on stderr when asked.
 """
 
 import copy
 import dataclasses
 import sys
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,6 +26,7 @@ from PIL import Image, ImageDraw, ImageFont
 from tqdm import tqdm
 
 from leo.errors import LeoError
+from leo.sim.encoder import NICE, Encoder
 from leo.sim.recorder_thread import Worker
 from leo.sim.render import FrameRenderer, check_gl
 
@@ -36,9 +38,6 @@ FONT_FILES = ("DejaVuSans.ttf", "NotoSans-Regular.ttf")
 """Fonts tried in turn (Pillow looks them up in the system's font folders)."""
 MISSING = "?"
 """What a character the font has no glyph for is shown as."""
-ENCODER_THREADS = 1
-"""x264 threads: one encodes the same file with a third less CPU than its default pool (2.2
-against 3.2 ms a 640x480 frame here), CPU the renderer and the physics need."""
 
 Font = ImageFont.FreeTypeFont | ImageFont.ImageFont
 Band = tuple[slice, slice, np.ndarray, np.ndarray]
@@ -171,13 +170,11 @@ class VideoRecorder:
         self.frames = 0
         """Frames written, title card included."""
         self.title_frames = round(TITLE_SECONDS * fps)
+        self.render_seconds = 0.0
+        """Wall time the render thread spent posing and rendering frames (for `leo bench`)."""
         self._sim_frames = 0
         self._renderer: FrameRenderer | None = None
-        self._writer = imageio.get_writer(
-            path, fps=fps, codec="libx264", quality=7, macro_block_size=2,
-            pixelformat="yuv420p", ffmpeg_log_level="error",
-            output_params=["-preset", "ultrafast", "-crf", "23", "-threads", str(ENCODER_THREADS)],
-        )
+        self._encoder = Encoder(path, size, fps)
         self._progress = tqdm(desc="rendering", unit="frame", leave=False, disable=not progress)
         self._text = Typesetter(load_font(max(10, size[1] // 30)))
         self._big = Typesetter(load_font(max(14, size[1] // 14)))
@@ -186,10 +183,11 @@ class VideoRecorder:
         self._top: Band | None = None
         self._bottom_lines: list | None = None
         self._bottom: Band | None = None
-        # Rendering, then captions and encoding, each on a thread of its own (see _State).
+        # Rendering, then captions and encoding (in the background, like ffmpeg), each on a
+        # thread of its own (see _State).
         self._scene: tuple[mujoco.MjModel, mujoco.MjData] | None = None
         self._render = Worker("video-render")
-        self._encode = Worker("video-encode")
+        self._encode = Worker("video-encode", nice=NICE)
 
     def use(self, model: mujoco.MjModel) -> None:
         """Film a new trial's scene from here on."""
@@ -220,7 +218,7 @@ class VideoRecorder:
             self._render.close()
         finally:
             self._encode.close()
-            self._writer.close()
+            self._encoder.close()
             self._progress.close()
 
     def _open(self, model: mujoco.MjModel | None) -> None:
@@ -235,7 +233,9 @@ class VideoRecorder:
     def _capture(self, state: "_State") -> None:
         """On the render thread: the frame of a state, handed on to be captioned."""
         assert self._renderer is not None and self._scene is not None, "use() a model first"
+        start = time.perf_counter()
         frame = self._renderer.render(state.pose(*self._scene))
+        self.render_seconds += time.perf_counter() - start
         self._encode.submit(self._finish, frame, state)
 
     def _finish(self, frame: np.ndarray, state: "_State") -> None:
@@ -247,7 +247,7 @@ class VideoRecorder:
         self._write(self._caption(frame, state.time, state.captions))
 
     def _write(self, frame: np.ndarray) -> None:
-        self._writer.append_data(frame)
+        self._encoder.write(frame)
         self.frames += 1
         self._progress.update()
 
@@ -374,16 +374,20 @@ def _band(image: Image.Image, top: int, frame: np.ndarray) -> Band:
     image = image.crop((0, 0, min(image.width, frame.shape[1]), height))
     pixels = np.asarray(image, dtype=np.uint16)
     alpha = pixels[..., 3:] + (pixels[..., 3:] > 0)  # 0..256
+    keep = np.repeat(256 - alpha, 3, axis=-1)  # per channel: numpy's loops run long
     return (slice(top, top + image.height), slice(0, image.width), pixels[..., :3] * alpha,
-            256 - alpha)
+            keep)
 
 
 def _blend(frame: np.ndarray, band: Band | None) -> None:
     if band is None:
         return
     rows, columns, premultiplied, keep = band
-    part = frame[rows, columns].astype(np.uint16)
-    frame[rows, columns] = ((part * keep + premultiplied) >> 8).astype(np.uint8)
+    part = frame[rows, columns]
+    mixed = np.multiply(part, keep, dtype=np.uint16)
+    mixed += premultiplied
+    mixed >>= 8
+    part[...] = mixed
 
 
 def sim_frame(time: float, fps: float) -> int:

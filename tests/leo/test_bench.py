@@ -62,5 +62,11 @@ def test_quick_bench_ratios_are_the_figures_over_their_references(quick: list[Ro
     assert loop.ratio == pytest.approx(loop.median / loop.reference_value)
     tick = rows["tracking tick, planned run"]
     assert tick.ratio == pytest.approx(tick.median / tick.reference_value)
+    film = next(r for r in quick if r.name.endswith("sim / wall") and "with video" in r.name)
+    assert film.ratio == pytest.approx(film.median / film.reference_value)  # one film, paired
+    render = next(r for r in quick if r.name.endswith("with video: a frame's render"))
+    assert render.ratio == pytest.approx(render.reference_value / render.median)
+    busy = next(r for r in quick if r.name.endswith("with video: render thread busy"))
+    assert 0.0 < busy.median <= 100.0
     ik_row = next(r for r in quick if r.reference == "mink DofFreezingTask (µs)")
     assert ik_row.ratio == pytest.approx(ik_row.reference_value / ik_row.median)

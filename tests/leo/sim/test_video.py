@@ -6,7 +6,7 @@ import imageio.v2 as imageio
 import mujoco
 import numpy as np
 import pytest
-from PIL import ImageFont
+from PIL import Image, ImageDraw, ImageFont
 
 from leo.interaction.agent import Event
 from leo.interaction.session import Session
@@ -16,6 +16,8 @@ from leo.sim.video import (
     Captions,
     Typesetter,
     VideoRecorder,
+    _band,
+    _blend,
     contact_sheet,
     default_times,
     load_font,
@@ -164,3 +166,19 @@ def test_an_unwritable_video_path_fails_at_once(tmp_path: Path) -> None:
     blocker.write_text("")
     with pytest.raises(Exception, match="cannot write there"):
         VideoRecorder(blocker / "v.mp4", "front", SIZE, FPS)
+
+
+def test_a_band_blends_as_alpha_over_the_frame_to_the_last_bit() -> None:
+    rng = np.random.default_rng(0)
+    frame = rng.integers(0, 256, (60, 80, 3), dtype=np.uint8)
+    image = Image.new("RGBA", (50, 20), (0, 0, 0, 150))
+    ImageDraw.Draw(image).text((4, 2), "Leo: [nods]", font=load_font(14), fill=(170, 220, 255))
+    blended = frame.copy()
+    _blend(blended, _band(image, 30, blended))
+    rgba = np.asarray(image, dtype=np.int64)
+    alpha = rgba[..., 3:] + (rgba[..., 3:] > 0)
+    under = frame[30:50, :50].astype(np.int64)
+    expected = (under * (256 - alpha) + rgba[..., :3] * alpha) >> 8
+    assert np.array_equal(blended[30:50, :50], expected)
+    assert np.array_equal(blended[:30], frame[:30])
+    assert np.array_equal(blended[:, 50:], frame[:, 50:])
