@@ -4,19 +4,21 @@ The person types what the teacher says; ``@2 Press this`` says it while pointing
 (slots count from 0, Leo's left first, as in the transcript). Lines starting with ``:`` are
 commands (``:help`` lists them). The transcript is printed as Leo acts, sim time paced to the
 wall clock (``--fast``: as fast as it runs). With ``--tasks`` the learned tasks are loaded at the
-start and merged back into the file (locked, atomically) on ``:save``, ``:quit``, end of input
-and Ctrl-C, so nothing learned is lost.
+start and merged back into the file (locked, atomically) on ``:save``, ``:quit``, end of input,
+Ctrl-C, SIGTERM and SIGHUP (a closed terminal), so nothing learned is lost.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 import re
 import signal
+import sys
 import tempfile
 from collections.abc import Callable
-from contextlib import ExitStack
+from contextlib import ExitStack, suppress
 from pathlib import Path
 
 from learning import TaskLearner
@@ -192,7 +194,7 @@ class Chat:
         return 0
 
     def loop(self, read: Callable[[str], str]) -> None:
-        """Read and act on lines until :quit, end of input or Ctrl-C."""
+        """Read and act on lines until :quit, end of input, Ctrl-C, SIGTERM or SIGHUP."""
         try:
             while self.handle(read(PROMPT)):
                 pass
@@ -200,6 +202,9 @@ class Chat:
             self.write("")
         except KeyboardInterrupt:
             self.write("\n(interrupted)")
+        except StopSignal as stop:
+            with suppress(OSError):
+                self.write(f"\n({stop})")
 
 
 def demo_transcript() -> str:
@@ -248,11 +253,33 @@ def _print(line: str) -> None:
     print(line, flush=True)
 
 
-def _take_ctrl_c() -> None:
-    """Ctrl-C saves and leaves, even if the parent process left SIGINT ignored or blocked
-    (Python then keeps it ignored: no KeyboardInterrupt, and nothing saved)."""
+def _take_signals() -> None:
+    """Ctrl-C, `kill` (SIGTERM) and closing the terminal (SIGHUP) save and leave, even if the
+    parent process left SIGINT ignored or blocked (Python then keeps it ignored: no
+    KeyboardInterrupt, and nothing saved)."""
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    for stop in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(stop, _stopped)
+
+
+class StopSignal(BaseException):
+    """SIGTERM or SIGHUP arrived: the chat ends as after Ctrl-C, saving what was learned."""
+
+
+def _stopped(number: int, frame: object) -> None:
+    """Leave by raising `StopSignal`, once: a second signal must not cut the saving short. After
+    a hang-up the terminal is gone, so what is still printed goes nowhere instead of failing."""
+    for stop in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(stop, signal.SIG_IGN)
+    if number == signal.SIGHUP:
+        nowhere = os.open(os.devnull, os.O_WRONLY)
+        for stream in (sys.stdout, sys.stderr):
+            with suppress(OSError, ValueError):
+                stream.flush()
+            os.dup2(nowhere, stream.fileno())
+        os.close(nowhere)
+    raise StopSignal(f"{signal.Signals(number).name} received")
 
 
 def _line_editing() -> None:
@@ -289,7 +316,7 @@ def run(args: argparse.Namespace) -> int:
     learner = TaskLearner()
     if tasks is not None and tasks.target.exists():
         learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
-    _take_ctrl_c()
+    _take_signals()
     _line_editing()
     with ExitStack() as stack:
         video = None

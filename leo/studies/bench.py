@@ -16,6 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from leo.errors import LeoError
 from leo.studies.runner import run_study
 from leo.studies.store import Store
 from leo.studies.study import parse_study
@@ -38,6 +39,10 @@ teacher = ["demonstrating"]
 """
 
 
+class BenchStudyError(LeoError):
+    """A session of the bench study failed, so its rows would time something else."""
+
+
 def _timed(folder: Path, name: str, workers: int, ray_address: str | None = None) -> dict:
     """One run of the bench study: wall time, sessions per second, and the arrival times."""
     study = parse_study(BENCH_STUDY, "bench.toml")
@@ -52,7 +57,8 @@ def _timed(folder: Path, name: str, workers: int, ray_address: str | None = None
     store.close()
     failures = [row["failure"] for row in sessions if row["failure"]]
     if failures:
-        raise RuntimeError(f"bench study cell failed: {failures[0]}")
+        raise BenchStudyError(f"{len(failures)} of the bench study's {len(sessions)} sessions "
+                              f"failed ({name} run); the first: {failures[0]}")
     return {"wall": wall, "rate": len(sessions) / wall, "arrivals": arrivals,
             "cells": {row["cell"]: row["wall_time_s"] for row in sessions}}
 

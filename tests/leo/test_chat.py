@@ -1,4 +1,5 @@
-"""`leo chat` in a pseudo-terminal (pexpect): teach, point, new trials, save, reload, Ctrl-C."""
+"""`leo chat` in a pseudo-terminal (pexpect): teach, point, new trials, save, reload, Ctrl-C,
+kill and hang-up."""
 
 import io
 import json
@@ -105,6 +106,21 @@ def test_ctrl_c_saves_what_was_learned_and_exits_cleanly(tmp_path) -> None:
     child.close()
     assert child.exitstatus == 0
     assert "I stop learning green-on" in child.before
+    assert examples(tasks) == {"red-on": 1}
+
+
+@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGHUP])
+def test_kill_or_a_closed_terminal_saves_what_was_learned(tmp_path, stop) -> None:
+    tasks = tmp_path / "tasks.json"
+    child = spawn("--tasks", str(tasks), "--buttons", "red:OFF,green:OFF")
+    for line in ("Let's learn red-on", "Press the red button", "red-on is done"):
+        say(child, line)
+    child.kill(stop)
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.exitstatus == 0, (child.exitstatus, child.signalstatus)
+    if stop == signal.SIGTERM:  # after a hang-up nothing more is printed
+        assert "(SIGTERM received)" in child.before and "learned tasks:" in child.before
     assert examples(tasks) == {"red-on": 1}
 
 
