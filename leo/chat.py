@@ -99,11 +99,11 @@ class Chat:
         }
 
     def start(self, buttons: tuple[ButtonSpec, ...]) -> None:
-        """Greet, list what Leo knows, and open the first trial."""
+        """Greet, open the first trial, and list what Leo knows and the buttons."""
         self.write(BANNER)
+        self.live.new_trial(buttons)
         if self.live.learner.tasks:
             self.known("")
-        self.live.new_trial(buttons)
         self.buttons("")
 
     def handle(self, line: str) -> bool:
@@ -137,15 +137,17 @@ class Chat:
         return True
 
     def known(self, _: str) -> bool:
-        """``:tasks``: every learned task, its examples, confidence and best hypothesis."""
+        """``:tasks``: every learned task, its examples, the confidence Leo would act on with
+        these buttons, and its best hypothesis with its posterior share."""
         learner = self.live.learner
         if not learner.tasks:
             self.write("Leo knows no tasks yet.")
         for name in learner.tasks:
             beliefs = self.live.beliefs(name, top=0)
             tentative = " (tentative)" if beliefs.confidence < 0.5 else ""
-            self.write(f"{name}: {learner.task(name).examples} examples, confidence "
-                       f"{beliefs.confidence:.2f}{tentative}: {_hypothesis(beliefs.best)}")
+            self.write(f"{name}: {learner.task(name).examples} examples, confidence here "
+                       f"{beliefs.confidence:.2f}{tentative}; best, posterior share "
+                       f"{beliefs.posterior_share:.2f}: {_hypothesis(beliefs.best)}")
         return True
 
     def why(self, task: str) -> bool:

@@ -63,16 +63,22 @@ class LiveSessionError(LeoError):
 
 @dataclass(frozen=True)
 class Beliefs:
-    """What Leo believes about one task: its best hypothesis, confidence and the runners-up."""
+    """What Leo believes about one task: its best hypothesis, the confidence it would act on
+    here, and the runners-up."""
 
     task: str | None
     """The task in focus (taught, executed or last named), or the one asked about."""
     best: dict | None
     """The best hypothesis, as ``learner.summary(task)["best_hypothesis"]``; None if unknown."""
     confidence: float | None
-    """The confidence Leo acts on (the learner's value; below .5 Leo acts tentatively)."""
+    """The confidence Leo would act on if told to do the task now, with the buttons in front of
+    it (below .5 it acts tentatively, glancing at the teacher): the paper learner's posterior
+    share, the default learner's posterior mass of what it would do here. None if unknown or
+    before the first trial."""
     top: list[tuple[dict, float]]
     """The most probable hypotheses (described) with their posterior, most probable first."""
+    posterior_share: float | None = None
+    """The best hypothesis's posterior share (the report's ``posterior_share``)."""
 
 
 @dataclass(frozen=True)
@@ -222,9 +228,16 @@ class LiveSession:
         return Beliefs(
             task=name,
             best=self._learner.summary(name)["best_hypothesis"],
-            confidence=self._learner.best(name)[1],
+            confidence=self._acting_confidence(name),
             top=[(hypothesis.describe(), p) for hypothesis, p in ranked],
+            posterior_share=self._learner.best(name)[1],
         )
+
+    def _acting_confidence(self, task: str) -> float | None:
+        """The confidence Leo would act on for a known task among the buttons it sees now."""
+        if self._world is None:
+            return None
+        return self._learner.choose(task, self.agent.beliefs())[1]
 
     def world_beliefs(self) -> list[dict]:
         """Perception's feature dict of every button, in slot order (empty before a trial)."""
@@ -463,11 +476,10 @@ class LiveSession:
     def _result_line(self, trial: _Trial) -> str:
         if trial.task is None or not self._learner.knows(trial.task):
             return f"trial {trial.index} done"
-        hypothesis, confidence = self._learner.best(trial.task)
+        hypothesis, share = self._learner.best(trial.task)
         shown = describe_goal(hypothesis.describe())
-        tentative = " (tentative)" if confidence < 0.5 else ""
         return (f"trial {trial.index} done; best hypothesis for {trial.task}: "
-                f"[{hypothesis.executable}] {shown}, confidence {confidence:.2f}{tentative}")
+                f"[{hypothesis.executable}] {shown}, posterior share {share:.2f}")
 
     def _event(self, event: Event) -> None:
         self._events.append(event)
@@ -481,12 +493,12 @@ class LiveSession:
         captions.show(event)
         task = self._open.task if self._open is not None else None
         if task is not None and self._learner.knows(task):
-            hypothesis, confidence = self._learner.best(task)
+            hypothesis = self._learner.best(task)[0]
             goal = hypothesis.describe().get("goal") or {}
             beliefs = goal if isinstance(goal, list) else [goal]
             shown = " & ".join(" ".join(b.values()) for b in beliefs if b) or "just do it"
             captions.hypothesis = f"{task}: {hypothesis.executable} until {shown}"
-            captions.confidence = confidence
+            captions.confidence = self._acting_confidence(task)
 
 
 def _rounded(value: float | None) -> float | None:

@@ -59,7 +59,7 @@ def test_teach_in_two_examples_then_do_it_on_three_buttons_and_reload(tmp_path) 
     assert "press button 0 (red)" in out and "button 0 is ON" in out
     assert "[subtle nod]" in say(child, "buttons-on is done")
     out = say(child, ":buttons red:OFF,green:OFF")
-    assert "confidence 0.16 (tentative)" in out and "trial 2: red:OFF, green:OFF" in out
+    assert "posterior share 0.16" in out and "trial 2: red:OFF, green:OFF" in out
     say(child, "Let's learn buttons-on")
     say(child, "Press the red button")
     out = say(child, "@1 Press this")  # pointing: "this" is the green button
@@ -82,7 +82,9 @@ def test_teach_in_two_examples_then_do_it_on_three_buttons_and_reload(tmp_path) 
     assert examples(tasks) == {"buttons-on": 3}
 
     again = spawn("--tasks", str(tasks), "--buttons", "green:OFF,red:OFF,blue:ON")
-    assert "buttons-on: 3 examples, confidence 0.52" in again.before
+    listed = re.search(r"buttons-on: 3 examples, confidence here (\S+); best, posterior share "
+                       r"0\.52", again.before)
+    assert listed is not None and float(listed[1]) >= 0.9  # what to do here is clear
     out = say(again, "Do buttons-on")
     assert "press button 0 (green)" in out and "press button 1 (red)" in out
     assert "press button 2" not in out  # blue is ON already

@@ -188,3 +188,23 @@ def test_pace_one_keeps_sim_time_behind_wall_time() -> None:
     sim = live.time - start_sim
     assert sim > 0.3  # the settling time, and Leo's eye contact
     assert time.perf_counter() - start_wall >= sim
+
+
+def test_beliefs_give_the_confidence_leo_then_acts_on_beside_the_posterior_share() -> None:
+    live = LiveSession(seed=0)  # the default learner
+    assert live.beliefs("buttons-on").confidence is None  # no such task, no trial yet
+    for layout in ("red:OFF,green:ON", "red:OFF,green:OFF"):
+        live.new_trial(buttons(layout), goal=GOAL)
+        live.say("Let's learn buttons-on")
+        for colour in ("red", "green"):
+            if f"{colour}:OFF" in layout:
+                live.say(f"Press the {colour} button")
+        live.say("buttons-on is done")
+    live.new_trial(buttons("red:OFF,green:OFF,blue:OFF"), goal=GOAL)
+    beliefs = live.beliefs("buttons-on")
+    assert beliefs.posterior_share < 0.6 < beliefs.confidence  # sure what to do, not of which rule
+    live.say("Do buttons-on")
+    entry = live.end_trial()
+    assert entry["confidence"] == pytest.approx(beliefs.confidence, abs=1e-4)
+    assert entry["posterior_share"] == pytest.approx(beliefs.posterior_share, abs=1e-4)
+    assert [b["state"] for b in live.buttons()] == ["ON", "ON", "ON"]
