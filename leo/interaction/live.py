@@ -493,12 +493,13 @@ class LiveSession:
         captions.show(event)
         task = self._open.task if self._open is not None else None
         if task is not None and self._learner.knows(task):
-            hypothesis = self._learner.best(task)[0]
+            # What Leo would do here, and how sure it would be: a pair that matches its cues.
+            hypothesis, confidence = self._learner.choose(task, self.agent.beliefs())
             goal = hypothesis.describe().get("goal") or {}
             beliefs = goal if isinstance(goal, list) else [goal]
             shown = " & ".join(" ".join(b.values()) for b in beliefs if b) or "just do it"
             captions.hypothesis = f"{task}: {hypothesis.executable} until {shown}"
-            captions.confidence = self._acting_confidence(task)
+            captions.confidence = confidence
 
 
 def _rounded(value: float | None) -> float | None:

@@ -3,12 +3,12 @@
 The video opens with a title card (the scenario's name and description over a dimmed still of
 the first frame) that lasts ``TITLE_SECONDS`` before the first sim frame; from then on a frame
 is taken every ``1/fps`` s of sim time, so the rest of the video's length equals the session's
-sim time. The top band shows the trial, a clock that changes every frame, and the best
-hypothesis with its confidence as a bar; the bottom band shows what the teacher said, Leo's
-current cue or action, and Leo's words or questions (held for ``SPEECH_HOLD`` s). Text is set
-in DejaVu Sans when the system has it (else Pillow's own font); a character the font cannot
-draw is shown as "?" rather than as an empty box. Encoding is H.264 by ffmpeg
-(`leo.sim.encoder`), with a tqdm progress bar on stderr when asked.
+sim time. The top band shows the trial, a clock that changes every frame, and the hypothesis Leo
+would act on with the confidence it would act on as a bar; the bottom band shows what the
+teacher said, Leo's current cue or action, and Leo's words or questions (held for
+``SPEECH_HOLD`` s). Text is set in DejaVu Sans when the system has it (else Pillow's own font);
+a character the font cannot draw is shown as "?" rather than as an empty box. Encoding is H.264
+by ffmpeg (`leo.sim.encoder`), with a tqdm progress bar on stderr when asked.
 """
 
 import copy

@@ -7,6 +7,8 @@ import pytest
 
 from learning import TaskLearner
 from leo import docs
+from leo.interaction.session import Session
+from leo.scenarios.format import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
@@ -21,6 +23,16 @@ def test_the_readme_transcript_excerpt_is_what_the_build_prints() -> None:
     shown = docs.readme_excerpt(docs.README.read_text(encoding="utf-8"))
     assert shown == docs.transcript_excerpt(), "README.md's transcript is stale: run `make docs`"
     assert len(shown.splitlines()) >= 10
+
+
+def test_make_docs_strips_the_fig2_video_at_times_inside_the_session() -> None:
+    makefile = (ROOT / "Makefile").read_text(encoding="utf-8")
+    found = re.search(r"leo strip out/fig2\.mp4 .*--times (\S+)", makefile)
+    assert found is not None, "Makefile: no `leo strip out/fig2.mp4 ... --times` in make docs"
+    times = [float(t) for t in found[1].split(",")]
+    report = Session(load_scenario("fig2-buttons-on")).run()
+    assert min(times) > 0.0 and max(times) < report["sim_time_s"] - 1.0 / 30.0, (
+        f"make docs strips at {times} s; the Fig. 2 session lasts {report['sim_time_s']} s")
 
 
 def test_replacing_the_excerpt_keeps_the_rest_of_the_readme() -> None:
