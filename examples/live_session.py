@@ -13,13 +13,14 @@ def main() -> dict:
     live.say("Press the red button")
     live.say("Press this", point=1)  # pointing at button 1, the green one
     turn = live.say("buttons-on is done")
-    print(f"best: {turn.beliefs.best['goal']}, confidence {turn.beliefs.confidence:.2f}")
+    print(f"best: {turn.beliefs.best['goal']}, posterior share {turn.beliefs.posterior_share:.2f}")
     for hypothesis, posterior in turn.beliefs.top:
         print(f"  {posterior:.2f}  {hypothesis['goal']}")
 
     # A new world of three buttons: Leo does the task and waits for feedback.
     buttons = [ButtonSpec("blue", "OFF"), ButtonSpec("red", "ON"), ButtonSpec("green", "OFF")]
     live.new_trial(buttons)
+    print(f"confidence with these buttons: {live.beliefs().confidence:.2f}")  # what Leo acts on
     turn = live.say("Do buttons-on")
     print("after 'Do buttons-on':", [b["state"] for b in turn.buttons])
     live.say("Good!")  # confirms: the attempt becomes a second example

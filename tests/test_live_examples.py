@@ -17,7 +17,8 @@ def run_example(name: str) -> dict:
 def test_live_session_example_teaches_in_one_demonstration(capsys) -> None:
     report = run_example("live_session.py")
     out = capsys.readouterr().out
-    assert "best: {'state': 'ON', 'type': 'button'}, confidence 0.59" in out
+    assert "best: {'state': 'ON', 'type': 'button'}, posterior share 0.59" in out
+    assert "confidence with these buttons: 1.00" in out  # sure what to do: press the OFF ones
     assert "after 'Do buttons-on': ['ON', 'ON', 'ON']" in out
     second = report["trials"][1]
     assert [a["color"] for a in second["leo_actions"] if a["action"] == "press"] == [
