@@ -241,11 +241,12 @@ def session_rows(
     films = [_film(scenario, size, fps, frames) for _ in range(repeats)]
     loop, bare_rtf = float(np.median(loops)), float(np.median(bares))
     share, first_wall, first_setups = first
-    film, limit = (float(np.median([getattr(f, key) for f in films])) for key in ("rtf", "limit"))
+    film, limit, busy = (float(np.median([f.rtf for f in films])),
+                         float(np.median([f.limit for f in films])),
+                         float(np.median([f.busy for f in films])))
     paired = float(np.median([f.rtf / f.limit for f in films]))
-    busy = float(np.median([f.busy for f in films]))
-    frame_ms, alone_ms = (1e3 * float(np.median([getattr(f, key) for f in films]))
-                          for key in ("frame_s", "alone_s"))
+    frame_ms = 1e3 * float(np.median([f.frame_s for f in films]))
+    alone_ms = 1e3 * float(np.median([f.alone_s for f in films]))
     shown = f"{size[0]}x{size[1]}@{fps}"
     return [
         Row(f"{scenario.name} headless, sim / wall", loop, min(loops), "x",
