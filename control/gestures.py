@@ -27,7 +27,7 @@ from control.limits import N_JOINTS, joint_limits
 from control.runner import Runner
 from control.trajectory import Motion, Part, plan
 from description.joints import GROUP_OF, JOINT_GROUPS, arm_joints, hand_joints
-from description.scene import PLUNGER_TRAVEL, build_scene
+from description.scene import PLUNGER_TRAVEL, build_scene, button_part
 
 UP = np.array([0.0, 0.0, 1.0])
 """The world's vertical."""
@@ -220,7 +220,7 @@ def _ik_gesture(
 def button_count(model: mujoco.MjModel) -> int:
     """How many buttons the scene has."""
     n = 0
-    while mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"button{n}_cap_top") >= 0:
+    while mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, button_part(n, "cap_top")) >= 0:
         n += 1
     return n
 
@@ -232,9 +232,9 @@ def cap_top(model: mujoco.MjModel, qpos: np.ndarray, button: int) -> np.ndarray:
         raise UnknownButtonError(button, n)
     data = mujoco.MjData(model)
     data.qpos[:] = qpos
-    data.qpos[model.joint(f"button{button}_plunger").qposadr[0]] = 0.0
+    data.qpos[model.joint(button_part(button, "plunger")).qposadr[0]] = 0.0
     mujoco.mj_kinematics(model, data)
-    return data.site(f"button{button}_cap_top").xpos.copy()
+    return data.site(button_part(button, "cap_top")).xpos.copy()
 
 
 def _button_at(model: mujoco.MjModel, qpos: np.ndarray, point: np.ndarray) -> int | None:
@@ -300,7 +300,7 @@ def press(
     tip = f"index_tip_{side}"
     joints = (*arm_joints(side), f"index_flex_{side}", f"index_curl_{side}")
     start = _fist(side, q0, model)
-    spare = None if button is None else f"button{button}_"
+    spare = None if button is None else button_part(button, "")
     solver = ik.IK(model, start, joints, _hand_avoidance(model, side, spare), options)
     down = -UP
 
@@ -319,7 +319,9 @@ def press(
     ids = _joint_ids(model, hand)
     keyframes = [Keyframe(q[ids].copy(), hold) for q, hold in frames]
     back = Keyframe(np.asarray(q0, dtype=float)[ids], 0.0)
-    allowed = () if button is None else ((f"index_tip_{side}_collision", f"button{button}_cap"),)
+    allowed = ()
+    if button is not None:
+        allowed = ((f"index_tip_{side}_collision", button_part(button, "cap")),)
     return Gesture("press", hand, (*keyframes, back), allowed=allowed)
 
 

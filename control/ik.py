@@ -29,7 +29,7 @@ import numpy as np
 from control.errors import InvalidTargetError, UnreachableTargetError
 from description import LEO_XML
 from description.joints import GROUP_OF, JOINT_NAMES, arm_joints, group_limits
-from description.scene import PLUNGER_TRAVEL, build_scene
+from description.scene import PLUNGER_TRAVEL, build_scene, button_part
 
 
 def _imported_on_first_use(name: str) -> ModuleType:
@@ -745,11 +745,12 @@ def _press_tick(mode: str, solver: str) -> Callable[[], float]:
     data = mujoco.MjData(scene)
     mujoco.mj_resetDataKeyframe(scene, data, scene.key("home").id)
     mujoco.mj_kinematics(scene, data)
-    top = data.site(f"button{BENCH_BUTTON}_cap_top").xpos.copy()
+    top = data.site(button_part(BENCH_BUTTON, "cap_top")).xpos.copy()
     side = "l" if top[1] > 0 else "r"
     arm = (*arm_joints(side), f"index_flex_{side}", f"index_curl_{side}")
     hand = hand_geoms(scene, side)
-    others = tuple(g for g in obstacle_geoms(scene) if not g.startswith(f"button{BENCH_BUTTON}_"))
+    pressed = button_part(BENCH_BUTTON, "")
+    others = tuple(g for g in obstacle_geoms(scene) if not g.startswith(pressed))
     avoid = [(hand, others), (hand, body_geoms(scene))]
     free = arm if mode == "reduced" else JOINT_NAMES
     solver_ik = IK(scene, data.qpos, free, avoid, IKOptions(solver=solver), mode == "reduced")

@@ -11,7 +11,6 @@ each button's plunger travel.
 """
 
 import math
-import re
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -27,7 +26,7 @@ from control.limits import N_JOINTS, joint_limits
 from control.servo import Servo, ServoPlan
 from control.tracking import Tracker
 from control.trajectory import JointTrajectory, Motion, Part, plan
-from description.scene import PLUNGER_TRAVEL, build_scene
+from description.scene import PLUNGER_TRAVEL, build_scene, button_of_part
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
 """Called with the model and the data after every step (exact law) or chunk of steps (servo)."""
@@ -51,9 +50,6 @@ commands and the mocap bodies (the teacher), ctrl first; with forces applied, al
 
 START_TOLERANCE = math.radians(3.0)
 """Largest gap (rad) allowed between the reference's start and Leo's joint positions."""
-
-_PLUNGER = re.compile(r"button(\d+)_plunger")
-
 
 class RunError(ControlError):
     """A reference cannot be run from the current state."""
@@ -174,9 +170,9 @@ class Runner:
         leo = model.body("base").id
         self._is_leo_geom = model.body_rootid[model.geom_bodyid] == leo
         plungers = sorted(
-            (int(match.group(1)), j)
+            (slot, j)
             for j in range(model.njnt)
-            if (match := _PLUNGER.fullmatch(model.joint(j).name))
+            if (slot := button_of_part(model.joint(j).name, "plunger")) is not None
         )
         self.buttons = tuple(b for b, _ in plungers)
         self._plunger_qpos = np.array([model.jnt_qposadr[j] for _, j in plungers], dtype=int)

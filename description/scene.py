@@ -6,6 +6,7 @@ Leo's midline, at a fixed distance in front of Leo on the table top.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -58,7 +59,25 @@ class ButtonSlot:
     @property
     def prefix(self) -> str:
         """Name prefix of the button's bodies, joints, geoms and sites."""
-        return f"button{self.index}_"
+        return button_part(self.index, "")
+
+
+_BUTTON_PART = re.compile(r"button(\d+)_(\w+)")
+
+
+def button_part(index: int, part: str) -> str:
+    """The scene's name of part ``part`` of the button in slot ``index``, e.g. ``button2_cap``:
+    the one place the naming scheme of attached buttons is spelled (``part=""``: the prefix)."""
+    return f"button{index}_{part}"
+
+
+def button_of_part(name: str, part: str | None = None) -> int | None:
+    """The slot of the button whose part ``part`` (None: any part) is named ``name``, or None
+    when ``name`` is no such part: :func:`button_part` read back."""
+    found = _BUTTON_PART.fullmatch(name)
+    if found is None or (part is not None and found[2] != part):
+        return None
+    return int(found[1])
 
 
 def slot_positions(n: int) -> np.ndarray:
@@ -106,7 +125,7 @@ def _check_count(n: int) -> None:
 
 def lamp_materials(slot_index: int, lamp: str) -> tuple[str, str]:
     """Names of the OFF and ON materials of one of a slot's ``LAMPS`` (e.g. its cap)."""
-    return f"button{slot_index}_{lamp}_off", f"button{slot_index}_{lamp}_on"
+    return button_part(slot_index, f"{lamp}_off"), button_part(slot_index, f"{lamp}_on")
 
 
 def _attach_button(spec: mujoco.MjSpec, slot: ButtonSlot) -> None:

@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass
 
 from description.scene import COLORS, MAX_BUTTONS, MIN_BUTTONS
-from leo.scenarios.format import ButtonSpec, parse_button
+from leo.vocabulary.buttons import ButtonSpec, parse_button
 
 MAX_SEED = 2**32 - 1
 """The largest seed: numpy's and Python's generators take any, the report stores it as JSON."""

@@ -24,11 +24,13 @@ import numpy as np
 from control import gestures, ik, runner
 from learning.bench import expansion_benchmark, learner_benchmark
 from leo.interaction.session import Session
-from leo.scenarios.format import ButtonSpec, Scenario, load_scenario
+from leo.scenarios.format import load_scenario
+from leo.scenarios.scenario import Scenario
 from leo.sim.render import FrameRenderer
 from leo.sim.video import VideoRecorder
 from leo.sim.world import World
 from leo.studies.bench import study_rows
+from leo.vocabulary.buttons import ButtonSpec
 
 SESSION_SCENARIO = "fig2-buttons-on"
 """The session the loop figures are taken on (the paper's Fig. 2)."""

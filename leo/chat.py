@@ -25,11 +25,12 @@ from learning import TaskLearner
 from learning.errors import TaskFileError
 from leo.arguments import MAX_SEED, buttons_list, int_in
 from leo.errors import LeoError
-from leo.interaction.agent import PRIMITIVES, describe_goal
+from leo.interaction.agent import PRIMITIVES
 from leo.interaction.live import LiveSession
 from leo.paths import Output, plan_outputs
-from leo.scenarios.format import ButtonSpec
 from leo.sim.video import VideoRecorder
+from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.transcript import HypothesisSummary
 
 PROMPT = "teacher> "
 VIDEO = ("front", (640, 480), 30)
@@ -248,7 +249,8 @@ def _demo_span(page: str) -> re.Match:
 
 
 def _hypothesis(described: dict) -> str:
-    return f"[{described['executable']}] {describe_goal(described)}"
+    summary = HypothesisSummary.of(described)
+    return f"[{summary.executable}] {summary.goal_words()}"
 
 
 def _print(line: str) -> None:

@@ -10,8 +10,9 @@ from typing import TYPE_CHECKING
 
 from leo.arguments import MAX_SEED, buttons_list, choice_of, floats_in, int_in, size_in
 from leo.errors import LeoError, UsageError
-from leo.scenarios.format import DEFAULT_SCENARIO, ButtonSpec, builtin_scenarios, load_scenario
+from leo.scenarios.format import DEFAULT_SCENARIO, builtin_scenarios, load_scenario
 from leo.sim.render import CAMERAS
+from leo.vocabulary.buttons import ButtonSpec
 
 if TYPE_CHECKING:
     from leo.paths import Output

@@ -29,11 +29,16 @@ import numpy as np
 
 from control import gestures as g
 from control.errors import ControlError
-from description.joints import JOINT_GROUPS
 from learning import Action, TaskLearner
 from learning.errors import LearningError
 from learning.question import CONTRADICTION_QUERY, Question, Reply
-from leo.interaction.dialog import (
+from leo.interaction import expression
+from leo.interaction.actions import ActionRecord, did_not_light
+from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
+from leo.interaction.teacher import TeacherBody
+from leo.sim.body import Body
+from leo.sim.perception import Perception, button_of, object_id, pressed_by_fingertip
+from leo.vocabulary.dialog import (
     Answer,
     BeginTask,
     CanYou,
@@ -50,10 +55,8 @@ from leo.interaction.dialog import (
     Referent,
     UtteranceError,
 )
-from leo.interaction.teacher import TeacherBody
-from leo.scenarios.format import Utterance
-from leo.sim.body import Body
-from leo.sim.perception import Perception, button_of, object_id, pressed_by_fingertip
+from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who
+from leo.vocabulary.utterance import Utterance
 
 SPEECH_BASE = 0.35
 """Sim time a teacher's utterance takes, plus ``SPEECH_PER_WORD`` per word (s)."""
@@ -61,8 +64,6 @@ SPEECH_PER_WORD = 0.12
 MAX_REPEATS = 5
 """How often the teacher repeats an utterance Leo did not understand before moving on."""
 PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
-HAND_TO_EAR_LEAN = 0.12
-"""Forward lean of the torso while the hand is at the ear (rad)."""
 QUESTION_WAIT = 2.0
 """How long Leo waits for an answer to its question before acting on its best guess (s)."""
 
@@ -83,47 +84,12 @@ CUES = (
 
 
 @dataclass(frozen=True)
-class Event:
-    """One line of the transcript: who did what, when (sim time)."""
-
-    time: float
-    who: str
-    kind: str
-    text: str
-
-    def __str__(self) -> str:
-        shown = f"[{self.text}]" if self.kind == "cue" else self.text
-        return f"{self.time:7.2f} s  {self.who:<7}  {shown}"
-
-
-@dataclass(frozen=True)
 class _Pending:
     """A question Leo waits on: about which task, and whether Leo acts once it is answered."""
 
     task: str
     question: Question
     then_execute: bool
-
-
-@dataclass(frozen=True)
-class ActionRecord:
-    """One primitive Leo performed on a button; for a press, whether the LED toggled."""
-
-    action: str
-    button: int
-    color: str
-    lit: bool | None = None
-    touched: tuple[int, ...] = ()
-    """For a press: the buttons whose cap the fingertip's contact pushed."""
-    led: bool = False
-    """Whether the teacher asked for it ("Press this"), not Leo while executing a task."""
-
-    def to_json(self) -> dict:
-        record = {"action": self.action, "button": self.button, "color": self.color,
-                  "led": self.led}
-        if self.lit is None:
-            return record
-        return {**record, "lit": self.lit, "touched": list(self.touched)}
 
 
 class Agent:
@@ -222,15 +188,16 @@ class Agent:
 
     def say(self, text: str) -> None:
         """Leo speaks (a short report, e.g. that it gave up on a button)."""
-        self._log(Event(self._body.time, "leo", "speech", text))
+        self._log(Event(self._body.time, Who.LEO, Kind.SPEECH, text))
 
-    def note(self, text: str) -> None:
-        self._log(Event(self._body.time, "leo", "note", text))
+    def note(self, text: str, hypothesis: HypothesisSummary | None = None) -> None:
+        """Leo's aside in the transcript (what it perceives or decides)."""
+        self._log(Event(self._body.time, Who.LEO, Kind.NOTE, text, hypothesis=hypothesis))
 
     def cue(self, name: str, *gestures: g.Gesture) -> None:
         """Log a Table I cue at the current sim time and perform its gestures."""
         assert name in CUES, name
-        self._log(Event(self._body.time, "leo", "cue", name))
+        self._log(Event(self._body.time, Who.LEO, Kind.CUE, name))
         if gestures:
             try:
                 self._body.perform(gestures)
@@ -238,7 +205,8 @@ class Agent:
                 self.note(f"could not perform {name!r}: {error}")
 
     def _teacher_speaks(self, utterance: Utterance) -> None:
-        self._log(Event(self._body.time, "teacher", "speech", utterance.text))
+        self._log(Event(self._body.time, Who.TEACHER, Kind.SPEECH, utterance.text,
+                        act=utterance.act))
         if utterance.point is not None:
             self._teacher.point_at(utterance.point)
         words = len(utterance.text.split())
@@ -292,7 +260,7 @@ class Agent:
             self.say(f"I don't see {act.referent.describe()}.")
             return
         before = self.beliefs()
-        if _unlit(self._act(PRIMITIVES[type(act)], button, led=True)):
+        if did_not_light(self._act(PRIMITIVES[type(act)], button, led=True)):
             self.say(f"button {button} did not light")
         if self.learner.teaching is not None:
             action = Action(PRIMITIVES[type(act)], object_id(button))
@@ -327,7 +295,7 @@ class Agent:
 
     def _ask(self, task: str, question: Question, then_execute: bool) -> None:
         """Ask the teacher, then wait for the answer looking at them, ears perked."""
-        self._log(Event(self._body.time, "leo", "question", question.text))
+        self._log(Event(self._body.time, Who.LEO, Kind.QUESTION, question.text))
         self.questions.append({"text": question.text, "answer": None})
         self.make_eye_contact()
         self.cue("perks ears", g.perk_ears(self._model, self._qpos))
@@ -362,9 +330,9 @@ class Agent:
         execution = self.learner.execute(task, self.beliefs())
         if teaching is None:
             self.confidence = execution.confidence
-        self.note(f"{task}: [{execution.hypothesis.executable}] until "
-                  f"{describe_goal(execution.hypothesis.describe())}, "
-                  f"confidence {execution.confidence:.2f}")
+        acted_on = HypothesisSummary.of(execution.hypothesis.describe())
+        self.note(f"{task}: [{acted_on.executable}] until {acted_on.goal_words()}, "
+                  f"confidence {execution.confidence:.2f}", hypothesis=acted_on)
         self.cue("performs", self._ears_back())
         unlit = None
         while (action := execution.next(self.beliefs())) is not None:
@@ -374,7 +342,7 @@ class Agent:
             if execution.tentative and button is not None:
                 self.cue("glances to teacher", self._glance(button))
             if button is not None:
-                unlit = button if _unlit(self._act(action.name, button)) else None
+                unlit = button if did_not_light(self._act(action.name, button)) else None
         for give_up in execution.gave_up:
             if give_up.target is None:  # nothing here is what the task is about
                 self.cue("shakes head", g.shake(self._model, self._qpos))
@@ -411,7 +379,8 @@ class Agent:
         self.cue("looks at object", self._look(button))
         color = self._body.world.buttons[button].color
         presses = len(self._body.world.presses)
-        self._log(Event(self._body.time, "leo", "action", f"{action} button {button} ({color})"))
+        self._log(Event(self._body.time, Who.LEO, Kind.ACTION,
+                        f"{action} button {button} ({color})", button=button, action=action))
         try:
             log = self._body.perform([self._gesture(action, button)])
         except ControlError as error:
@@ -460,52 +429,19 @@ class Agent:
                                                 self._perception.teacher_face()))
 
     def _ears_back(self) -> g.Gesture:
-        return g.joint_gesture("ears back", self._model, self._qpos, [self._ready(_EARS)])
+        return expression.ears_back(self._model, self._qpos)
 
     def _upright(self) -> g.Gesture:
-        """Ears, torso and shoulders back to the home keyframe, after a lean."""
-        pose = self._ready((*_EARS, "torso_pitch", "shoulder_pitch_l", "shoulder_pitch_r"))
-        return g.joint_gesture("upright", self._model, self._qpos, [pose])
-
-    def _ready(self, joints: tuple[str, ...]) -> dict[str, float]:
-        """The home keyframe's values of some joints."""
-        ready = self._model.key("home").qpos
-        return {j: float(ready[self._model.joint(j).qposadr[0]]) for j in joints}
+        return expression.upright(self._model, self._qpos)
 
     def _hand_to_ear(self) -> None:
-        """The hand-to-ear cue, performed the first way Leo can plan and move through safely:
-        the right hand, then the left, each from the current posture, then with the head back
-        to the teacher (a head turned to a far button takes the ear out of reach), each with
-        the forward lean, then without it (a leaning hand may brush an outer button); else the
-        lean alone, without an arm. The way taken, if not the first, is noted."""
-        facing = self._ready(("torso_yaw", "torso_roll", *JOINT_GROUPS["neck"]))
-        arms = self._ready((*g.arm_joints("l"), *g.arm_joints("r")))
-
-        def way(side: str, turn: bool, lean: bool) -> Callable[[], list[g.Gesture]]:
-            def gestures() -> list[g.Gesture]:
-                qpos = self._qpos.copy()
-                for joint, value in ({**arms, **facing} if turn else {}).items():
-                    qpos[self._model.joint(joint).qposadr[0]] = value
-                other = "l" if side == "r" else "r"
-                found = [g.hand_to_ear(self._model, qpos, side)]
-                if lean:
-                    found.append(g.lean_forward(self._model, qpos, HAND_TO_EAR_LEAN, (other,)))
-                if turn:
-                    found.append(g.joint_gesture("faces the teacher", self._model, self._qpos,
-                                                 [facing]))
-                return found
-            return gestures
-
-        ways = [
-            (f"with the {'right' if side == 'r' else 'left'} hand"
-             + (", facing the teacher" if turn else "") + ("" if lean else ", not leaning"),
-             way(side, turn, lean))
-            for side in ("r", "l") for turn in (False, True) for lean in (True, False)
-        ]
-        ways.append(("without the arm: neither hand can reach an ear",
-                     lambda: [g.lean_forward(self._model, self._qpos, HAND_TO_EAR_LEAN)]))
-        self._log(Event(self._body.time, "leo", "cue", "hand to ear"))
-        for number, (how, gestures) in enumerate(ways):
+        """The hand-to-ear cue, performed the first way Leo can plan and move through safely
+        (:func:`~leo.interaction.expression.hand_to_ear_ways`); the way taken, if not the
+        first, is noted."""
+        self._log(Event(self._body.time, Who.LEO, Kind.CUE, "hand to ear"))
+        for number, (how, gestures) in enumerate(
+            expression.hand_to_ear_ways(self._model, self._qpos)
+        ):
             try:
                 self._body.perform(gestures())
             except ControlError:
@@ -544,17 +480,7 @@ class Agent:
         return self._body.world.data.qpos
 
 
-_EARS = ("ear_yaw_l", "ear_pitch_l", "ear_yaw_r", "ear_pitch_r")
-
-
-def _unlit(record: ActionRecord | None) -> bool:
-    """Whether an action was a full press that did not light its button."""
-    return record is not None and record.lit is False
-
 
 def describe_goal(hypothesis: dict) -> str:
-    """A hypothesis's goal in words: its goal beliefs' features, or "just do it"."""
-    goal = hypothesis.get("goal") or {}
-    beliefs = goal if isinstance(goal, list) else [goal]
-    shown = ["{" + ", ".join(f"{k}={v}" for k, v in sorted(b.items())) + "}" for b in beliefs if b]
-    return " and ".join(shown) or "{just do it}"
+    """Kept for one release: ``HypothesisSummary.of(hypothesis).goal_words()``."""
+    return HypothesisSummary.of(hypothesis).goal_words()

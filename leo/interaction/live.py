@@ -16,17 +16,28 @@ import contextlib
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
-from numbers import Real
 
 import mujoco
 
 from control.dynamics import Dynamics
 from description import LEO_XML
 from learning import TaskLearner
-from leo.errors import LeoError
-from leo.interaction.agent import Agent, Event, describe_goal
-from leo.interaction.dialog import (
-    COLORS,
+from leo.interaction.agent import Agent
+from leo.interaction.checks import (  # noqa: F401  (MAX_TEXT, LiveSessionError: kept here too)
+    MAX_TEXT,
+    LiveSessionError,
+    check_rate,
+    check_session,
+    check_text,
+    checked_buttons,
+    checked_presses,
+)
+from leo.interaction.teacher import Teacher, TeacherView
+from leo.sim.body import Body
+from leo.sim.video import VideoRecorder
+from leo.sim.world import FaultModel, LeoState, World
+from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.dialog import (
     TASK_NAME,
     BeginTask,
     CanYou,
@@ -36,29 +47,16 @@ from leo.interaction.dialog import (
     Recognizer,
     parse,
 )
-from leo.interaction.teacher import Teacher, TeacherView
-from leo.scenarios.format import MAX_BUTTONS, MIN_BUTTONS, STATES, ButtonSpec, GoalSpec, Utterance
-from leo.sim.body import Body
-from leo.sim.video import VideoRecorder
-from leo.sim.world import FaultModel, LeoState, World
+from leo.vocabulary.goal import GoalSpec
+from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who
+from leo.vocabulary.utterance import Utterance
 
 SETTLE = 0.3
 """Quiet time at the start of every trial, while the new scene settles (s)."""
-MAX_TEXT = 500
-"""The longest utterance the session accepts (characters)."""
 MAX_TURNS = 100
 """The most utterances :meth:`LiveSession.teach` lets one teacher say in one call."""
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
-
-
-class LiveSessionError(LeoError):
-    """A call the live session refuses: ``field`` names the argument, ``reason`` says why."""
-
-    def __init__(self, field: str, reason: str) -> None:
-        self.field = field
-        self.reason = reason
-        super().__init__(f"{field}: {reason}")
 
 
 @dataclass(frozen=True)
@@ -154,10 +152,7 @@ class LiveSession:
         log: Callable[[Event], None] | None = None,
         trials: int | None = None,
     ) -> None:
-        if pace is not None and (not _is_number(pace) or not pace > 0):
-            raise LiveSessionError("pace", f"must be a positive number or None, got {pace!r}")
-        if isinstance(seed, bool) or not isinstance(seed, int):
-            raise LiveSessionError("seed", f"must be a whole number, got {seed!r}")
+        check_session(pace, seed)
         self._learner = learner if learner is not None else TaskLearner()
         self.seed = seed
         self.name = name
@@ -270,14 +265,14 @@ class LiveSession:
         ``task`` is the trial's task in the report (default: the first task its words name),
         ``goal`` the teacher's ground truth, judged into ``goal_achieved`` at the end.
         """
-        buttons = _checked_buttons(buttons)
+        buttons = checked_buttons(buttons)
         if task is not None and not (isinstance(task, str) and TASK_NAME.fullmatch(task)):
             raise LiveSessionError("task", f"{task!r} is not a task name like buttons-on")
         if goal is not None and not isinstance(goal, GoalSpec):
             raise LiveSessionError("goal", f"must be a GoalSpec or None, got {goal!r}")
-        _check_rate("fault_rate", fault_rate)
-        _check_rate("speech_failure_rate", speech_failure_rate)
-        fail_presses = _checked_presses(fail_presses)
+        check_rate("fault_rate", fault_rate)
+        check_rate("speech_failure_rate", speech_failure_rate)
+        fail_presses = checked_presses(fail_presses)
         with self._turn() as start:
             if self._open is not None:
                 self._close()
@@ -293,7 +288,7 @@ class LiveSession:
                 self._focus = task
             self._open = _Trial(self._index, task, goal, world, self.buttons(), start)
             layout = ", ".join(f"{b.color}:{b.state}" for b in buttons)
-            self._event(Event(body.time, "system", "trial", f"trial {self._index}: {layout}"))
+            self._event(Event(body.time, Who.SYSTEM, Kind.TRIAL, f"trial {self._index}: {layout}"))
             body.wait(SETTLE)
             self.agent.make_eye_contact()
         return self._result(start)
@@ -305,9 +300,9 @@ class LiveSession:
         Leo's hand-to-ear cue then gets the words repeated as said.
         """
         trial = self._require_trial("say")
-        _check_text("text", text)
+        check_text("text", text)
         if heard is not None:
-            _check_text("heard", heard)
+            check_text("heard", heard)
         slots = trial.world.n_buttons
         if point is not None and (
             isinstance(point, bool) or not isinstance(point, int) or not 0 <= point < slots
@@ -442,7 +437,7 @@ class LiveSession:
         judged = trial.goal is not None and trial.goal.selects(beliefs)
         if trial.goal is not None and not judged:
             where = ", ".join(f"{k}={v}" for k, v in sorted(trial.goal.where.items()))
-            self._event(Event(self.time, "system", "warning",
+            self._event(Event(self.time, Who.SYSTEM, Kind.WARNING,
                               f"the goal of {trial.task} selects no object here ({where}): "
                               "it is not judged"))
         entry = {
@@ -468,7 +463,7 @@ class LiveSession:
                 for hypothesis, p in self.beliefs(trial.task).top
             ]
         self._trials.append(entry)
-        self._event(Event(self.time, "system", "result", self._result_line(trial)))
+        self._event(Event(self.time, Who.SYSTEM, Kind.RESULT, self._result_line(trial)))
         self._leo = trial.world.leo()
         self._open = None
         return entry
@@ -477,7 +472,7 @@ class LiveSession:
         if trial.task is None or not self._learner.knows(trial.task):
             return f"trial {trial.index} done"
         hypothesis, share = self._learner.best(trial.task)
-        shown = describe_goal(hypothesis.describe())
+        shown = HypothesisSummary.of(hypothesis.describe()).goal_words()
         return (f"trial {trial.index} done; best hypothesis for {trial.task}: "
                 f"[{hypothesis.executable}] {shown}, posterior share {share:.2f}")
 
@@ -495,57 +490,11 @@ class LiveSession:
         if task is not None and self._learner.knows(task):
             # What Leo would do here, and how sure it would be: a pair that matches its cues.
             hypothesis, confidence = self._learner.choose(task, self.agent.beliefs())
-            goal = hypothesis.describe().get("goal") or {}
-            beliefs = goal if isinstance(goal, list) else [goal]
-            shown = " & ".join(" ".join(b.values()) for b in beliefs if b) or "just do it"
+            goal = HypothesisSummary.of(hypothesis.describe()).goal
+            shown = " & ".join(" ".join(b.values()) for b in goal if b) or "just do it"
             captions.hypothesis = f"{task}: {hypothesis.executable} until {shown}"
             captions.confidence = confidence
 
 
 def _rounded(value: float | None) -> float | None:
     return None if value is None else round(value, 4)
-
-
-def _is_number(value: object) -> bool:
-    return isinstance(value, Real) and not isinstance(value, bool)
-
-
-def _check_text(field: str, text: object) -> None:
-    if not isinstance(text, str):
-        raise LiveSessionError(field, f"must be text, got {type(text).__name__}")
-    if not text.strip():
-        raise LiveSessionError(field, "nothing was said (empty text)")
-    if len(text) > MAX_TEXT:
-        raise LiveSessionError(field, f"{len(text)} characters; at most {MAX_TEXT}")
-
-
-def _check_rate(field: str, rate: object) -> None:
-    if not _is_number(rate) or not 0.0 <= rate <= 1.0:
-        raise LiveSessionError(field, f"must be a probability in [0, 1], got {rate!r}")
-
-
-def _checked_buttons(buttons: object) -> tuple[ButtonSpec, ...]:
-    if isinstance(buttons, str | bytes) or not isinstance(buttons, Sequence):
-        raise LiveSessionError("buttons", f"must be a list of ButtonSpec, got {buttons!r}")
-    if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
-        raise LiveSessionError(
-            "buttons", f"{len(buttons)} buttons; a scene holds {MIN_BUTTONS} to {MAX_BUTTONS}"
-        )
-    for i, button in enumerate(buttons):
-        if not isinstance(button, ButtonSpec):
-            raise LiveSessionError(f"buttons[{i}]", f"must be a ButtonSpec, got {button!r}")
-        if button.color not in COLORS:
-            raise LiveSessionError(f"buttons[{i}].color", f"unknown colour {button.color!r} "
-                                   f"(known: {', '.join(sorted(COLORS))})")
-        if button.state not in STATES:
-            raise LiveSessionError(f"buttons[{i}].state", f"{button.state!r} is not ON or OFF")
-    return tuple(buttons)
-
-
-def _checked_presses(presses: object) -> tuple[int, ...]:
-    if isinstance(presses, str | bytes) or not isinstance(presses, Sequence):
-        raise LiveSessionError("fail_presses", f"must be a list of press numbers, got {presses!r}")
-    for press in presses:
-        if isinstance(press, bool) or not isinstance(press, int) or press < 1:
-            raise LiveSessionError("fail_presses", f"{press!r} is not a press number (1, 2, ...)")
-    return tuple(presses)

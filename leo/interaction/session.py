@@ -11,11 +11,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from learning import TaskLearner
-from leo.interaction.agent import Event
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher
-from leo.scenarios.format import Scenario
+from leo.scenarios.scenario import Scenario
 from leo.sim.video import VideoRecorder
+from leo.vocabulary.transcript import Event
 
 
 @dataclass

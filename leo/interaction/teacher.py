@@ -18,12 +18,17 @@ from typing import TYPE_CHECKING, Protocol
 import mujoco
 import numpy as np
 
-from leo.scenarios.format import GoalSpec, Trial, Utterance
+from description.scene import button_part
+from leo.interaction.answers import goal_answer
+from leo.scenarios.scenario import Trial
 from leo.sim.world import World
+from leo.vocabulary.dialog import phrase
+from leo.vocabulary.goal import GoalSpec
+from leo.vocabulary.transcript import Event
+from leo.vocabulary.utterance import Utterance
 
 if TYPE_CHECKING:
     from learning.question import Question
-    from leo.interaction.agent import Event
 
 _REST_QUAT = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])  # arm hangs down
 
@@ -43,7 +48,7 @@ class TeacherBody:
 
     def point_at(self, button: int) -> None:
         """Aim the arm's ray at a button's cap, and look at it."""
-        target = self._data.site(f"button{button}_cap_top").xpos.copy()
+        target = self._data.site(button_part(button, "cap_top")).xpos.copy()
         ray = target - self._data.mocap_pos[self._arm]
         self._data.mocap_quat[self._arm] = _quat_x_towards(ray)
         self._look_at(target)
@@ -110,7 +115,7 @@ class ScriptedTeacher:
         if view.question is not None:
             answer = next(self._answers, None)
             if answer is None and self._goal is not None and view.asked is not None:
-                answer = self._goal.answer(view.asked, view.beliefs)
+                answer = phrase(goal_answer(self._goal, view.asked, view.beliefs))
             return None if answer is None else Utterance(answer)
         return next(self._lines, None)
 
@@ -140,7 +145,7 @@ class AutoTeacher:
     def next_utterance(self, view: TeacherView) -> Utterance | None:
         """What the teacher says next, judging the world as it is now."""
         if view.question is not None and view.asked is not None:
-            return Utterance(self.goal.answer(view.asked, view.beliefs))
+            return Utterance(phrase(goal_answer(self.goal, view.asked, view.beliefs)))
         if not self._started:
             self._started = True
             self._done = not view.feedback_pending

@@ -17,16 +17,11 @@ from dataclasses import dataclass, field
 
 from description.scene import slot_positions
 from leo.errors import LeoError
-from leo.scenarios.format import (
-    MAX_BUTTONS,
-    MIN_BUTTONS,
-    ButtonSpec,
-    GoalSpec,
-    Scenario,
-    Trial,
-    Utterance,
-)
-from leo.sim.perception import location_word
+from leo.scenarios.scenario import Scenario, Trial
+from leo.vocabulary.buttons import MAX_BUTTONS, MIN_BUTTONS, ButtonSpec
+from leo.vocabulary.features import location_word
+from leo.vocabulary.goal import GoalSpec
+from leo.vocabulary.utterance import Utterance
 
 PALETTE: tuple[str, ...] = ("red", "green", "blue", "yellow", "white")
 """The colours generated layouts use (a subset of the scene's, so duplicates come up often)."""

@@ -11,22 +11,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from control.runner import RunLog
+from description.scene import button_of_part, button_part
 from leo.sim.world import World
+from leo.vocabulary.features import location_word
 
 POINTING_CONE = np.radians(12.0)
 """Half-angle of the cone around the teacher's pointing ray that a referent must lie in."""
-_MIDDLE = 0.02
-_FAR = 0.1
-_CAP = re.compile(r"button(\d+)_cap")
 _FINGERTIP = re.compile(r"index_tip_[lr]_collision")
-
-
-def location_word(y: float) -> str:
-    """A location word for a lateral offset from Leo's midline (+y is Leo's left)."""
-    side = "left" if y > 0 else "right"
-    if abs(y) < _MIDDLE:
-        return "middle"
-    return f"far-{side}" if abs(y) > _FAR else side
 
 
 def object_id(button: int) -> str:
@@ -64,7 +55,7 @@ class Perception:
 
     def cap_top(self, button: int) -> np.ndarray:
         """World position of the top centre of a button's cap."""
-        return self.world.data.site(f"button{button}_cap_top").xpos.copy()
+        return self.world.data.site(button_part(button, "cap_top")).xpos.copy()
 
     def teacher_face(self) -> np.ndarray:
         """World position of the teacher's face."""
@@ -92,7 +83,7 @@ def pressed_by_fingertip(log: RunLog) -> list[int]:
     """The buttons whose cap an index fingertip touched during a run, in order of contact."""
     buttons: list[int] = []
     for contact in log.contacts:
-        cap = _CAP.fullmatch(contact.other_geom)
-        if cap and _FINGERTIP.fullmatch(contact.leo_geom) and int(cap[1]) not in buttons:
-            buttons.append(int(cap[1]))
+        cap = button_of_part(contact.other_geom, "cap")
+        if cap is not None and _FINGERTIP.fullmatch(contact.leo_geom) and cap not in buttons:
+            buttons.append(cap)
     return buttons

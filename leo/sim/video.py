@@ -29,6 +29,7 @@ from leo.errors import LeoError
 from leo.sim.encoder import NICE, Encoder
 from leo.sim.recorder_thread import Worker
 from leo.sim.render import FrameRenderer, check_gl
+from leo.vocabulary.transcript import Event, Kind, Who
 
 TITLE_SECONDS = 2.0
 """Length of the title card, shown before the first sim frame (s of video)."""
@@ -63,16 +64,16 @@ class Captions:
     hypothesis: str = ""
     confidence: float | None = None
 
-    def show(self, event) -> None:
-        """Take a transcript event (``leo.interaction.agent.Event``) into the captions."""
-        if event.kind == "trial":
+    def show(self, event: Event) -> None:
+        """Take a transcript event into the captions."""
+        if event.kind is Kind.TRIAL:
             self.teacher = self.leo = self.says = ""
-        elif event.who == "teacher" and event.kind == "speech":
+        elif event.who is Who.TEACHER and event.kind is Kind.SPEECH:
             self.teacher = event.text
-        elif event.who == "leo" and event.kind in ("cue", "action"):
-            self.leo = f"[{event.text}]" if event.kind == "cue" else event.text
-        elif event.who == "leo" and event.kind in ("speech", "question"):
-            label = "asks" if event.kind == "question" else "says"
+        elif event.who is Who.LEO and event.kind in (Kind.CUE, Kind.ACTION):
+            self.leo = f"[{event.text}]" if event.kind is Kind.CUE else event.text
+        elif event.who is Who.LEO and event.kind in (Kind.SPEECH, Kind.QUESTION):
+            label = "asks" if event.kind is Kind.QUESTION else "says"
             self.says = f"Leo {label}: {event.text}"
             self.says_until = event.time + SPEECH_HOLD
 

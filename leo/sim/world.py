@@ -13,8 +13,8 @@ import mujoco
 import numpy as np
 
 from description.joints import JOINT_NAMES
-from description.scene import LAMPS, PLUNGER_TRAVEL, build_scene, lamp_materials
-from leo.scenarios.format import ButtonSpec
+from description.scene import LAMPS, PLUNGER_TRAVEL, build_scene, button_part, lamp_materials
+from leo.vocabulary.buttons import ButtonSpec
 
 PRESS_DEPTH = 0.7
 """Share of the travel past which a press toggles the LED."""
@@ -90,7 +90,8 @@ class World:
             self.data.time = self.leo_state.time
         mujoco.mj_forward(self.model, self.data)
         self._plunger_qpos = np.array(
-            [self.model.joint(f"button{i}_plunger").qposadr[0] for i in range(len(self.buttons))]
+            [self.model.joint(button_part(i, "plunger")).qposadr[0]
+             for i in range(len(self.buttons))]
         )
         self._lamps = [self._lamp_geoms(i) for i in range(len(self.buttons))]
         self._latches = [_Latch(on=b.on) for b in self.buttons]
@@ -141,7 +142,7 @@ class World:
         for lamp in LAMPS:
             off, on = (mujoco.mj_name2id(self.model, material, name)
                        for name in lamp_materials(button, lamp))
-            lamps.append((self.model.geom(f"button{button}_{lamp}").id, off, on))
+            lamps.append((self.model.geom(button_part(button, lamp)).id, off, on))
         return lamps
 
     def _show(self, button: int) -> None:

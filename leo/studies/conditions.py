@@ -10,8 +10,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from learning import TaskLearner, World
-from leo.scenarios.format import Scenario
 from leo.scenarios.generator import Truth
+from leo.scenarios.scenario import Scenario
 from leo.studies import teachers
 
 

@@ -17,8 +17,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from leo.errors import UsageError
-from leo.interaction.agent import describe_goal
 from leo.paths import check_input, plan_outputs
+from leo.vocabulary.transcript import HypothesisSummary
 
 
 class PlotError(UsageError):
@@ -107,7 +107,8 @@ def _posterior_map(axes: plt.Axes, trials: list[dict], task: str) -> None:
     cells: dict[tuple[str, int], float] = {}
     for column, trial in enumerate(trials):
         for entry in trial["top_hypotheses"]:
-            name = f"[{entry['hypothesis']['executable']}] {describe_goal(entry['hypothesis'])}"
+            summary = HypothesisSummary.of(entry["hypothesis"])
+            name = f"[{summary.executable}] {summary.goal_words()}"
             if name not in names:
                 names.append(name)
             cells[name, column] = entry["posterior"]

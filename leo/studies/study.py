@@ -37,16 +37,12 @@ from os import PathLike
 from pathlib import Path
 from typing import Any
 
-from leo.scenarios.format import (
-    FieldPath,
-    Scenario,
-    ScenarioError,
-    TomlChecker,
-    builtin_names,
-    load_scenario,
-    read_toml,
-)
+from leo.scenarios.errors import ScenarioError
+from leo.scenarios.format import builtin_names, load_scenario
 from leo.scenarios.generator import FAMILIES, Truth, generate
+from leo.scenarios.locator import FieldPath
+from leo.scenarios.scenario import Scenario
+from leo.scenarios.toml import TomlChecker, read_toml
 from leo.studies.conditions import LEARNERS, TEACHERS, truth_of
 
 _BUILTIN = resources.files("leo.studies").joinpath("builtin")

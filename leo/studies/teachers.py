@@ -12,7 +12,6 @@ demonstrate in a random order or choose the next table to resolve an ambiguity.
 from __future__ import annotations
 
 import random
-import re
 from abc import ABC, abstractmethod
 from collections import Counter, deque
 from collections.abc import Iterable, Sequence
@@ -20,12 +19,16 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from learning.question import DEMONSTRATION_QUERY, FEATURE_QUERY, LABEL_QUERY, Question
-from leo.interaction.agent import Event
-from leo.interaction.dialog import ParseError, Press, parse
+from leo.interaction.answers import feature_answer, goal_answer
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher, Teacher, TeacherView
-from leo.scenarios.format import ButtonSpec, GoalSpec, Scenario, Utterance
 from leo.scenarios.generator import Layout, Truth, command, draw_layout, labelling
+from leo.scenarios.scenario import Scenario
+from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.dialog import Answer, Press, phrase
+from leo.vocabulary.goal import GoalSpec
+from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who
+from leo.vocabulary.utterance import Utterance
 
 MAX_ASKS = 3
 """How often a teacher asks for one button before giving up on it (a faulty button)."""
@@ -37,7 +40,6 @@ MAX_TRIALS = 16
 """Trials a demonstrating teacher gives at most, whatever its turn budget."""
 CANDIDATES = 8
 """Tables the disambiguating teacher considers for each next trial."""
-_POINTED = re.compile(r"point button (\d+)")
 
 
 @dataclass(frozen=True)
@@ -62,15 +64,8 @@ class TrialRecord:
 
 def pointed(events: Iterable[Event]) -> list[int]:
     """The slots Leo pointed at, from the transcript's action events."""
-    return [int(found[1]) for e in events if e.who == "leo" and e.kind == "action"
-            and (found := _POINTED.match(e.text))]
-
-
-def _is_press(utterance: Utterance) -> bool:
-    try:
-        return isinstance(parse(utterance.text), Press)
-    except ParseError:
-        return False
+    return [e.button for e in events if e.who is Who.LEO and e.kind is Kind.ACTION
+            and e.action == "point" and e.button is not None]
 
 
 class Observer:
@@ -107,7 +102,7 @@ class Observer:
 
     def _count(self, utterance: Utterance, view: TeacherView) -> None:
         self.turns += 1
-        self.presses += _is_press(utterance)
+        self.presses += isinstance(utterance.act, Press)
         self.answers += view.question is not None
         asks_for_it = self.truth is not None and utterance.text == f"Do {self.truth.task}"
         if asks_for_it and self.unaided is None:
@@ -130,37 +125,34 @@ class Answers:
         answer = truthful_answer(self.truth, view.asked, view.beliefs)
         if answer is not None and self.error_rate and self.rng.random() < self.error_rate:
             answer = contrary(answer)
-        return None if answer is None else Utterance(answer)
+        return None if answer is None else Utterance(phrase(answer))
 
 
 def truthful_answer(truth: Truth, question: Question,
-                    beliefs: Sequence[dict[str, str]]) -> str | None:
-    """The ground truth's answer to a question about ``truth`` or one of its steps."""
+                    beliefs: Sequence[dict[str, str]]) -> Answer | None:
+    """The ground truth's answer to a question about ``truth`` or one of its steps (None: the
+    truth cannot answer it)."""
     node = next((n for n in (*truth.steps, truth) if n.task == question.task), None)
     if node is None:
         return None
     if node.goal is not None:
-        return node.goal.answer(question, beliefs)
+        return goal_answer(node.goal, question, beliefs)
     if node.point is None:
         return None
     if question.kind == LABEL_QUERY:
         subject = question.subject or {}
-        return "Yes" if all(subject.get(k) == v for k, v in node.point.items()) else "No"
+        return Answer(agree=all(subject.get(k) == v for k, v in node.point.items()))
     if question.kind == FEATURE_QUERY:
-        word = {"color": "colour", "location": "place"}.get(question.feature, question.feature)
-        if question.feature in node.point:
-            return f"Yes, the {word} matters"
-        return f"No, the {word} doesn't matter"
-    return "Yes" if question.kind == DEMONSTRATION_QUERY else None
+        return feature_answer(question.feature, question.feature in node.point)
+    return Answer(agree=True) if question.kind == DEMONSTRATION_QUERY else None
 
 
-def contrary(answer: str) -> str:
-    """The opposite answer: yes for no, "the colour matters" for "doesn't matter"."""
-    if answer.endswith(" doesn't matter"):
-        return "Yes, " + answer.removeprefix("No, ").replace(" doesn't matter", " matters")
-    if answer.endswith(" matters"):
-        return "No, " + answer.removeprefix("Yes, ").replace(" matters", " doesn't matter")
-    return "No" if answer.startswith("Yes") else "Yes"
+def contrary(answer: Answer) -> Answer:
+    """The opposite answer: yes for no (an "only the red ones" dropped), "the colour matters"
+    for "doesn't matter"."""
+    if answer.feature is not None and answer.matters is not None:
+        return feature_answer(answer.feature, not answer.matters)
+    return Answer(agree=not answer.agree)
 
 
 def _silent(view: TeacherView) -> Utterance | None:
@@ -414,10 +406,8 @@ def disagreement(top: Sequence[tuple[dict, float]], truth: Truth, layout: Layout
 def predicted(hypothesis: dict, beliefs: Sequence[dict[str, str]]) -> list[str]:
     """The end state a described hypothesis would leave ``beliefs`` in."""
     states = [belief["state"] for belief in beliefs]
-    goals, expectations = hypothesis.get("goal") or {}, hypothesis.get("expectation") or {}
-    if isinstance(goals, dict):
-        goals, expectations = [goals], [expectations]
-    for goal, expectation in zip(goals, expectations, strict=True):
+    summary = HypothesisSummary.of(hypothesis)
+    for goal, expectation in zip(summary.goal, summary.expectation, strict=True):
         criteria = {k: v for k, v in goal.items() if k not in expectation}
         if "state" not in expectation:
             continue

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import viser
 
-from leo.interaction.agent import Event, describe_goal
 from leo.interaction.live import Beliefs
+from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who
 
 TRANSCRIPT_LINES = 80
 """The most recent transcript lines the page shows (the report keeps them all)."""
@@ -98,7 +98,7 @@ class Panel:
 
     def show(self, events: Sequence[Event], beliefs: Beliefs) -> None:
         """Redraw the cue, the hypotheses and the transcript from the session's state."""
-        cues = [e for e in events if e.who == "leo" and e.kind == "cue"]
+        cues = [e for e in events if e.who is Who.LEO and e.kind is Kind.CUE]
         cue = f"[{cues[-1].text}]" if cues else "—"
         self._cue.content = self._box(
             f'<div class="leo-cue"><b>Leo:</b> <span class="leo-current-cue">'
@@ -120,7 +120,8 @@ def hypothesis_bars(beliefs: Beliefs) -> str:
     rows = [f"<b>{html.escape(beliefs.task)}</b>: confidence "
             f'<span class="leo-confidence">{beliefs.confidence:.2f}</span>{tentative}']
     for hypothesis, posterior in beliefs.top:
-        shown = f"[{hypothesis.get('executable')}] {describe_goal(hypothesis)}"
+        summary = HypothesisSummary.of(hypothesis)
+        shown = f"[{summary.executable}] {summary.goal_words()}"
         rows.append(
             f'<div class="leo-bar" data-posterior="{posterior:.4f}">'
             f'<span style="width:{100 * posterior:.1f}%"></span>'

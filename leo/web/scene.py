@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 import viser
 
+from description.scene import button_of_part
 from leo.sim.world import World
 from leo.web.meshes import geom_color, geom_mesh
 
@@ -174,8 +175,4 @@ def pick_model(world: World) -> mujoco.MjModel:
 
 def _button_of(model: mujoco.MjModel, geom: int) -> int | None:
     """The slot whose button (housing, cap or LED) a geom belongs to, if any."""
-    name = model.geom(geom).name
-    if not name.startswith("button"):
-        return None
-    slot, _, _ = name.removeprefix("button").partition("_")
-    return int(slot) if slot.isdigit() else None
+    return button_of_part(model.geom(geom).name)

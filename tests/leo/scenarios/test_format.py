@@ -5,7 +5,6 @@ from pathlib import Path
 import pytest
 
 from leo.errors import LeoError
-from leo.interaction.dialog import Answer, BeginTask, ParseError, parse
 from leo.scenarios.format import (
     DEFAULT_SCENARIO,
     ButtonSpec,
@@ -18,6 +17,7 @@ from leo.scenarios.format import (
     load_scenario,
     parse_scenario,
 )
+from leo.vocabulary.dialog import BeginTask, ParseError, parse
 
 BUILTINS = {
     "fig2-buttons-on",
@@ -126,27 +126,8 @@ def test_answers_are_kept_in_order():
     assert load_scenario("contradiction").trials[1].answers == ("No",)
 
 
-def test_the_ground_truth_answers_leos_questions():
-    from learning.question import Question
-
-    world = (("b0", frozenset({("type", "button"), ("color", "red"), ("state", "OFF")})),
-             ("b1", frozenset({("type", "button"), ("color", "green"), ("state", "OFF")})),
-             ("b2", frozenset({("type", "button"), ("color", "red"), ("state", "ON")})))
+def test_a_goal_names_the_buttons_leo_changed_that_it_is_not_about():
     reds = GoalSpec(where={"color": "red"}, state="ON")
-
-    def label(target):
-        return Question("t", "label", "?", (), "press", target, world=world)
-
-    assert reds.answer(label("b0"), []) == "Yes"
-    assert reds.answer(label("b1"), []) == "No, only the red ones"
-    assert reds.answer(label("b2"), []) == "No, only the red ones"  # it is ON already
-    assert GoalSpec(where={"type": "button"}, state="ON").answer(label("b1"), []) == "Yes"
-    colour = Question("t", "feature", "Does the colour matter?", (), feature="color")
-    assert reds.answer(colour, []) == "Yes, the colour matters"
-    place = Question("t", "feature", "Does the place matter?", (), feature="location")
-    assert reds.answer(place, []) == "No, the place doesn't matter"
-    for question in (label("b0"), label("b1"), colour, place):
-        assert isinstance(parse(reds.answer(question, [])), Answer)
     assert reds.changed_wrongly(
         [{"color": "red", "state": "ON"}, {"color": "green", "state": "ON"}], ["OFF", "OFF"]
     ) == [1]

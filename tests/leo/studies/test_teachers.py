@@ -2,7 +2,6 @@
 
 import random
 
-from leo.interaction.agent import Event
 from leo.interaction.teacher import TeacherView
 from leo.scenarios.format import ButtonSpec, GoalSpec
 from leo.scenarios.generator import Layout, Truth
@@ -14,6 +13,7 @@ from leo.studies.teachers import (
     disagreement,
     predicted,
 )
+from leo.vocabulary.transcript import Event
 
 REDS = Truth("reds-on", GoalSpec({"color": "red"}, "ON"))
 
@@ -66,14 +66,14 @@ def test_the_observer_counts_turns_and_judges_the_attempt() -> None:
     table = layout("blue:OFF,red:OFF")
     point = Truth("show-red", point={"color": "red"})
     observer = Observer([Request(point, table)], point)
-    pointed = [Event(3.0, "leo", "action", "point button 1 (red)")]
+    pointed = [Event(3.0, "leo", "action", "point button 1 (red)", button=1, action="point")]
     assert observer.next_utterance(view(table)).text == "Do show-red"
     assert observer.next_utterance(view(table, pointed, pending=True)).text == "Good!"
     assert observer.next_utterance(view(table, pointed)) is None
     assert (observer.turns, observer.presses, observer.unaided) == (2, 0, True)
     missed = Observer([Request(point, table)], point)
     missed.next_utterance(view(table))
-    wrong = [Event(3.0, "leo", "action", "point button 0 (blue)")]
+    wrong = [Event(3.0, "leo", "action", "point button 0 (blue)", button=0, action="point")]
     assert missed.next_utterance(view(table, wrong, pending=True)).text == "Not quite"
     assert missed.unaided is False
 

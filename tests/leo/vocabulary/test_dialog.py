@@ -3,7 +3,7 @@
 import pytest
 
 from leo.errors import LeoError
-from leo.interaction.dialog import (
+from leo.vocabulary.dialog import (
     COLORS,
     LOCATIONS,
     Answer,

@@ -1,0 +1,202 @@
+"""The scenario checker: a decoded scenario file into a :class:`Scenario`, or the first bad field.
+
+Every field is checked before anything runs, and a refusal names the file, the line, the field and
+the reason (a :class:`~leo.scenarios.errors.ScenarioError`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from leo.scenarios.locator import FieldPath
+from leo.scenarios.scenario import FEEDBACK, Scenario, Trial
+from leo.scenarios.toml import TomlChecker, shown
+from leo.vocabulary.buttons import COLORS, MAX_BUTTONS, MIN_BUTTONS, ButtonSpec, parse_button
+from leo.vocabulary.dialog import TASK_NAME, Answer, ParseError, parse
+from leo.vocabulary.features import GOAL_FEATURES, LOCATIONS, OBJECT_TYPES
+from leo.vocabulary.goal import GoalSpec
+from leo.vocabulary.utterance import Utterance
+
+_TOP_KEYS = ("name", "description", "seed", "goals", "trials", "fault_rate", "speech_failure_rate")
+_TRIAL_KEYS = ("buttons", "say", "answers", "feedback", "faults", "fault_rate",
+               "speech_failure_rate")
+_GOAL_KEYS = ("where", "state")
+_FAULT_KEYS = ("fail_presses",)
+_UTTERANCE_KEYS = ("text", "point", "heard")
+
+
+class ScenarioChecker(TomlChecker):
+    """Turns a decoded TOML document into a :class:`Scenario`, or fails at the first bad field."""
+
+    def scenario(self, document: dict[str, Any]) -> Scenario:
+        """The whole file."""
+        self.keys(document, (), _TOP_KEYS, required=("trials",))
+        fault_rate = self.rate(document, (), "fault_rate", 0.0)
+        speech_rate = self.rate(document, (), "speech_failure_rate", 0.0)
+        goals = self.goals(document.get("goals", {}))
+        trials = document["trials"]
+        if not isinstance(trials, list) or not trials:
+            self.fail(("trials",), "expected one or more [[trials]] tables")
+        scenario = Scenario(
+            name=self.string(document, (), "name", Path(self._file).stem),
+            description=self.string(document, (), "description", ""),
+            seed=self.whole(document.get("seed", 0), ("seed",), minimum=0),
+            goals=goals,
+            trials=tuple(
+                self.trial(trial, index, fault_rate, speech_rate)
+                for index, trial in enumerate(trials)
+            ),
+            fault_rate=fault_rate,
+            speech_failure_rate=speech_rate,
+            source=self._file,
+        )
+        for trial in scenario.trials:
+            if trial.feedback == "auto" and scenario.goal_of(trial) is None:
+                self.fail(
+                    ("trials", trial.index - 1, "feedback"),
+                    f"feedback = 'auto' needs [goals.<task>] for the trial's task "
+                    f"({trial.task or 'none named'})",
+                )
+        return scenario
+
+    def goals(self, goals: Any) -> dict[str, GoalSpec]:
+        """The [goals.<task>] tables, keyed by the lower-cased task name."""
+        if not isinstance(goals, dict):
+            self.fail(("goals",), "expected a table of [goals.<task>] tables")
+        checked: dict[str, GoalSpec] = {}
+        for task, goal in goals.items():
+            path: FieldPath = ("goals", task)
+            name = task.lower()
+            if not TASK_NAME.fullmatch(name):
+                self.fail(path, "a task name is letters, digits and hyphens, like buttons-on")
+            if name in checked:
+                self.fail(path, f"task {name!r} has a goal already (names ignore case)")
+            checked[name] = self.goal(goal, path)
+        return checked
+
+    def goal(self, goal: Any, path: FieldPath) -> GoalSpec:
+        """One [goals.<task>] table: where = { feature = value, ... } and state."""
+        self.keys(goal, path, _GOAL_KEYS, required=_GOAL_KEYS)
+        where = goal["where"]
+        self.keys(where, (*path, "where"), GOAL_FEATURES)
+        features = {
+            feature: self.feature(feature, value, (*path, "where", feature))
+            for feature, value in where.items()
+        }
+        return GoalSpec(where=features, state=self.state(goal["state"], (*path, "state")))
+
+    def feature(self, feature: str, value: Any, path: FieldPath) -> str:
+        """A feature value of a goal's ``where``, checked against the known words."""
+        if not isinstance(value, str):
+            self.fail(path, f"expected a string, got {shown(value)}")
+        known = {
+            "type": OBJECT_TYPES,
+            "color": tuple(COLORS),
+            "location": LOCATIONS,
+        }.get(feature)
+        if known is None:
+            return value.upper()  # a label, as the dialog spells it
+        if value.lower() not in known:
+            self.fail(path, f"unknown {feature} {value!r} (known: {', '.join(known)})")
+        return value.lower()
+
+    def trial(self, trial: Any, index: int, fault_rate: float, speech_rate: float) -> Trial:
+        """One [[trials]] table."""
+        path: FieldPath = ("trials", index)
+        self.keys(trial, path, _TRIAL_KEYS, required=("buttons", "say"))
+        buttons = self.buttons(trial["buttons"], (*path, "buttons"))
+        say = trial["say"]
+        if not isinstance(say, list) or not say:
+            self.fail((*path, "say"), "expected a list of one or more utterances")
+        feedback = trial.get("feedback")
+        if feedback is not None and feedback not in FEEDBACK:
+            self.fail(
+                (*path, "feedback"),
+                f"unknown feedback {shown(feedback)} (known: {', '.join(FEEDBACK)})",
+            )
+        return Trial(
+            index=index + 1,
+            buttons=buttons,
+            say=tuple(
+                self.utterance(item, (*path, "say", number), len(buttons))
+                for number, item in enumerate(say)
+            ),
+            answers=self.answers(trial.get("answers", []), (*path, "answers")),
+            feedback=feedback,
+            fail_presses=self.faults(trial.get("faults", {}), (*path, "faults")),
+            fault_rate=self.rate(trial, path, "fault_rate", fault_rate),
+            speech_failure_rate=self.rate(trial, path, "speech_failure_rate", speech_rate),
+        )
+
+    def buttons(self, buttons: Any, path: FieldPath) -> tuple[ButtonSpec, ...]:
+        """The ``buttons`` list: 2 to 5 "colour:state" strings."""
+        if not isinstance(buttons, list):
+            self.fail(path, f"expected a list of 'colour:state' strings, got {shown(buttons)}")
+        if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
+            self.fail(
+                path, f"a trial has {MIN_BUTTONS} to {MAX_BUTTONS} buttons, got {len(buttons)}"
+            )
+        return tuple(self.button(item, (*path, slot)) for slot, item in enumerate(buttons))
+
+    def button(self, item: Any, path: FieldPath) -> ButtonSpec:
+        """One "colour:state" string, such as "red:OFF"."""
+        if not isinstance(item, str):
+            self.fail(path, f"expected 'colour:state' such as 'red:OFF', got {shown(item)}")
+        try:
+            return parse_button(item)
+        except ValueError as error:
+            self.fail(path, str(error))
+
+    def utterance(self, item: Any, path: FieldPath, slots: int) -> Utterance:
+        """One item of ``say``: a string, or a table { text, point, heard }."""
+        if isinstance(item, str):
+            item = {"text": item}
+        self.keys(item, path, _UTTERANCE_KEYS, required=("text",))
+        text = self.string(item, path, "text", "")
+        if not text.strip():
+            self.fail((*path, "text"), "the words are empty")
+        point = item.get("point")
+        if point is not None:
+            point = self.whole(point, (*path, "point"), minimum=0)
+            if point >= slots:
+                self.fail(
+                    (*path, "point"),
+                    f"point slot {point} is out of range: the trial has {slots} buttons "
+                    f"(slots 0..{slots - 1})",
+                )
+        heard = self.string(item, path, "heard", "") or None
+        return Utterance(text=text, point=point, heard=heard)
+
+    def answers(self, answers: Any, path: FieldPath) -> tuple[str, ...]:
+        """``answers = ["yes", "no, only the red ones"]``: each an answer the dialog reads."""
+        if not isinstance(answers, list):
+            self.fail(path, f"expected a list of answers, got {shown(answers)}")
+        checked = []
+        for number, answer in enumerate(answers):
+            if not isinstance(answer, str):
+                self.fail((*path, number), f"expected a string, got {shown(answer)}")
+            try:
+                act = parse(answer)
+            except ParseError as error:
+                self.fail((*path, number), f"not an answer Leo understands: {error.reason}")
+            if not isinstance(act, Answer):
+                self.fail((*path, number), f"{answer!r} is not an answer (yes, no, 'the colour "
+                          "matters', 'no, only the red ones', ...)")
+            checked.append(answer)
+        return tuple(checked)
+
+    def faults(self, faults: Any, path: FieldPath) -> tuple[int, ...]:
+        """``faults = { fail_presses = [1, ...] }``: 1-based, distinct press indices."""
+        self.keys(faults, path, _FAULT_KEYS)
+        presses = faults.get("fail_presses", [])
+        if not isinstance(presses, list):
+            self.fail((*path, "fail_presses"), f"expected a list, got {shown(presses)}")
+        checked = [
+            self.whole(press, (*path, "fail_presses", number), minimum=1)
+            for number, press in enumerate(presses)
+        ]
+        for number, press in enumerate(checked):
+            if press in checked[:number]:
+                self.fail((*path, "fail_presses", number), f"press {press} is listed twice")
+        return tuple(checked)
