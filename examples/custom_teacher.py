@@ -8,7 +8,7 @@ teacher judges the attempt.
 
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, TeacherView
-from leo.scenarios.format import ButtonSpec, GoalSpec, Utterance
+from leo.vocabulary import ButtonSpec, GoalSpec, Utterance
 
 GOAL = GoalSpec(where={"type": "button"}, state="ON")  # the teacher's idea of buttons-on
 

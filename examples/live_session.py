@@ -1,7 +1,7 @@
 """Teach Leo a task from Python through the live session, one teacher turn per call."""
 
 from leo.interaction.live import LiveSession
-from leo.scenarios.format import ButtonSpec
+from leo.vocabulary import ButtonSpec
 
 
 def main() -> dict:

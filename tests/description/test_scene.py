@@ -178,3 +178,17 @@ def test_ready_pose_has_the_eyes_on_the_teacher_and_the_hands_over_the_table() -
         if leo in model.body_rootid[model.geom_bodyid[[c.geom1, c.geom2]]]
     ]
     assert touching == []  # Leo touches nothing at rest
+
+
+def test_a_buttons_part_names_come_from_one_accessor_and_read_back() -> None:
+    from description.scene import button_of_part, button_part
+
+    model = build_scene(["red", "green", "blue"])
+    for i in range(3):
+        for part, kind in (("cap", "geom"), ("housing", "geom"), ("cap_top", "site"),
+                           ("plunger", "joint")):
+            assert getattr(model, kind)(button_part(i, part)).name == f"button{i}_{part}"
+            assert button_of_part(button_part(i, part), part) == i
+            assert button_of_part(button_part(i, part)) == i
+    assert button_of_part("button2_cap", "plunger") is None
+    assert button_of_part("table_top") is None
