@@ -13,7 +13,6 @@ and never writes. Bad targets raise before anything moves.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -24,10 +23,9 @@ from control import ik
 from control.collision import check_path
 from control.errors import InvalidTargetError, UnknownButtonError
 from control.limits import N_JOINTS, joint_limits
-from control.runner import Runner
 from control.trajectory import Motion, Part, plan
 from description.joints import GROUP_OF, JOINT_GROUPS, arm_joints, hand_joints
-from description.scene import PLUNGER_TRAVEL, build_scene, button_part
+from description.scene import PLUNGER_TRAVEL, button_part
 
 UP = np.array([0.0, 0.0, 1.0])
 """The world's vertical."""
@@ -496,27 +494,3 @@ def hand_to_ear(
 def _current(model: mujoco.MjModel, qpos: np.ndarray, joints: Sequence[str]) -> dict[str, float]:
     q = _checked_qpos(model, qpos)
     return {j: float(q[model.joint(j).qposadr[0]]) for j in joints}
-
-
-# Benchmark for `leo bench`.
-
-
-def bench_press(colors: Sequence[str] = ("red", "green", "blue"), button: int = 0) -> dict:
-    """Plan and run one press from `home` in physics: sim time, wall times and their ratio."""
-    model = build_scene(colors)
-    data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
-    mujoco.mj_forward(model, data)
-    runner = Runner(model)
-    start = time.perf_counter()
-    reference = motion(model, data.qpos, [press(model, data.qpos, button)])
-    planned = time.perf_counter()
-    log = runner.run(data, reference)
-    ran = time.perf_counter()
-    return {
-        "sim_time": reference.duration,
-        "plan_wall": planned - start,
-        "run_wall": ran - planned,
-        "realtime_factor": reference.duration / (ran - start),
-        "plunger_fraction": log.max_travel_fraction()[button],
-    }

@@ -20,6 +20,7 @@ import weakref
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from types import ModuleType
+from typing import ClassVar
 from xml.etree import ElementTree
 
 import daqp
@@ -28,8 +29,7 @@ import numpy as np
 
 from control.errors import InvalidTargetError, UnreachableTargetError
 from description import LEO_XML
-from description.joints import GROUP_OF, JOINT_NAMES, arm_joints, group_limits
-from description.scene import PLUNGER_TRAVEL, build_scene, button_part
+from description.joints import GROUP_OF, JOINT_NAMES, group_limits
 
 
 def _imported_on_first_use(name: str) -> ModuleType:
@@ -641,6 +641,10 @@ class IK:
     are kept between IKs on the same joints (`_Kit`): only the frozen posture is written anew.
     """
 
+    setup_listeners: ClassVar[list[Callable[[float], None]]] = []
+    """Called with each new IK's `setup_s`: the timing hook `leo bench` sums a session's IK
+    set-up with (append a listener, remove it when done)."""
+
     def __init__(
         self,
         scene: mujoco.MjModel,
@@ -650,6 +654,7 @@ class IK:
         options: IKOptions | None = None,
         strip_visuals: bool = True,
     ) -> None:
+        start = time.perf_counter()
         qpos = np.asarray(qpos, dtype=float)
         if qpos.shape != (scene.nq,) or not np.all(np.isfinite(qpos)):
             raise InvalidTargetError(f"start configuration must be {scene.nq} finite numbers")
@@ -663,6 +668,11 @@ class IK:
         self.posture = kit.posture
         self.limits = kit.limits
         self._step = kit.step
+        self.setup_s = time.perf_counter() - start
+        """Wall time (s) this IK took to set up (the reduced model and mink's set-up, or taking
+        them from an earlier IK on the same joints)."""
+        for listener in self.setup_listeners:
+            listener(self.setup_s)
 
     @property
     def joints(self) -> tuple[str, ...]:
@@ -713,73 +723,3 @@ class IK:
 
     def _met(self, targets: Sequence[Target]) -> bool:
         return all(t.residual(self.configuration) <= t.tolerance for t in targets if t.required)
-
-
-# Benchmarks for `leo bench`: per-tick wall times (s) of the press task set.
-
-BENCH_COLORS = ("red", "green", "blue")
-"""The scene the IK benchmarks solve in."""
-BENCH_BUTTON = 0
-"""The button whose press the benchmarks solve."""
-
-
-BENCH_MODES = ("reduced", "frozen", "stock")
-"""The IK's own tick on the reduced model, and mink's on the full model with
-`DofFreezingTask` holding the other joints, and on all 65 joints free (stock)."""
-
-
-def bench_ik(solver: str = DEFAULT_SOLVER, samples: int = 500) -> dict[str, list[float]]:
-    """Wall times of one tick of the press task set, by `BENCH_MODES`: one tick of each mode in
-    turn, so that the machine's load weighs on every mode alike."""
-    ticks = {mode: _press_tick(mode, solver) for mode in BENCH_MODES}
-    times: dict[str, list[float]] = {mode: [] for mode in BENCH_MODES}
-    for _ in range(samples + 1):
-        for mode, tick in ticks.items():
-            times[mode].append(tick())
-    return {mode: spent[1:] for mode, spent in times.items()}
-
-
-def _press_tick(mode: str, solver: str) -> Callable[[], float]:
-    """A function timing one tick of the press task set from the same start, in `mode`."""
-    scene = build_scene(BENCH_COLORS)
-    data = mujoco.MjData(scene)
-    mujoco.mj_resetDataKeyframe(scene, data, scene.key("home").id)
-    mujoco.mj_kinematics(scene, data)
-    top = data.site(button_part(BENCH_BUTTON, "cap_top")).xpos.copy()
-    side = "l" if top[1] > 0 else "r"
-    arm = (*arm_joints(side), f"index_flex_{side}", f"index_curl_{side}")
-    hand = hand_geoms(scene, side)
-    pressed = button_part(BENCH_BUTTON, "")
-    others = tuple(g for g in obstacle_geoms(scene) if not g.startswith(pressed))
-    avoid = [(hand, others), (hand, body_geoms(scene))]
-    free = arm if mode == "reduced" else JOINT_NAMES
-    solver_ik = IK(scene, data.qpos, free, avoid, IKOptions(solver=solver), mode == "reduced")
-    constraints = []
-    if mode == "frozen":
-        model = solver_ik.reduced.model
-        frozen = [model.joint(j).dofadr[0] for j in JOINT_NAMES if j not in arm]
-        constraints = [mink.DofFreezingTask(model, frozen)]
-    tip = f"index_tip_{side}"
-    press = top - np.array([0.0, 0.0, PLUNGER_TRAVEL + 0.002])
-    targets = [reach(tip, press).task, align(tip, (0.0, 0.0, -1.0)).task]
-    config = solver_ik.configuration
-    q_start = config.q
-    opts = solver_ik.options
-
-    def tick() -> None:
-        if mode == "reduced":  # the IK's own tick, as `IK.solve` runs it
-            solver_ik.tick(targets)
-            return
-        vel = mink.solve_ik(
-            config, [*targets, solver_ik.posture], opts.dt, solver, damping=opts.damping,
-            limits=solver_ik.limits, constraints=constraints,
-        )
-        config.integrate_inplace(vel, opts.dt)
-
-    def timed() -> float:
-        config.update(q_start)
-        begin = time.perf_counter()
-        tick()
-        return time.perf_counter() - begin
-
-    return timed

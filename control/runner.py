@@ -11,7 +11,6 @@ each button's plunger travel.
 """
 
 import math
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -25,8 +24,8 @@ from control.errors import ControlError
 from control.limits import N_JOINTS, joint_limits
 from control.servo import Servo, ServoPlan
 from control.tracking import Tracker
-from control.trajectory import JointTrajectory, Motion, Part, plan
-from description.scene import PLUNGER_TRAVEL, build_scene, button_of_part
+from control.trajectory import JointTrajectory, Motion, Part
+from description.scene import PLUNGER_TRAVEL, button_of_part
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
 """Called with the model and the data after every step (exact law) or chunk of steps (servo)."""
@@ -446,10 +445,7 @@ class _Buffers:
         )
 
 
-# Benchmarks for `leo bench`: each returns per-sample wall times (s).
-
-BENCH_COLORS = ("red", "green", "blue")
-"""The 3-button scene the benchmarks run in."""
+# Poses for benchmarks and tests.
 
 SHOWCASE_POSES: dict[str, dict[str, float]] = {
     "arms_up_head_turned": {
@@ -482,83 +478,3 @@ def pose(model: mujoco.MjModel, changes: dict[str, float]) -> np.ndarray:
     for name, value in changes.items():
         q[model.joint(name).id] = value
     return q
-
-
-def bench_trajectory_planning(samples: int = 300) -> list[float]:
-    """Plan a full-body move from `home` through two poses and back (3 waypoints)."""
-    model = build_scene(BENCH_COLORS)
-    limits = joint_limits(model)
-    q0 = ready_pose(model)
-    waypoints = [pose(model, p) for p in SHOWCASE_POSES.values()] + [q0]
-    return _timed(lambda: plan(q0, waypoints, limits), samples)
-
-
-def bench_tracker_tick(samples: int = 3000) -> list[float]:
-    """One tracker tick in the 3-button scene, Leo holding `home`."""
-    _, data, hold = _holding_ready()
-    return _timed(lambda: hold(data), samples)
-
-
-def bench_planned_tick(samples: int = 3000) -> list[float]:
-    """One planned tracking tick (`Tracker.tick_planned`) along a full-body move from `ready`."""
-    model, data, _ = _holding_ready()
-    tracker = Tracker(model, Dynamics(model))
-    q0 = ready_pose(model)
-    move = plan(q0, [pose(model, SHOWCASE_POSES["arms_up_head_turned"]), q0], joint_limits(model))
-    steps = math.ceil(move.duration / model.opt.timestep)
-    torque_plan = tracker.plan(*move.sample_many(np.arange(steps) * model.opt.timestep))
-    ticks = iter(range(10**9))
-    return _timed(lambda: tracker.tick_planned(data, torque_plan, next(ticks) % steps), samples)
-
-
-def bench_servo_step(runs: int = 5) -> list[float]:
-    """Wall time per physics step of a servo run (planning included): a full-body move from
-    `home` through `arms_up_head_turned` and back, one sample per run."""
-    model = build_scene(BENCH_COLORS)
-    runner = Runner(model)
-    q0 = ready_pose(model)
-    move = plan(q0, [pose(model, SHOWCASE_POSES["arms_up_head_turned"]), q0], joint_limits(model))
-    samples = []
-    for _ in range(runs + 1):
-        data = _ready_data(model)
-        start = time.perf_counter()
-        log = runner.run(data, move)
-        samples.append((time.perf_counter() - start) / len(log.time))
-    return samples[1:]
-
-
-def bench_mj_step(samples: int = 3000) -> list[float]:
-    """One mj_step of the 3-button scene, Leo held in `home` by the tracker (untimed)."""
-    model, data, hold = _holding_ready()
-    times = []
-    for _ in range(samples):
-        hold(data)
-        start = time.perf_counter()
-        mujoco.mj_step(model, data)
-        times.append(time.perf_counter() - start)
-    return times
-
-
-def _holding_ready() -> tuple[mujoco.MjModel, mujoco.MjData, Callable[[mujoco.MjData], object]]:
-    """The 3-button scene at `home`, and one tracker tick holding Leo there."""
-    model = build_scene(BENCH_COLORS)
-    tracker = Tracker(model, Dynamics(model))
-    q_ref, zero = ready_pose(model), np.zeros(N_JOINTS)
-    return model, _ready_data(model), lambda data: tracker.tick(data, q_ref, zero, zero)
-
-
-def _ready_data(model: mujoco.MjModel) -> mujoco.MjData:
-    data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
-    mujoco.mj_forward(model, data)
-    return data
-
-
-def _timed(action: Callable[[], object], samples: int) -> list[float]:
-    action()
-    times = []
-    for _ in range(samples):
-        start = time.perf_counter()
-        action()
-        times.append(time.perf_counter() - start)
-    return times

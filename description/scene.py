@@ -21,6 +21,9 @@ BUTTON_XML = DESCRIPTION_DIR / "button.xml"
 
 MIN_BUTTONS = 2
 MAX_BUTTONS = 5
+BUTTON_COUNTS = range(MIN_BUTTONS, MAX_BUTTONS + 1)
+"""How many buttons a scene holds: the one range every check of a table's size tests against
+(the scene, scenario files, the command line, the live session)."""
 SLOT_SPACING = 0.08
 """Distance between neighbouring slots (m)."""
 SLOT_X = 0.2
@@ -119,7 +122,7 @@ def build_scene(colors: Sequence[str]) -> mujoco.MjModel:
 
 
 def _check_count(n: int) -> None:
-    if not MIN_BUTTONS <= n <= MAX_BUTTONS:
+    if n not in BUTTON_COUNTS:
         raise SceneError(f"a scene holds {MIN_BUTTONS} to {MAX_BUTTONS} buttons, not {n}")
 
 

@@ -14,8 +14,14 @@ import argparse
 import math
 from dataclasses import dataclass
 
-from description.scene import COLORS, MAX_BUTTONS, MIN_BUTTONS
-from leo.vocabulary.buttons import ButtonSpec, parse_button
+from leo.vocabulary.buttons import (
+    BUTTON_COUNTS,
+    COLORS,
+    MAX_BUTTONS,
+    MIN_BUTTONS,
+    ButtonSpec,
+    parse_button,
+)
 
 MAX_SEED = 2**32 - 1
 """The largest seed: numpy's and Python's generators take any, the report stores it as JSON."""
@@ -122,7 +128,7 @@ class buttons_list:  # noqa: N801
                 buttons.append(parse_button(item if ":" in item else f"{item}:OFF"))
             except ValueError as error:
                 raise argparse.ArgumentTypeError(f"item {i} {item!r}: {error}") from None
-        if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
+        if len(buttons) not in BUTTON_COUNTS:
             raise argparse.ArgumentTypeError(
                 f"{text!r}: {len(buttons)} buttons, a scene holds {self}")
         return tuple(buttons)

@@ -21,7 +21,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from control import gestures, ik, runner
+from control import bench, ik
 from learning.bench import expansion_benchmark, learner_benchmark
 from leo.interaction.session import Session
 from leo.scenarios.format import load_scenario
@@ -88,8 +88,8 @@ def ik_rows(samples: int = 800) -> list[Row]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # osqp: qpsolvers' dense-to-sparse notices
         for solver in ik.SOLVERS:
-            ticks = ik.bench_ik(solver, samples)
-            reduced, frozen, stock = (ticks[mode] for mode in ik.BENCH_MODES)
+            ticks = bench.bench_ik(solver, samples)
+            reduced, frozen, stock = (ticks[mode] for mode in bench.BENCH_MODES)
             default = solver == ik.DEFAULT_SOLVER
             label = f"{solver} (default)" if default else solver
             rows.append(_faster(f"IK tick, press tasks, {label}", reduced,
@@ -101,18 +101,18 @@ def ik_rows(samples: int = 800) -> list[Row]:
 
 def control_rows(samples: int = 3000, presses: int = 3) -> list[Row]:
     """Trajectory planning, the tracking tick against an mj_step, a press against real time."""
-    step = runner.bench_mj_step(samples)
-    press = [gestures.bench_press() for _ in range(presses)]
+    step = bench.bench_mj_step(samples)
+    press = [bench.bench_press() for _ in range(presses)]
     factors = [p["realtime_factor"] for p in press]
-    rows = [_timing("trajectory plan, full body, 3 waypoints", runner.bench_trajectory_planning())]
-    for name, tick in (("tracking tick, planned run", runner.bench_planned_tick(samples)),
+    rows = [_timing("trajectory plan, full body, 3 waypoints", bench.bench_trajectory_planning())]
+    for name, tick in (("tracking tick, planned run", bench.bench_planned_tick(samples)),
                        ("tracking tick, exact law (Pinocchio rnea)",
-                        runner.bench_tracker_tick(samples))):
+                        bench.bench_tracker_tick(samples))):
         median, p95 = _stats(tick, 1e6)
         share = float(np.median(tick) / np.median(step))
         rows.append(Row(name, median, p95, "µs", "", None, "mj_step, 3-button scene (µs)",
                         float(np.median(step)) * 1e6, share))
-    median, p95 = _stats(runner.bench_servo_step(), 1e6)
+    median, p95 = _stats(bench.bench_servo_step(), 1e6)
     rows.append(Row("servo run per step (commands planned, steps in C)", median, p95, "µs", "",
                     None, "mj_step, 3-button scene (µs)", float(np.median(step)) * 1e6,
                     median / (float(np.median(step)) * 1e6)))
@@ -169,20 +169,15 @@ def bare_physics(scenario: Scenario, report: dict) -> float:
 
 @contextmanager
 def _ik_setup_clock() -> Iterator[list[float]]:
-    """Adds up the wall time spent building IK solvers (reduced model and mink set-up)."""
+    """The wall times spent building IK solvers (reduced model and mink set-up), from the IK's
+    timing hook (`IK.setup_listeners`)."""
     spent: list[float] = []
-    build = ik.IK.__init__
-
-    def timed(self, *args, **kwargs) -> None:
-        start = time.perf_counter()
-        build(self, *args, **kwargs)
-        spent.append(time.perf_counter() - start)
-
-    ik.IK.__init__ = timed
+    listener = spent.append
+    ik.IK.setup_listeners.append(listener)
     try:
         yield spent
     finally:
-        ik.IK.__init__ = build
+        ik.IK.setup_listeners.remove(listener)
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from leo.arguments import MAX_SEED, buttons_list, choice_of, floats_in, int_in, size_in
-from leo.errors import LeoError, UsageError
+from leo.errors import UsageError, exit_status
 from leo.scenarios.format import DEFAULT_SCENARIO, builtin_scenarios, load_scenario
 from leo.sim.render import CAMERAS
 from leo.vocabulary.buttons import ButtonSpec
@@ -335,18 +335,6 @@ def _command(argv: Sequence[str]) -> str | None:
     return next((word for word in argv if not word.startswith("-")), None)
 
 
-def _exit_status(error: Exception) -> int | None:
-    """2 for a refused input, 1 for another of Leo's errors, None for anything else."""
-    from learning.errors import TaskFileError
-    from leo.scenarios.format import ScenarioError
-    from leo.sim.render import RenderError
-    from leo.sim.video import VideoError
-
-    if isinstance(error, UsageError | RenderError | VideoError | ScenarioError | TaskFileError):
-        return 2
-    return 1 if isinstance(error, LeoError) else None
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the `leo` command; bad input exits 2 with the argument and the reason."""
     argv = sys.argv[1:] if argv is None else list(argv)
@@ -358,7 +346,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return run(args)
     except Exception as error:
-        status = _exit_status(error)
+        status = exit_status(error)
         if status is None:
             raise
         print(f"leo {args.command}: {error}", file=sys.stderr)

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from leo import chat
 from leo.cli import build_parser
+from leo.errors import LeoError
 from leo.interaction.session import Session
 from leo.scenarios.format import DEFAULT_SCENARIO, load_scenario
 
@@ -32,7 +33,7 @@ BENCH_SPAN = re.compile(r"(<!-- bench: .*? -->\n)(.*?)(<!-- /bench -->)", re.S)
 """The README's figures table, between its two markers."""
 
 
-class DocsError(Exception):
+class DocsError(LeoError):
     """The README has no transcript excerpt where one is expected."""
 
 

@@ -7,7 +7,14 @@ from collections.abc import Sequence
 from numbers import Real
 
 from leo.errors import LeoError
-from leo.vocabulary.buttons import COLORS, MAX_BUTTONS, MIN_BUTTONS, STATES, ButtonSpec
+from leo.vocabulary.buttons import (
+    BUTTON_COUNTS,
+    COLORS,
+    MAX_BUTTONS,
+    MIN_BUTTONS,
+    STATES,
+    ButtonSpec,
+)
 
 MAX_TEXT = 500
 """The longest utterance the session accepts (characters)."""
@@ -51,7 +58,7 @@ def check_rate(field: str, rate: object) -> None:
 def checked_buttons(buttons: object) -> tuple[ButtonSpec, ...]:
     if isinstance(buttons, str | bytes) or not isinstance(buttons, Sequence):
         raise LiveSessionError("buttons", f"must be a list of ButtonSpec, got {buttons!r}")
-    if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
+    if len(buttons) not in BUTTON_COUNTS:
         raise LiveSessionError(
             "buttons", f"{len(buttons)} buttons; a scene holds {MIN_BUTTONS} to {MAX_BUTTONS}"
         )

@@ -12,7 +12,14 @@ from typing import Any
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import FEEDBACK, Scenario, Trial
 from leo.scenarios.toml import TomlChecker, shown
-from leo.vocabulary.buttons import COLORS, MAX_BUTTONS, MIN_BUTTONS, ButtonSpec, parse_button
+from leo.vocabulary.buttons import (
+    BUTTON_COUNTS,
+    COLORS,
+    MAX_BUTTONS,
+    MIN_BUTTONS,
+    ButtonSpec,
+    parse_button,
+)
 from leo.vocabulary.dialog import TASK_NAME, Answer, ParseError, parse
 from leo.vocabulary.features import GOAL_FEATURES, LOCATIONS, OBJECT_TYPES
 from leo.vocabulary.goal import GoalSpec
@@ -133,7 +140,7 @@ class ScenarioChecker(TomlChecker):
         """The ``buttons`` list: 2 to 5 "colour:state" strings."""
         if not isinstance(buttons, list):
             self.fail(path, f"expected a list of 'colour:state' strings, got {shown(buttons)}")
-        if not MIN_BUTTONS <= len(buttons) <= MAX_BUTTONS:
+        if len(buttons) not in BUTTON_COUNTS:
             self.fail(
                 path, f"a trial has {MIN_BUTTONS} to {MAX_BUTTONS} buttons, got {len(buttons)}"
             )

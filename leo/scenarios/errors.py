@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
-from leo.errors import LeoError
+from leo.errors import REFUSED_INPUT, LeoError
 
 
 class ScenarioError(LeoError):
-    """A scenario that cannot be run: the file, the line (where known), the field and the reason."""
+    """A scenario that cannot be run: the file, the line (where known), the field and the reason
+    (refused input: exit 2)."""
+
+    exit_status = REFUSED_INPUT
 
     def __init__(
         self,

@@ -11,12 +11,14 @@ import bisect
 import contextlib
 import re
 
+from leo.errors import LeoError
+
 FieldPath = tuple[str | int, ...]
 """A field of a TOML document: its keys and array indices from the top, e.g.
 ``("trials", 2, "say", 0)``."""
 
 
-class _StopError(Exception):
+class _StopError(LeoError):
     """Internal: the locator met text it does not follow; it keeps what it found so far."""
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import leo
-from leo.errors import LeoError
+from leo.errors import REFUSED_INPUT, LeoError
 
 if TYPE_CHECKING:  # imported where frames are made, so that the names load at once
     import mujoco
@@ -18,7 +18,9 @@ CAMERAS = ("front", "close", "leo_eye", "face")
 
 
 class RenderError(LeoError):
-    """A frame cannot be rendered as asked."""
+    """A frame cannot be rendered as asked: refused input (exit 2)."""
+
+    exit_status = REFUSED_INPUT
 
 
 def parse_size(text: str) -> tuple[int, int]:

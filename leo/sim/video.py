@@ -25,7 +25,7 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 from tqdm import tqdm
 
-from leo.errors import LeoError
+from leo.errors import REFUSED_INPUT, LeoError
 from leo.sim.encoder import NICE, Encoder
 from leo.sim.recorder_thread import Worker
 from leo.sim.render import FrameRenderer, check_gl
@@ -46,7 +46,9 @@ Band = tuple[slice, slice, np.ndarray, np.ndarray]
 
 
 class VideoError(LeoError):
-    """The video cannot be written as asked."""
+    """The video cannot be written as asked: refused input (exit 2)."""
+
+    exit_status = REFUSED_INPUT
 
 
 @dataclass

@@ -9,6 +9,7 @@ come from ``description.scene.button_part``, since ``control/`` needs them too.
 """
 
 from leo.vocabulary.buttons import (
+    BUTTON_COUNTS,
     COLORS,
     MAX_BUTTONS,
     MIN_BUTTONS,
@@ -29,7 +30,8 @@ from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who
 from leo.vocabulary.utterance import Utterance
 
 __all__ = [
-    "COLORS", "FEATURE_WORDS", "GOAL_FEATURES", "LOCATIONS", "MAX_BUTTONS", "MIN_BUTTONS",
-    "OBJECT_TYPES", "STATES", "ButtonSpec", "Event", "GoalSpec", "HypothesisSummary", "Kind",
-    "Utterance", "Who", "feature_word", "location_word", "parse_button",
+    "BUTTON_COUNTS", "COLORS", "FEATURE_WORDS", "GOAL_FEATURES", "LOCATIONS", "MAX_BUTTONS",
+    "MIN_BUTTONS", "OBJECT_TYPES", "STATES", "ButtonSpec", "Event", "GoalSpec",
+    "HypothesisSummary", "Kind", "Utterance", "Who", "feature_word", "location_word",
+    "parse_button",
 ]

@@ -10,10 +10,12 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
+from description.scene import BUTTON_COUNTS, MAX_BUTTONS, MIN_BUTTONS
 from description.scene import COLORS as SCENE_COLORS
-from description.scene import MAX_BUTTONS, MIN_BUTTONS
 
-__all__ = ["COLORS", "MAX_BUTTONS", "MIN_BUTTONS", "STATES", "ButtonSpec", "parse_button"]
+__all__ = [
+    "BUTTON_COUNTS", "COLORS", "MAX_BUTTONS", "MIN_BUTTONS", "STATES", "ButtonSpec", "parse_button",
+]
 
 COLORS: Mapping[str, tuple[float, float, float]] = MappingProxyType(dict(SCENE_COLORS))
 """The known button colours, name -> RGB in 0..1 (the scene's palette)."""

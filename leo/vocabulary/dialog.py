@@ -182,7 +182,7 @@ DialogAct = (
 """Every dialog act :func:`parse` can return."""
 
 
-class _GrammarError(Exception):
+class _GrammarError(LeoError):
     """Internal: the words do not parse, for ``reason``."""
 
     def __init__(self, reason: str) -> None:

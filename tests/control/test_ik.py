@@ -162,3 +162,21 @@ def test_ik_set_up_is_reused_and_reposed(scene3: mujoco.MjModel) -> None:
                                atol=1e-9)
     third = ik.IK(scene3, q, arm_joints("r"))
     assert third.reduced.model is not second.reduced.model
+
+
+def test_each_ik_reports_its_set_up_time_to_the_listeners(scene3: mujoco.MjModel) -> None:
+    """The timing hook `leo bench` uses: every IK built calls each listener with its own
+    `setup_s` while the listener is in the list, and not after."""
+    heard: list[float] = []
+    ik.IK.setup_listeners.append(heard.append)
+    try:
+        fresh = ik.IK(scene3, _random_pose(scene3, 3), arm_joints("l"))
+        fresh_s = fresh.setup_s
+        del fresh
+        reused = ik.IK(scene3, _random_pose(scene3, 4), arm_joints("l"))
+    finally:
+        ik.IK.setup_listeners.remove(heard.append)
+    assert heard == [fresh_s, reused.setup_s]
+    assert fresh_s > 0.0 and reused.setup_s > 0.0
+    ik.IK(scene3, _random_pose(scene3, 5), arm_joints("l"))
+    assert len(heard) == 2  # removed: no longer called

@@ -10,9 +10,6 @@ from control.runner import (
     SHOWCASE_POSES,
     RunError,
     Runner,
-    bench_mj_step,
-    bench_tracker_tick,
-    bench_trajectory_planning,
     pose,
     ready_pose,
 )
@@ -159,13 +156,6 @@ def test_a_reference_away_from_the_robot_is_refused(scene3, limits, dynamics, re
     assert ready_data.time == 0.0
     with pytest.raises(RunError, match="was not tracked"):
         runner.hold(ready_data, 0.01).task_error("index_tip_r")
-
-
-def test_bench_functions_return_per_sample_seconds():
-    for bench in (bench_trajectory_planning, bench_tracker_tick, bench_mj_step):
-        samples = bench(20)
-        assert len(samples) == 20
-        assert all(0.0 < s < 0.5 for s in samples)
 
 
 @pytest.mark.parametrize("law", ["planned", "servo"])

@@ -409,3 +409,24 @@ def test_9_snapshot_reads_buttons_as_scenarios_do(
     assert out.read_bytes().startswith(b"\x89PNG")
     err = refused(["snapshot", "--out", str(out), "--buttons", "RED:DIM,blue"], tmp_path, capsys)
     assert "argument --buttons: item 0 'RED:DIM': unknown state 'DIM'" in err
+
+
+def test_one_place_maps_every_error_to_the_exit_status() -> None:
+    """Refused input exits 2 (usage, paths, scenario and study files, render and video
+    settings, a tasks file the learner refuses), another of leo's errors 1, anything else is
+    raised; the docs' error is one of leo's."""
+    from learning.errors import TaskFileError, TeachingError
+    from leo.docs import DocsError
+    from leo.errors import LeoError, UsageError, exit_status
+    from leo.paths import PathError
+    from leo.scenarios.errors import ScenarioError
+    from leo.sim.render import RenderError
+    from leo.sim.video import VideoError
+    from leo.studies.study import StudyError
+
+    refused = [UsageError("x"), PathError("x"), ScenarioError("f.toml", "bad"),
+               StudyError("s.toml", "bad"), RenderError("x"), VideoError("x"),
+               TaskFileError("t.json", "bad")]
+    assert [exit_status(error) for error in refused] == [2] * len(refused)
+    assert exit_status(DocsError("x")) == 1 and issubclass(DocsError, LeoError)
+    assert exit_status(TeachingError("x")) is None and exit_status(ValueError()) is None
