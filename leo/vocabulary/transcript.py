@@ -8,7 +8,7 @@ of an action, the dialog act of the teacher's words, the hypothesis Leo executes
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
 
@@ -84,8 +84,9 @@ class Event:
     """The primitive of an action ("press", "look" or "point")."""
     act: DialogAct | None = None
     """For the teacher's words: their dialog act (None: in no phrase family)."""
-    hypothesis: HypothesisSummary | None = None
-    """For Leo's note that it executes a task: the hypothesis it acts on."""
+    hypothesis: HypothesisSummary | None = field(default=None, hash=False)
+    """For Leo's note that it executes a task: the hypothesis it acts on (its goal beliefs are
+    dicts, so it takes no part in the event's hash)."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "who", Who(self.who))

@@ -23,6 +23,7 @@ from control.errors import CollisionError
 from control.limits import N_JOINTS, joint_limits
 from control.runner import Runner
 from control.trajectory import Motion, Part, plan
+from description.joints import arm_joints
 from description.scene import build_scene
 
 ROOM = 0.05
@@ -182,7 +183,7 @@ def test_checked_scenes_are_let_go() -> None:
         jaw = joint_limits(scene).subset(["jaw"])
         motion = Motion(home[:N_JOINTS], [Part(plan(home[jaw.joints], [[0.2]], jaw))])
         collision.check_path(scene, motion, home)
-        ik.IK(scene, home, ik.arm_joints("r"))
+        ik.IK(scene, home, arm_joints("r"))
         refs.append(weakref.ref(scene))
         del scene
     gc.collect()
