@@ -2,6 +2,7 @@
 
 import random
 
+from learning.question import Question
 from leo.interaction.teacher import TeacherView
 from leo.scenarios.format import ButtonSpec, GoalSpec
 from leo.scenarios.generator import Layout, Truth
@@ -10,9 +11,12 @@ from leo.studies.teachers import (
     Observer,
     RandomOrder,
     Request,
+    contrary,
     disagreement,
     predicted,
+    truthful_answer,
 )
+from leo.vocabulary.dialog import Answer, phrase
 from leo.vocabulary.transcript import Event
 
 REDS = Truth("reds-on", GoalSpec({"color": "red"}, "ON"))
@@ -107,3 +111,16 @@ def test_disagreement_is_the_mass_that_would_act_otherwise() -> None:
     truth = Truth("buttons-on", GoalSpec({"type": "button"}, "ON"))
     assert disagreement(top, truth, layout("red:OFF,green:OFF")) == 0.6  # tells them apart
     assert disagreement(top, truth, layout("red:OFF,red:OFF")) == 0.0  # does not
+
+
+def test_answers_from_the_truth_are_acts_and_their_contraries_flip_them() -> None:
+    colour = Question("reds-on", "feature", "Does the colour matter?", (), feature="color")
+    answer = truthful_answer(REDS, colour, [])
+    assert answer == Answer(agree=True, feature="color", matters=True)
+    assert phrase(contrary(answer)) == "No, the colour doesn't matter"
+    assert contrary(contrary(answer)) == answer
+    point = Truth("show-red", point={"color": "red"})
+    place = Question("show-red", "feature", "Does the place matter?", (), feature="location")
+    assert phrase(truthful_answer(point, place, [])) == "No, the place doesn't matter"
+    assert contrary(Answer(agree=False, only=("color", "red"))) == Answer(agree=True)
+    assert truthful_answer(REDS, Question("other", "feature", "?", (), feature="color"), []) is None
