@@ -12,14 +12,12 @@ from __future__ import annotations
 import abc
 import copy
 import functools
-import importlib.util
+import importlib
 import re
-import sys
 import time
 import weakref
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
-from types import ModuleType
 from typing import ClassVar
 from xml.etree import ElementTree
 
@@ -32,20 +30,25 @@ from description import LEO_XML
 from description.joints import GROUP_OF, JOINT_NAMES, group_limits
 
 
-def _imported_on_first_use(name: str) -> ModuleType:
-    """A module that loads when one of its attributes is first read: mink brings in qpsolvers
-    and its back ends, which `leo teach` needs only at Leo's first gesture."""
-    if name in sys.modules:
-        return sys.modules[name]
-    spec = importlib.util.find_spec(name)
-    spec.loader = importlib.util.LazyLoader(spec.loader)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[name] = module
-    spec.loader.exec_module(module)
-    return module
+class _ImportedOnFirstUse:
+    """A module that is imported when one of its attributes is first read: mink brings in
+    qpsolvers and its back ends, which `leo teach` needs only at Leo's first gesture.
+
+    It imports with `importlib.import_module`, whose module lock makes a thread that reads while
+    another imports wait for the whole module (importlib's `LazyLoader` does not on Python 3.11:
+    a second thread could see mink half-initialised, without `PostureTask`)."""
+
+    def __init__(self, name: str) -> None:
+        self._name = name
+
+    def __getattr__(self, attribute: str) -> object:
+        module = self.__dict__.get("_module")
+        if module is None:  # import_module returns only a wholly imported module: keep it
+            module = self._module = importlib.import_module(self._name)
+        return getattr(module, attribute)
 
 
-mink = _imported_on_first_use("mink")
+mink = _ImportedOnFirstUse("mink")
 
 SOLVERS = ("daqp", "osqp", "quadprog")
 """QP back ends the IK accepts."""

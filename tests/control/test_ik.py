@@ -1,5 +1,8 @@
 """The IK on its own, kinematically: reduced model, press/point/gaze solves, errors, speed."""
 
+import subprocess
+import sys
+
 import mink
 import mujoco
 import numpy as np
@@ -180,3 +183,36 @@ def test_each_ik_reports_its_set_up_time_to_the_listeners(scene3: mujoco.MjModel
     assert fresh_s > 0.0 and reused.setup_s > 0.0
     ik.IK(scene3, _random_pose(scene3, 5), arm_joints("l"))
     assert len(heard) == 2  # removed: no longer called
+
+
+RACE = """
+import threading
+from control import ik
+
+barrier = threading.Barrier(6)
+errors = []
+
+
+def read():
+    barrier.wait()
+    try:
+        ik.mink.PostureTask, ik.mink.Configuration, ik.mink.solve_ik
+    except Exception as error:
+        errors.append(repr(error))
+
+
+threads = [threading.Thread(target=read) for _ in range(6)]
+for thread in threads:
+    thread.start()
+for thread in threads:
+    thread.join()
+print(errors)
+"""
+
+
+def test_threads_reading_mink_at_once_each_see_the_whole_module() -> None:
+    """mink loads at its first use, in whichever thread: six of them at once (as tabs of
+    leo serve do) all find `PostureTask`, in a fresh process where mink is not yet loaded."""
+    done = subprocess.run([sys.executable, "-c", RACE], capture_output=True, text=True,
+                          timeout=120, check=True)
+    assert done.stdout.strip() == "[]", done.stdout + done.stderr
