@@ -3,20 +3,30 @@
 Every argument is checked before the server starts: the host must resolve, the port must be
 free, and a task file that exists must load. A host other than the loopback is allowed, and
 announced loudly: anyone who can reach it can teach and save into the task file.
+
+Ctrl-C, SIGTERM and SIGHUP stop it alike: every open tab's session stops and merges what it
+learned into the task file, for at most ``STOP_WAIT`` seconds in all; a session still running
+after that is left unsaved (and named), and the process exits all the same.
 """
 
 import argparse
 import errno
 import ipaddress
+import os
+import signal
 import socket
 import sys
-import threading
+import time
 
 from leo.arguments import int_in
 from leo.errors import UsageError
 from leo.paths import plan_outputs
 
 PORT = int_in(0, 65535)
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+"""The signals that stop the server, saving what the open tabs learned."""
+POLL = 0.2
+"""Seconds between the main thread's looks at whether a stop signal came."""
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -32,10 +42,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Check the arguments, then serve until Ctrl-C."""
+    """Check the arguments, then serve until Ctrl-C, SIGTERM or SIGHUP."""
     from learning import TaskLearner
     from leo.interaction.agent import PRIMITIVES
-    from leo.web.server import LeoServer
+    from leo.web.server import STOP_WAIT, LeoServer
 
     check_port(args.host, args.port)
     tasks = None
@@ -47,17 +57,46 @@ def run(args: argparse.Namespace) -> int:
         print(f"\n  WARNING: leo serve listens on {args.host}, not only on this machine: anyone "
               "who can reach it\n  can teach Leo here and save into the task file. "
               "Use --host 127.0.0.1 to keep it local.\n", file=sys.stderr)
-    server = None
-    try:
+    with StopSignals() as stop:
         server = LeoServer(args.host, args.port, tasks.target if tasks is not None else None)
         print(f"leo serve: http://{args.host}:{server.port}/ (Ctrl-C stops)", flush=True)
-        threading.Event().wait()
-    except KeyboardInterrupt:
-        pass
-    finally:
-        if server is not None:
-            server.stop()
+        stop.wait()
+        print(f"leo serve: stopping (saving what the open tabs learned, at most {STOP_WAIT:g} s)",
+              flush=True)
+        late = server.stop(STOP_WAIT)
+    if late:
+        numbers = ", ".join(str(tab.number) for tab in late)
+        print(f"leo serve: session {numbers} did not stop within {STOP_WAIT:g} s; "
+              "what it learned is not saved", file=sys.stderr, flush=True)
+        os._exit(1)  # its thread is still running, and Python would wait for it at exit
     return 0
+
+
+class StopSignals:
+    """While in use, Ctrl-C, SIGTERM and SIGHUP only set a flag that :meth:`wait` looks at: no
+    KeyboardInterrupt lands in the middle of starting or stopping the server."""
+
+    def __init__(self) -> None:
+        self.received: list[int] = []
+        self._previous: dict[int, object] = {}
+
+    def __enter__(self) -> "StopSignals":
+        for number in STOP_SIGNALS:
+            self._previous[number] = signal.signal(number, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for number, handler in self._previous.items():
+            signal.signal(number, handler)
+
+    def wait(self) -> int:
+        """Block until a stop signal came; return it."""
+        while not self.received:
+            time.sleep(POLL)
+        return self.received[0]
+
+    def _handle(self, number: int, frame: object) -> None:
+        self.received.append(number)
 
 
 def is_loopback(host: str) -> bool:

@@ -3,15 +3,19 @@
 viser serves the page (its three.js client, built into the package: nothing is fetched at run
 time) and carries every message over one websocket per tab. A tab that connects while four
 sessions run is told to wait and gets the first slot that frees; a tab that closes, or whose
-session crashed, frees its slot. Nothing the page sends names a file: the only file the server
-touches is the ``tasks`` file it was started with.
+session crashed, frees its slot. viser runs the connect and disconnect callbacks on a thread
+pool, so a tab's disconnect can be handled before its connect: the registry remembers such a
+tab as gone, and its late connect opens nothing. Nothing the page sends names a file: the only
+file the server touches is the ``tasks`` file it was started with.
 """
 
 import html
 import threading
+import time
 import traceback
 from pathlib import Path
 
+import mink  # noqa: F401 (the IK stack imported once here, before any tab's thread needs it)
 import viser
 
 from leo.errors import LeoError
@@ -19,6 +23,8 @@ from leo.web.tab import Tab
 
 MAX_SESSIONS = 4
 """Teaching sessions at once: each runs physics paced to the wall clock on this 2-core machine."""
+STOP_WAIT = 10.0
+"""Seconds a stopping server waits in all for its sessions to stop and save their tasks."""
 WAIT = ("<b>All {n} teaching sessions are in use.</b> This tab waits and starts as soon as one "
         "of them closes.")
 
@@ -44,6 +50,11 @@ class LeoServer:
         self.max_sessions = max_sessions
         self.tabs: dict[int, Tab] = {}
         self.waiting: dict[int, tuple[viser.ClientHandle, viser.GuiHtmlHandle]] = {}
+        self._present: set[int] = set()
+        """Tabs whose connect was handled and whose disconnect was not yet."""
+        self._gone: set[int] = set()
+        """Tabs whose disconnect was handled before their connect."""
+        self._stopped = False
         self._lock = threading.Lock()
         self._started = 0
         self.viser = viser.ViserServer(host=host, port=port, label="Leo", verbose=False)
@@ -56,17 +67,27 @@ class LeoServer:
         """The port the server listens on."""
         return self.viser.get_port()
 
-    def stop(self) -> None:
-        """Close every session (saving its tasks) and stop serving."""
+    def stop(self, timeout: float = STOP_WAIT) -> list[Tab]:
+        """Close every session, wait at most ``timeout`` s in all for them to save their tasks,
+        and stop serving; return the sessions that did not finish in time."""
         with self._lock:
+            self._stopped = True
             tabs = list(self.tabs.values())
             self.tabs.clear()
+            self.waiting.clear()
         for tab in tabs:
             tab.close()
+        deadline = time.monotonic() + timeout
+        late = [tab for tab in tabs if not tab.finished(max(0.0, deadline - time.monotonic()))]
         self.viser.stop()
+        return late
 
     def _connect(self, client: viser.ClientHandle) -> None:
         with self._lock:
+            if client.client_id in self._gone or self._stopped:
+                self._gone.discard(client.client_id)
+                return
+            self._present.add(client.client_id)
             if len(self.tabs) >= self.max_sessions:
                 notice = client.gui.add_html(WAIT.format(n=self.max_sessions))
                 self.waiting[client.client_id] = (client, notice)
@@ -75,6 +96,10 @@ class LeoServer:
 
     def _disconnect(self, client: viser.ClientHandle) -> None:
         with self._lock:
+            if client.client_id not in self._present:
+                self._gone.add(client.client_id)  # its connect is still to come
+                return
+            self._present.discard(client.client_id)
             self.waiting.pop(client.client_id, None)
             tab = self.tabs.pop(client.client_id, None)
             if tab is not None:
@@ -91,7 +116,7 @@ class LeoServer:
 
     def _admit(self) -> None:
         """Give free slots to the tabs waiting longest (the lock is held)."""
-        while self.waiting and len(self.tabs) < self.max_sessions:
+        while self.waiting and len(self.tabs) < self.max_sessions and not self._stopped:
             client_id = next(iter(self.waiting))
             client, notice = self.waiting.pop(client_id)
             notice.remove()

@@ -1,25 +1,26 @@
 """One browser tab's teaching session: its own world, Leo, learner, scene and panel.
 
 The page's input is checked here, in the thread that received it, before anything is queued:
-an utterance of more than 500 characters, a click that is not a ray or hits no button, a slot
-that is not a button of this trial, a bad button list: each gets an error on the page and
-changes nothing. Accepted input becomes a turn of the :class:`~leo.interaction.live.LiveSession`
-run on this tab's own worker thread, so the physics of one tab never blocks the page or another
-tab. A :class:`~leo.errors.LeoError` from a turn is shown on the page and the session goes on;
-as is a :class:`~learning.errors.LearningError` (a task file that cannot be saved, say); any
-other exception is a crash of this session only: it is shown and logged, and the tab is
-closed so its slot frees. Closing a tab stops its physics at the next step.
+an utterance of more than 500 characters, a click that is not a ray from near the scene with a
+unit direction or that hits no button, a slot that is not a button of this trial, a bad button
+list: each gets an error on the page and changes nothing. Accepted input becomes a turn of the
+:class:`~leo.interaction.live.LiveSession` run on this tab's own worker thread, so the physics
+of one tab never blocks the page or another tab. A :class:`~leo.errors.LeoError` from a turn is
+shown on the page and the session goes on; as is a :class:`~learning.errors.LearningError` (a
+task file that cannot be saved, say); any other exception is a crash of this session only: it
+is shown and logged, and the tab is closed so its slot frees. Closing a tab stops its physics
+at the next step.
 """
 
 import argparse
 import json
-import math
 import re
 import tempfile
 import threading
 import traceback
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
 
 import mujoco
@@ -40,6 +41,10 @@ PACE = 1.0
 """Sim time runs at wall time: a person watches Leo act as it would in a room."""
 MAX_QUEUED = 4
 """The most turns a tab may have waiting behind the one Leo is acting out."""
+MAX_REACH = 100.0
+"""How far from the scene's origin a click's ray may start, in m (the camera's far plane)."""
+RAY_TOLERANCE = 1e-3
+"""How far from 1 the length of a click's direction may be (the page sends unit vectors)."""
 POINTED = re.compile(r"@(\d+)\s+(.*)", re.DOTALL)
 """An utterance with its pointing typed in, as in leo chat: "@1 Press this"."""
 
@@ -76,6 +81,7 @@ class Tab:
         self.last_error: str | None = None
         self._on_crash = on_crash
         self._closed = threading.Event()
+        self._finished: Future | None = None
         self._queued = 0
         self._queue_lock = threading.Lock()
         self._point: int | None = None
@@ -154,8 +160,18 @@ class Tab:
         if self._closed.is_set():
             return
         self._closed.set()
-        self._worker.submit(self._finish)
+        self._finished = self._worker.submit(self._finish)
         self._worker.shutdown(wait=False)
+
+    def finished(self, timeout: float) -> bool:
+        """Wait at most ``timeout`` s for a closed tab to stop and save; whether it did."""
+        if self._finished is None:
+            return False
+        try:
+            self._finished.result(timeout)
+        except FutureTimeout:
+            return False
+        return True
 
     def wait(self) -> None:
         """Block until every queued turn has run (for tests and shutdown)."""
@@ -168,6 +184,9 @@ class Tab:
                 self.session.learner.save(self.tasks)
             except (LeoError, LearningError) as error:
                 print(f"leo serve: session {self.number}: tasks not saved: {error}")
+            except Exception:  # one session's failed save must not stop the others' or the stop
+                traceback.print_exc()
+                print(f"leo serve: session {self.number}: tasks not saved")
 
     def _on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         if self._closed.is_set():
@@ -254,14 +273,19 @@ def _checked_buttons(text: object):
 
 
 def _checked_ray(origin: object, direction: object) -> tuple[np.ndarray, np.ndarray]:
+    """A click's ray as the page sends it: from the camera (near the scene), a unit direction
+    (MuJoCo's ray cast ends the process on a direction it cannot normalise)."""
     try:
         ray = np.array(origin, dtype=float), np.array(direction, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise PageError("a click must be a ray of two 3-vectors") from None
     if any(v.shape != (3,) or not np.isfinite(v).all() for v in ray):
         raise PageError("a click must be a ray of two finite 3-vectors")
-    if math.isclose(float(np.linalg.norm(ray[1])), 0.0):
-        raise PageError("a click's ray has no direction")
+    origin, direction = ray
+    if np.abs(origin).max() > MAX_REACH or np.linalg.norm(origin) > MAX_REACH:
+        raise PageError(f"a click's ray must start within {MAX_REACH:g} m of the scene")
+    if np.abs(direction).max() > 2.0 or abs(np.linalg.norm(direction) - 1.0) > RAY_TOLERANCE:
+        raise PageError("a click's ray must have a unit direction")
     return ray
 
 

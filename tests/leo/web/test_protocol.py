@@ -44,6 +44,14 @@ def test_long_text_unknown_buttons_and_bad_clicks_change_nothing(server, connect
          "a click must be a ray of two finite 3-vectors"),
         (lambda: click(peer, (0.0, 0.0), (0.0, 0.0, -1.0)),
          "a click must be a ray of two finite 3-vectors"),
+        (lambda: click(peer, (0.0, 0.0, 1.0), (1e308, 1e308, -1e308)),
+         "a click's ray must have a unit direction"),  # MuJoCo's ray cast would end the process
+        (lambda: click(peer, (0.0, 0.0, 1.0), (1e-300, 0.0, 0.0)),
+         "a click's ray must have a unit direction"),
+        (lambda: click(peer, (0.0, 0.0, 1.0), (0.0, 0.0, -2.0)),
+         "a click's ray must have a unit direction"),
+        (lambda: click(peer, (1e6, 0.0, 1.0), (-1.0, 0.0, 0.0)),
+         "a click's ray must start within 100 m of the scene"),
     ]
     for send, error in refusals:
         send()
@@ -84,6 +92,17 @@ def test_a_malformed_frame_closes_only_its_own_connection(server, connect):
     good.hears("perks ears", timeout=40)
     ready(connect())
     assert len(server.tabs) == 2
+
+
+def test_a_frame_nested_too_deep_or_a_huge_text_harms_no_other_tab(server, connect):
+    good, deep = ready(connect()), ready(connect())
+    deep.send_raw(b"\x91" * 100_000 + b"\xc0")  # arrays in arrays, 100000 deep
+    deep.wait_for(lambda: deep.closed is not None, timeout=20)
+    good.wait_for(lambda: len(server.tabs) == 1, timeout=20)
+    good.type_and_click("x" * 1_000_000)
+    good.hears("1000000 characters; at most 500", timeout=20)
+    good.say("Let's learn buttons-on")
+    good.hears("perks ears", timeout=40)
 
 
 def test_a_fifth_tab_waits_for_a_free_session(server, connect):

@@ -2,7 +2,12 @@
 the loopback, Ctrl-C stops it cleanly; and the task file it shares between tabs."""
 
 import json
+import os
+import re
+import signal
 import socket
+import subprocess
+import sys
 
 import pytest
 
@@ -49,16 +54,17 @@ def test_loopback_hosts():
     assert not is_loopback("0.0.0.0")
 
 
-class CtrlC:
+def ctrl_c(stop: serve.StopSignals) -> int:
     """Stands in for the wait in which ``leo serve`` serves: the person presses Ctrl-C."""
+    os.kill(os.getpid(), signal.SIGINT)
+    return WAIT(stop)
 
-    class Event:
-        def wait(self) -> None:
-            raise KeyboardInterrupt
+
+WAIT = serve.StopSignals.wait
 
 
 def test_another_host_is_announced_loudly_and_ctrl_c_stops_it(capsys, monkeypatch):
-    monkeypatch.setattr(serve, "threading", CtrlC)
+    monkeypatch.setattr(serve.StopSignals, "wait", ctrl_c)
     assert main(["serve", "--host", "0.0.0.0", "--port", "0"]) == 0
     out, err = capsys.readouterr()
     assert "WARNING: leo serve listens on 0.0.0.0, not only on this machine" in err
@@ -88,3 +94,31 @@ def test_two_tabs_saving_into_one_task_file_keep_both_tasks(tmp_path, peer_to):
     learner = TaskLearner.load(tasks)
     assert sorted(learner.tasks) == ["look-green", "look-red"]
     assert all(learner.task(name).examples == 1 for name in learner.tasks)
+
+
+@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGHUP, signal.SIGINT])
+def test_a_signal_stops_it_saving_what_the_open_tabs_learned(tmp_path, peer_to, stop):
+    """A fresh process: three tabs connect at once (each session gets the IK stack whole), one
+    teaches look-red, then SIGTERM, SIGHUP or Ctrl-C stops the server and its task is saved."""
+    tasks = tmp_path / "tasks.json"
+    process = subprocess.Popen(
+        [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())",
+         "serve", "--port", "0", "--tasks", str(tasks)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        port = next(int(found.group(1)) for line in process.stdout
+                    if (found := re.match(r"leo serve: http://127.0.0.1:(\d+)/", line)))
+        peers = [peer_to(port) for _ in range(3)]
+        for peer in peers:
+            peer.hears("your turn")
+        peers[0].say("Let's learn look-red")
+        peers[0].say("@0 Look at this")
+        peers[0].say("look-red is done")
+        process.send_signal(stop)
+        out, err = process.communicate(timeout=60)
+    finally:
+        process.kill()
+    assert process.returncode == 0, err
+    assert "leo serve: stopping" in out and "crashed" not in out + err
+    assert not any(peer.said("crashed") for peer in peers)
+    assert TaskLearner.load(tasks).task("look-red").examples == 1

@@ -1,0 +1,66 @@
+"""The server's slots under tabs that come and go at once, in any order, and its bounded stop."""
+
+import time
+
+import pytest
+import viser
+
+from leo.web.server import LeoServer
+
+CYCLES = 300
+
+
+def settled(server: LeoServer, timeout: float = 120.0) -> None:
+    """Wait until viser and the server have handled every connect and disconnect."""
+    deadline = time.monotonic() + timeout
+    while server.viser.get_clients() or server.tabs or server.waiting:
+        assert time.monotonic() < deadline, (server.tabs, server.waiting)
+        time.sleep(0.1)
+    time.sleep(0.5)  # the thread pool may still hold a callback of the last cycle
+
+
+def test_hundreds_of_tabs_opened_and_closed_at_once_leak_no_slot(server, connect):
+    for _ in range(CYCLES):
+        connect().close()  # the camera message (the connect), then at once the close
+    settled(server)
+    assert server.tabs == {} and server.waiting == {}
+    assert not server._present and not server._gone
+    peers = [connect() for _ in range(server.max_sessions)]
+    for peer in peers:
+        peer.hears("your turn", timeout=60)
+    assert len(server.tabs) == server.max_sessions and not server.waiting
+
+
+class Client:
+    """Stands in for viser's handle of a tab that went before the server handled it."""
+
+    def __init__(self, client_id: int) -> None:
+        self.client_id = client_id
+
+    @property
+    def gui(self) -> viser.GuiApi:
+        raise AssertionError("the server drew into a tab that is gone")
+
+
+@pytest.mark.parametrize("count", [1, 50])
+def test_a_disconnect_handled_before_its_connect_opens_no_session(server, count):
+    clients = [Client(1000 + k) for k in range(count)]
+    for client in clients:
+        server._disconnect(client)
+    for client in clients:
+        server._connect(client)
+    assert server.tabs == {} and server.waiting == {}
+    assert not server._present and not server._gone
+
+
+def test_a_stop_waits_a_bounded_time_for_a_session_that_does_not_stop(server, connect):
+    peer = connect()
+    peer.hears("your turn")
+    (tab,) = server.tabs.values()
+    release = []
+    tab._worker.submit(lambda: [time.sleep(0.05) for _ in iter(lambda: release, [1])])
+    started = time.monotonic()
+    late = server.stop(timeout=1.0)
+    assert late == [tab] and time.monotonic() - started < 10.0
+    release.append(1)
+    assert tab.finished(30.0)
