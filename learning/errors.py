@@ -37,6 +37,10 @@ class TaskFileError(LearningError):
         super().__init__(f"{self.path}: {reason}")
 
 
+class BoundsError(LearningError):
+    """A document too large or nested too deep to read (see :mod:`learning.bounds`)."""
+
+
 class NotConvergedError(LearningError):
     """Q-learning did not reach an optimal greedy policy within its trial budget."""
 

@@ -113,6 +113,9 @@ class TaskLearner:
 
     def begin(self, name: str, world: World) -> None:
         """"Let's learn X": open a lesson; for a known X what follows is a new example of it."""
+        if len(name) > persistence.MAX_NAME:  # a task file could not hold it
+            raise TeachingError(f"a task's name has at most {persistence.MAX_NAME} characters, "
+                                f"not {len(name)}")
         if any(lesson.name == name for lesson in self._lessons):
             raise TeachingError(f"already teaching {name!r}; a task cannot contain itself")
         if len(self._lessons) >= MAX_NESTING:

@@ -33,7 +33,8 @@ from pathlib import Path
 from typing import Any
 
 from learning import atomic
-from learning.errors import TaskFileError
+from learning.bounds import parse_bounded, read_bounded
+from learning.errors import BoundsError, TaskFileError
 from learning.evidence import EvidenceTask
 from learning.executable import AbstractAction, Executable, PrimitiveStep, SubtaskStep
 from learning.expansion import Example
@@ -49,6 +50,8 @@ VERSION = 2
 READS = (1, 2)
 MAX_COUNT = 10**9
 """The largest example count or coverage a file may hold."""
+MAX_NAME = 200
+"""The most characters of a task's (or a primitive's, a feature's) name."""
 LOCK_TIMEOUT = 60.0
 """How long a save waits for another writer's lock before giving up (s)."""
 
@@ -58,7 +61,7 @@ _FEATURES = {
     "additionalProperties": {"type": ["string", "number", "boolean"]},
 }
 _COUNT = {"type": "integer", "minimum": 0, "maximum": MAX_COUNT}
-_NAME = {"type": "string", "minLength": 1, "maxLength": 200}
+_NAME = {"type": "string", "minLength": 1, "maxLength": MAX_NAME}
 _GOAL = {
     "type": "object",
     "required": ["kind", "beliefs"],
@@ -243,7 +246,12 @@ def save_tasks(
         with filelock.FileLock(lock, timeout=LOCK_TIMEOUT, poll_interval=0.01):
             saved = load_tasks(target, primitives) if target.exists() else []
             merged, result = _merge(list(tasks), saved, base, target)
-            text = json.dumps(_document(merged), indent=1) + "\n"
+            document = _document(merged)
+            problem = validate(document, primitives)
+            if problem is not None:  # what the next load would refuse is not written
+                raise TaskFileError(target, f"not saved, the next run could not load it: "
+                                    f"{problem}")
+            text = json.dumps(document, indent=1) + "\n"
             atomic.write_bytes(target, text.encode("utf-8"))
     except filelock.Timeout:
         raise TaskFileError(
@@ -384,13 +392,17 @@ def load_tasks(
     """
     path = Path(path)
     try:
-        text = path.read_bytes().decode("utf-8")
+        text = read_bounded(path).decode("utf-8")
     except OSError as error:
         raise TaskFileError(path, f"cannot read: {error.strerror or error}") from error
+    except BoundsError as error:
+        raise TaskFileError(path, str(error)) from None
     except UnicodeDecodeError as error:
         raise TaskFileError(path, f"corrupt, not valid JSON: {error}") from error
     try:
-        document = json.loads(text, parse_constant=_no_constant, parse_float=_finite)
+        document = parse_bounded(_decode, text)
+    except BoundsError as error:
+        raise TaskFileError(path, str(error)) from None
     except json.JSONDecodeError as error:
         raise TaskFileError(path, f"corrupt, not valid JSON: {error}") from error
     except ValueError as error:
@@ -399,6 +411,10 @@ def load_tasks(
     if problem is not None:
         raise TaskFileError(path, problem)
     return [_task_in(task) for task in document["tasks"]]
+
+
+def _decode(text: str) -> Any:
+    return json.loads(text, parse_constant=_no_constant, parse_float=_finite)
 
 
 def validate(document: Any, primitives: Collection[str] | None = None) -> str | None:
@@ -420,6 +436,10 @@ def validate(document: Any, primitives: Collection[str] | None = None) -> str | 
     names = {}
     for t, task in enumerate(document["tasks"]):
         where = f"$.tasks[{t}]"
+        if ("learner" in task) != ("learner" in document["tasks"][0]):
+            return (f"{where}: a {_learner(task)}-learner task in a file of "
+                    f"{_learner(document['tasks'][0])}-learner tasks ($.tasks[0]); a task file "
+                    "keeps the tasks of one learner")
         if task["name"] in names:
             return (f"{where}.name: duplicate task name {task['name']!r} "
                     f"(also $.tasks[{names[task['name']]}])")
@@ -430,6 +450,10 @@ def validate(document: Any, primitives: Collection[str] | None = None) -> str | 
         if problem is not None:
             return problem
     return None
+
+
+def _learner(task: dict) -> str:
+    return "default" if "learner" in task else "paper"
 
 
 def _check_task(

@@ -1,3 +1,4 @@
+import dataclasses
 import json
 import multiprocessing
 import os
@@ -9,7 +10,7 @@ import time
 
 import pytest
 
-from learning import Action, TaskFileError, TaskLearner, atomic
+from learning import Action, TaskFileError, TaskLearner, TeachingError, atomic
 from learning.persistence import FORMAT, VERSION, load_tasks, validate
 
 
@@ -460,3 +461,78 @@ def test_a_version_1_file_loads_into_the_paper_learner(tmp_path, taught):
     document["version"] = 1
     path.write_text(json.dumps(document))
     assert dict(TaskLearner.load(path, mode="paper").tasks) == dict(taught.tasks)
+
+
+# -- bounds: what no save writes is refused on load, and the reverse ------------------------
+
+
+@pytest.mark.parametrize(("content", "reason"), [
+    ('{"format": "leo-learning-tasks", "tasks": ' + "[" * 100_000 + "]" * 100_000 + "}",
+     "nested more than 64 deep"),
+    ('{"format": "leo-learning-tasks", "version": 2, "tasks": ' + "[" * 70 + "]" * 70 + "}",
+     "nested more than 64 deep"),
+    ("", "corrupt, not valid JSON"),
+])
+def test_a_file_nested_too_deep_is_refused_in_one_line(tmp_path, content, reason):
+    path = tmp_path / "tasks.json"
+    path.write_text(content)
+    with pytest.raises(TaskFileError, match=reason) as caught:
+        load_tasks(path)
+    assert "\n" not in str(caught.value)
+
+
+def test_a_file_of_more_than_64_mib_is_refused_without_reading_it_all(tmp_path):
+    path = tmp_path / "tasks.json"
+    with path.open("wb") as file:
+        file.truncate(65 * 2**20)  # sparse: 65 MiB of zero bytes
+    with pytest.raises(TaskFileError, match="larger than 64 MiB; is it the right file"):
+        load_tasks(path)
+
+
+def test_a_task_name_no_file_could_hold_is_refused_when_taught(buttons, teach):
+    leo = TaskLearner()
+    with pytest.raises(TeachingError, match="a task's name has at most 200 characters, not 250"):
+        teach(leo, "x" * 250, buttons("red:OFF", "green:OFF"), ["button0"])
+    teach(leo, "x" * 200, buttons("red:OFF", "green:OFF"), ["button0"])
+    assert leo.knows("x" * 200)
+
+
+@pytest.mark.parametrize("mode", ["paper", "default"])
+def test_a_save_the_next_load_would_refuse_writes_nothing(tmp_path, buttons, teach, mode):
+    path = tmp_path / "tasks.json"
+    leo = TaskLearner(mode=mode)
+    teach(leo, "red-on", buttons("red:OFF", "green:OFF"), ["button0"])
+    leo.save(path)
+    before = path.read_bytes()
+    leo._tasks["y" * 250] = dataclasses.replace(leo.task("red-on"), name="y" * 250)
+    with pytest.raises(TaskFileError, match=r"not saved, the next run could not load it: "
+                       r"\$\.tasks\[1\]\.name: .* is too long"):
+        leo.save(path)
+    assert path.read_bytes() == before
+    assert sorted(TaskLearner.load(path, mode=mode).tasks) == ["red-on"]
+
+
+@pytest.mark.parametrize(("first", "second"), [("paper", "default"), ("default", "paper")])
+def test_two_learners_saving_into_one_new_file_leave_it_loadable(tmp_path, buttons, teach,
+                                                                   first, second):
+    path = tmp_path / "tasks.json"
+    learners = {mode: TaskLearner(mode=mode) for mode in (first, second)}
+    for mode, leo in learners.items():
+        teach(leo, f"{mode}-red-on", buttons("red:OFF", "green:OFF"), ["button0"])
+    learners[first].save(path)
+    with pytest.raises(TaskFileError, match=r"task file keeps the tasks of one learner"):
+        learners[second].save(path)
+    assert sorted(TaskLearner.load(path, mode=first).tasks) == [f"{first}-red-on"]
+
+
+def test_a_file_of_both_learners_tasks_is_refused_naming_the_odd_one(tmp_path, buttons, teach):
+    documents = {}
+    for mode in ("paper", "default"):
+        leo = TaskLearner(mode=mode)
+        teach(leo, f"{mode}-red-on", buttons("red:OFF", "green:OFF"), ["button0"])
+        leo.save(tmp_path / f"{mode}.json")
+        documents[mode] = json.loads((tmp_path / f"{mode}.json").read_text())
+    mixed = {**documents["default"], "tasks": documents["paper"]["tasks"]
+             + documents["default"]["tasks"]}
+    assert validate(mixed) == ("$.tasks[1]: a default-learner task in a file of paper-learner "
+                               "tasks ($.tasks[0]); a task file keeps the tasks of one learner")
