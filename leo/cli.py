@@ -2,6 +2,7 @@
 
 import argparse
 import importlib
+import math
 import sys
 from collections.abc import Callable, Sequence
 from contextlib import ExitStack
@@ -171,10 +172,16 @@ def _readable_video(path: str) -> None:
 
     check_input("VIDEO", path)
     try:
-        imageio.get_reader(path).close()
+        reader = imageio.get_reader(path)
+        try:
+            fps = reader.get_meta_data().get("fps")
+        finally:
+            reader.close()
     except (OSError, ValueError, RuntimeError) as error:
         reason = str(error).splitlines()[0] if str(error) else type(error).__name__
         raise UsageError(f"VIDEO {path}: not a video this build can read ({reason})") from None
+    if not isinstance(fps, int | float) or not 0 < fps < math.inf:  # an image: no frame rate
+        raise UsageError(f"VIDEO {path}: not a video (it has no frame rate: an image?)")
 
 
 def _strip(args: argparse.Namespace) -> int:

@@ -16,9 +16,43 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from learning.bounds import parse_bounded, read_bounded
+from learning.errors import BoundsError
 from leo.errors import UsageError
 from leo.paths import check_input, plan_outputs
 from leo.vocabulary.transcript import HypothesisSummary
+
+MAX_DEPTH = 256
+"""The deepest nesting a report may have: a task's sub-tasks nest up to 64 levels, two each."""
+_UNIT = {"type": ["number", "null"], "minimum": 0, "maximum": 1}
+_GOAL = {"oneOf": [{"type": "null"}, {"type": "object"},
+                   {"type": "array", "items": {"type": "object"}}]}
+PLOTTED = {
+    "type": "object",
+    "required": ["trials"],
+    "properties": {"trials": {"type": "array", "minItems": 1, "items": {
+        "type": "object",
+        "required": ["index", "task", "confidence", "top_hypotheses"],
+        "properties": {
+            "index": {"type": "integer"},
+            "task": {"type": ["string", "null"]},
+            "confidence": _UNIT,
+            "posterior_share": _UNIT,
+            "top_hypotheses": {"type": "array", "items": {
+                "type": "object",
+                "required": ["hypothesis", "posterior"],
+                "properties": {
+                    "hypothesis": {"type": "object", "required": ["executable"],
+                                   "properties": {"executable": {"type": "string"},
+                                                  "goal": _GOAL}},
+                    "posterior": {"type": "number", "minimum": 0, "maximum": 1},
+                },
+            }},
+        },
+    }}},
+}
+"""What the plot reads of a report (docs/report.schema.json has all of it; older reports lack
+some keys), with the types it needs."""
 
 
 class PlotError(UsageError):
@@ -50,12 +84,21 @@ def run(args: argparse.Namespace) -> int:
 
 def read_report(path: Path) -> dict:
     """A session report, checked for what the plot needs."""
+    import jsonschema
+    from jsonschema.exceptions import best_match
+
     try:
-        report = json.loads(path.read_text(encoding="utf-8"))
+        text = read_bounded(path).decode("utf-8")
+        report = parse_bounded(lambda t: json.loads(t, parse_constant=_no_constant), text,
+                               MAX_DEPTH)
     except (OSError, UnicodeDecodeError) as error:
         raise PlotError(f"{path}: cannot read it ({error})") from None
+    except BoundsError as error:
+        raise PlotError(f"{path}: {error}") from None
     except json.JSONDecodeError as error:
         raise PlotError(f"{path}:{error.lineno}: not JSON: {error.msg}") from None
+    except ValueError as error:  # NaN or an infinity
+        raise PlotError(f"{path}: not JSON: {error}") from None
     trials = report.get("trials") if isinstance(report, dict) else None
     if not isinstance(trials, list) or not trials:
         raise PlotError(f"{path}: trials: a report has a list of one or more trials")
@@ -64,7 +107,15 @@ def read_report(path: Path) -> dict:
             if not isinstance(trial, dict) or key not in trial:
                 raise PlotError(f"{path}: trials[{number}].{key}: missing "
                                 "(write the report with leo teach --report)")
+    error = best_match(jsonschema.Draft202012Validator(PLOTTED).iter_errors(report))
+    if error is not None:
+        where = error.json_path.removeprefix("$.")
+        raise PlotError(f"{path}: {where}: {error.message[:200]}")
     return report
+
+
+def _no_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a number JSON can hold")
 
 
 def plot_report(report: dict, task: str, out: Path) -> Path:

@@ -1,8 +1,10 @@
 """`leo plot`: one session's confidence and top hypotheses per trial, from its report."""
 
+import copy
 import json
 
 import numpy as np
+import pytest
 from PIL import Image
 
 from leo.cli import main
@@ -35,3 +37,56 @@ def test_bad_input_exits_2_and_writes_nothing(tmp_path, capsys) -> None:
     assert main(["plot", str(tmp_path / "none.json"), "--out", str(out)]) == 2
     assert main(["plot", str(report), "--out", str(tmp_path / "o.jpg")]) == 2
     assert not out.exists()
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory) -> dict:
+    path = tmp_path_factory.mktemp("plot") / "r.json"
+    assert main(["teach", "just-do-it", "--quiet", "--report", str(path)]) == 0
+    return json.loads(path.read_text())
+
+
+@pytest.mark.parametrize(("path", "value", "error"), [
+    ("trials", "none", "trials: a report has a list of one or more trials"),
+    ("trials.0.index", "one", "trials[0].index: 'one' is not of type 'integer'"),
+    ("trials.0.task", 5, "trials[0].task: 5 is not of type 'string', 'null'"),
+    ("trials.0.confidence", "high", "trials[0].confidence: 'high' is not of type"),
+    ("trials.0.posterior_share", 7, "trials[0].posterior_share: 7 is greater than"),
+    ("trials.0.top_hypotheses", "x", "trials[0].top_hypotheses: 'x' is not of type 'array'"),
+    ("trials.0.top_hypotheses.0", 3, "trials[0].top_hypotheses[0]: 3 is not of type 'object'"),
+    ("trials.0.top_hypotheses.0.posterior", "0.5", "top_hypotheses[0].posterior: '0.5' is not"),
+    ("trials.0.top_hypotheses.0.hypothesis", {}, "'executable' is a required property"),
+    ("trials.0.top_hypotheses.0.hypothesis.goal", [1, 2], "trials[0].top_hypotheses[0]"
+     ".hypothesis.goal"),
+    ("trials.1", None, "trials[1].task: missing"),
+])
+def test_a_report_with_wrong_types_in_its_trials_exits_2_naming_the_value(
+        tmp_path, capsys, report, path, value, error) -> None:
+    changed = copy.deepcopy(report)
+    *keys, last = [int(key) if key.isdigit() else key for key in path.split(".")]
+    into = changed
+    for key in keys:
+        into = into[key]
+    into[last] = value
+    source = tmp_path / "r.json"
+    source.write_text(json.dumps(changed))
+    out = tmp_path / "o.png"
+    assert main(["plot", str(source), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert error in err and "Traceback" not in err and err.count("\n") == 1
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(("text", "error"), [
+    ('{"trials": ' + "[" * 100_000 + "]" * 100_000 + "}", "nested more than 256 deep"),
+    ('{"trials": [{"index": 1, "task": "x", "confidence": NaN, "top_hypotheses": []}]}',
+     "not JSON: NaN is not a number JSON can hold"),
+    ("", ":1: not JSON: Expecting value"),
+])
+def test_a_report_nested_too_deep_or_not_json_exits_2_in_one_line(tmp_path, capsys, text,
+                                                                     error) -> None:
+    source = tmp_path / "r.json"
+    source.write_text(text)
+    assert main(["plot", str(source), "--out", str(tmp_path / "o.png")]) == 2
+    err = capsys.readouterr().err
+    assert error in err and err.count("\n") == 1
