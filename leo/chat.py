@@ -30,7 +30,7 @@ from leo.interaction.live import LiveSession
 from leo.paths import Output, plan_outputs
 from leo.sim.video import VideoRecorder
 from leo.vocabulary.buttons import ButtonSpec
-from leo.vocabulary.transcript import HypothesisSummary
+from leo.vocabulary.transcript import HypothesisSummary, printable
 
 PROMPT = "teacher> "
 VIDEO = ("front", (640, 480), 30)
@@ -254,7 +254,9 @@ def _hypothesis(described: dict) -> str:
 
 
 def _print(line: str) -> None:
-    print(line, flush=True)
+    """A line for the terminal: what Leo, the teacher and the learned tasks say escaped (a task
+    file's names are someone else's text)."""
+    print(printable(line, keep="\n"), flush=True)
 
 
 def _take_signals() -> None:
@@ -330,7 +332,7 @@ def run(args: argparse.Namespace) -> int:
             stack.callback(video.close)
         live = LiveSession(learner=learner, seed=args.seed, name="leo chat",
                            description="taught live at a terminal", video=video,
-                           pace=None if args.fast else 1.0, log=lambda e: _print(str(e)))
+                           pace=None if args.fast else 1.0, log=lambda e: _print(printable(str(e))))
         chat = Chat(live, tasks, _print)
         chat.start(args.buttons)
         chat.loop(input)

@@ -14,6 +14,7 @@ from leo.errors import UsageError, exit_status
 from leo.scenarios.format import DEFAULT_SCENARIO, builtin_scenarios, load_scenario
 from leo.sim.render import CAMERAS
 from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.transcript import printable
 
 if TYPE_CHECKING:
     from leo.paths import Output
@@ -139,8 +140,9 @@ def _teach(args: argparse.Namespace) -> int:
 
 
 def _say(line: str) -> None:
-    """A transcript line, out at once even through a pipe (a person watches it as it goes)."""
-    print(line, flush=True)
+    """A transcript line, out at once even through a pipe (a person watches it as it goes),
+    with the words of the lesson file escaped for the terminal."""
+    print(printable(line), flush=True)
 
 
 GOAL_MISSED = 3
@@ -356,7 +358,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         status = exit_status(error)
         if status is None:
             raise
-        print(f"leo {args.command}: {error}", file=sys.stderr)
+        print(printable(f"leo {args.command}: {error}"), file=sys.stderr)
         return status
 
 

@@ -15,9 +15,7 @@ from leo.vocabulary.buttons import (
     STATES,
     ButtonSpec,
 )
-
-MAX_TEXT = 500
-"""The longest utterance the session accepts (characters)."""
+from leo.vocabulary.utterance import MAX_TEXT
 
 
 class LiveSessionError(LeoError):

@@ -22,6 +22,7 @@ import mujoco
 from control.dynamics import Dynamics
 from description import LEO_XML
 from learning import TaskLearner
+from learning.question import MAX_QUESTIONS
 from leo.interaction.agent import Agent
 from leo.interaction.checks import (  # noqa: F401  (MAX_TEXT, LiveSessionError: kept here too)
     MAX_TEXT,
@@ -49,12 +50,14 @@ from leo.vocabulary.dialog import (
 )
 from leo.vocabulary.goal import GoalSpec
 from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who
-from leo.vocabulary.utterance import Utterance
+from leo.vocabulary.utterance import MAX_UTTERANCES, Utterance
 
 SETTLE = 0.3
 """Quiet time at the start of every trial, while the new scene settles (s)."""
-MAX_TURNS = 100
-"""The most utterances :meth:`LiveSession.teach` lets one teacher say in one call."""
+MAX_TURNS = MAX_UTTERANCES + MAX_QUESTIONS
+"""The most turns :meth:`LiveSession.teach` lets one teacher take in one call: a trial's
+``say`` list (checked with the file) and an answer to each of Leo's questions; a teacher that
+would go on is stopped."""
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from learning.persistence import MAX_NAME
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import FEEDBACK, Scenario, Trial
 from leo.scenarios.toml import TomlChecker, shown
@@ -20,10 +21,19 @@ from leo.vocabulary.buttons import (
     ButtonSpec,
     parse_button,
 )
-from leo.vocabulary.dialog import TASK_NAME, Answer, ParseError, parse
+from leo.vocabulary.dialog import (
+    TASK_NAME,
+    Answer,
+    BeginTask,
+    CanYou,
+    DoTask,
+    EndTask,
+    ParseError,
+    parse,
+)
 from leo.vocabulary.features import GOAL_FEATURES, LOCATIONS, OBJECT_TYPES
 from leo.vocabulary.goal import GoalSpec
-from leo.vocabulary.utterance import Utterance
+from leo.vocabulary.utterance import MAX_TEXT, MAX_UTTERANCES, Utterance
 
 _TOP_KEYS = ("name", "description", "seed", "goals", "trials", "fault_rate", "speech_failure_rate")
 _TRIAL_KEYS = ("buttons", "say", "answers", "feedback", "faults", "fault_rate",
@@ -77,6 +87,8 @@ class ScenarioChecker(TomlChecker):
             name = task.lower()
             if not TASK_NAME.fullmatch(name):
                 self.fail(path, "a task name is letters, digits and hyphens, like buttons-on")
+            if len(name) > MAX_NAME:
+                self.fail(path, f"a task name has at most {MAX_NAME} characters, not {len(name)}")
             if name in checked:
                 self.fail(path, f"task {name!r} has a goal already (names ignore case)")
             checked[name] = self.goal(goal, path)
@@ -116,6 +128,9 @@ class ScenarioChecker(TomlChecker):
         say = trial["say"]
         if not isinstance(say, list) or not say:
             self.fail((*path, "say"), "expected a list of one or more utterances")
+        if len(say) > MAX_UTTERANCES:
+            self.fail((*path, "say"), f"{len(say)} utterances; a trial says at most "
+                      f"{MAX_UTTERANCES}")
         feedback = trial.get("feedback")
         if feedback is not None and feedback not in FEEDBACK:
             self.fail(
@@ -160,9 +175,7 @@ class ScenarioChecker(TomlChecker):
         if isinstance(item, str):
             item = {"text": item}
         self.keys(item, path, _UTTERANCE_KEYS, required=("text",))
-        text = self.string(item, path, "text", "")
-        if not text.strip():
-            self.fail((*path, "text"), "the words are empty")
+        text = self.words(item, path, "text")
         point = item.get("point")
         if point is not None:
             point = self.whole(point, (*path, "point"), minimum=0)
@@ -172,8 +185,23 @@ class ScenarioChecker(TomlChecker):
                     f"point slot {point} is out of range: the trial has {slots} buttons "
                     f"(slots 0..{slots - 1})",
                 )
-        heard = self.string(item, path, "heard", "") or None
-        return Utterance(text=text, point=point, heard=heard)
+        heard = self.words(item, path, "heard") if item.get("heard", "") != "" else None
+        utterance = Utterance(text=text, point=point, heard=heard)
+        for key, act in (("text", utterance.act), ("heard", _act(heard))):
+            name = _task_named(act)
+            if name is not None and len(name) > MAX_NAME:
+                self.fail((*path, key), f"a task name has at most {MAX_NAME} characters, "
+                          f"not {len(name)}")
+        return utterance
+
+    def words(self, item: dict[str, Any], path: FieldPath, key: str) -> str:
+        """The ``text`` or ``heard`` of an utterance: not empty, at most 500 characters."""
+        words = self.string(item, path, key, "")
+        if not words.strip():
+            self.fail((*path, key), "the words are empty")
+        if len(words) > MAX_TEXT:
+            self.fail((*path, key), f"{len(words)} characters; at most {MAX_TEXT}")
+        return words
 
     def answers(self, answers: Any, path: FieldPath) -> tuple[str, ...]:
         """``answers = ["yes", "no, only the red ones"]``: each an answer the dialog reads."""
@@ -207,3 +235,17 @@ class ScenarioChecker(TomlChecker):
             if press in checked[:number]:
                 self.fail((*path, "fail_presses", number), f"press {press} is listed twice")
         return tuple(checked)
+
+
+def _act(words: str | None) -> object:
+    try:
+        return None if words is None else parse(words)
+    except ParseError:
+        return None
+
+
+def _task_named(act: object) -> str | None:
+    """The task a dialog act names ("Let's learn X", "X is done", "Do X", "Can you X?")."""
+    if isinstance(act, CanYou):
+        act = act.act
+    return act.task if isinstance(act, BeginTask | EndTask | DoTask) else None

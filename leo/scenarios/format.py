@@ -18,11 +18,13 @@ from importlib import resources
 from os import PathLike
 from pathlib import Path
 
+from learning.bounds import read_bounded
+from learning.errors import BoundsError
 from leo.scenarios.checker import ScenarioChecker
 from leo.scenarios.errors import ScenarioError
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import FEEDBACK, Scenario, Trial
-from leo.scenarios.toml import TomlChecker, read_toml
+from leo.scenarios.toml import MAX_BYTES, TomlChecker, read_toml
 from leo.vocabulary.buttons import MAX_BUTTONS, MIN_BUTTONS, STATES, ButtonSpec, parse_button
 from leo.vocabulary.features import GOAL_FEATURES, OBJECT_TYPES
 from leo.vocabulary.goal import GoalSpec
@@ -48,9 +50,11 @@ def load_scenario(name_or_path: str | PathLike[str]) -> Scenario:
         if path.is_dir():
             raise ScenarioError(str(path), "is a folder, not a scenario file")
         try:
-            text = path.read_text(encoding="utf-8")
+            text = read_bounded(path, MAX_BYTES).decode("utf-8")
         except FileNotFoundError:
             raise ScenarioError(str(path), "cannot read the file: no such file") from None
+        except BoundsError as error:
+            raise ScenarioError(str(path), str(error)) from None
         except (OSError, UnicodeDecodeError) as error:
             raise ScenarioError(str(path), f"cannot read the file: {error}") from None
         return parse_scenario(text, str(path))

@@ -14,17 +14,27 @@ import tomllib
 from collections.abc import Iterable
 from typing import Any, NoReturn
 
+from learning.bounds import MAX_DEPTH, parse_bounded
+from learning.errors import BoundsError
 from leo.scenarios.errors import ScenarioError
 from leo.scenarios.locator import FieldPath, TomlLocator
 from leo.vocabulary.buttons import STATES
 
+MAX_BYTES = 2**20
+"""The largest TOML file read (1 MiB: thousands of trials, hours of sim time)."""
+
 
 def read_toml(text: str, file: str, error: type[ScenarioError] = ScenarioError) -> dict[str, Any]:
-    """A TOML document, or ``error`` with the file, line and column of the syntax error."""
+    """A TOML document, or ``error`` with the file, line and column of the syntax error, or
+    with the bound it passed (more than 1 MiB, or nested more than 64 deep)."""
+    if len(text) > MAX_BYTES:
+        raise error(file, f"larger than {MAX_BYTES // 2**20} MiB; is it the right file?")
     try:
-        return tomllib.loads(text)
+        return parse_bounded(tomllib.loads, text, MAX_DEPTH)
     except tomllib.TOMLDecodeError as decode_error:
         raise _syntax_error(file, decode_error, error) from None
+    except BoundsError as bounds:
+        raise error(file, str(bounds)) from None
 
 
 def _syntax_error(

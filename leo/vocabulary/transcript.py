@@ -95,3 +95,13 @@ class Event:
     def __str__(self) -> str:
         shown = f"[{self.text}]" if self.kind is Kind.CUE else self.text
         return f"{self.time:7.2f} s  {self.who:<7}  {shown}"
+
+
+def printable(text: str, keep: str = "") -> str:
+    """``text`` as a terminal may show it: every character that is not printable (an escape
+    sequence's ESC, the bell, a carriage return, a line break unless it is in ``keep``, a
+    bidirectional override) written as a repr writes it (``\\x1b``), as notes quote the words.
+    Words from a lesson file or a client then cannot retitle, clear or rewrite the terminal."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() or c in keep else repr(c)[1:-1] for c in text)

@@ -7,6 +7,11 @@ from functools import cached_property
 
 from leo.vocabulary.dialog import DialogAct, ParseError, parse
 
+MAX_TEXT = 500
+"""The longest utterance (its ``text`` or ``heard``) a session accepts, in characters."""
+MAX_UTTERANCES = 100
+"""The most utterances a trial's ``say`` list may hold."""
+
 
 @dataclass(frozen=True)
 class Utterance:

@@ -1,10 +1,14 @@
 """The `leo` command under deep, oversized and foreign inputs: each is refused in one line with
 exit 2 before anything runs, never with a traceback, and no file is touched."""
 
+import json
+
 import pytest
 from PIL import Image
 
+from leo import chat
 from leo.cli import main
+from leo.vocabulary.transcript import printable
 
 
 def refused(capsys, argv: list[str], error: str) -> None:
@@ -30,3 +34,34 @@ def test_a_tasks_file_nested_too_deep_exits_2(tmp_path, capsys, command):
     tasks.write_text(content)
     refused(capsys, [command, "--tasks", str(tasks)], f"{tasks}: nested more than 64 deep")
     assert tasks.read_text() == content
+
+
+INJECTED = "\x1b]0;pwned\x07\x1b[2J\u202e"
+"""A new terminal title, the bell, a cleared screen and a right-to-left override."""
+
+
+def test_words_of_a_lesson_file_reach_the_terminal_escaped(tmp_path, capsys):
+    lesson = tmp_path / "lesson.toml"
+    text = json.dumps("Blorp" + INJECTED)  # heard as "Look at the red button"
+    lesson.write_text('name = "inject"\n[[trials]]\nbuttons = ["red:OFF", "green:ON"]\n'
+                      f'say = [{{ text = {text}, heard = "Look at the red button" }}]\n',
+                      encoding="utf-8")
+    assert main(["teach", str(lesson)]) == 0
+    out = capsys.readouterr().out
+    assert not any(c in out for c in "\x1b\x07\u202e")
+    assert "teacher  Blorp\\x1b]0;pwned\\x07\\x1b[2J\\u202e" in out
+
+
+def test_leo_chat_escapes_every_line_it_prints_but_keeps_its_line_breaks(capsys):
+    chat._print(f"learned tasks: x{INJECTED}\n(interrupted)")
+    assert capsys.readouterr().out == ("learned tasks: x\\x1b]0;pwned\\x07\\x1b[2J\\u202e\n"
+                                       "(interrupted)\n")
+
+
+@pytest.mark.parametrize(("text", "shown"), [
+    ("Press the red button", "Press the red button"),
+    ("naïve 日本 ✓", "naïve 日本 ✓"),
+    ("a\rb\nc\td\x00", "a\\rb\\nc\\td\\x00"),
+])
+def test_printable_escapes_only_what_a_terminal_acts_on(text, shown):
+    assert printable(text) == shown
