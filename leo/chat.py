@@ -72,8 +72,10 @@ def parse_line(line: str) -> tuple[int | None, str]:
     if match is None:
         return None, line.strip()
     slot, text = match.groups()
-    if not slot.isdigit():
-        raise ChatError(f"@{slot}: point with a button number, e.g. '@1 Press this'")
+    if not (slot.isascii() and slot.isdigit()):  # "²" is a digit to isdigit, not to int
+        raise ChatError(f"@{slot[:20]}: point with a button number, e.g. '@1 Press this'")
+    if len(slot) > 3:  # no scene has a thousand buttons (and int refuses 4,300 digits)
+        raise ChatError(f"@{slot[:20]}…: there is no such button here")
     if not text.strip():
         raise ChatError(f"@{slot}: say something while pointing, e.g. '@{slot} Press this'")
     return int(slot), text.strip()

@@ -37,12 +37,14 @@ from os import PathLike
 from pathlib import Path
 from typing import Any
 
+from learning.bounds import read_bounded
+from learning.errors import BoundsError
 from leo.scenarios.errors import ScenarioError
 from leo.scenarios.format import builtin_names, load_scenario
 from leo.scenarios.generator import FAMILIES, Truth, generate
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import Scenario
-from leo.scenarios.toml import TomlChecker, read_toml
+from leo.scenarios.toml import MAX_BYTES, TomlChecker, read_toml
 from leo.studies.conditions import LEARNERS, TEACHERS, truth_of
 
 _BUILTIN = resources.files("leo.studies").joinpath("builtin")
@@ -173,7 +175,9 @@ def load_study(name_or_path: str | PathLike[str]) -> Study:
     path = Path(name_or_path)
     if path.suffix == ".toml" or path.is_file():
         try:
-            text = path.read_text(encoding="utf-8")
+            text = read_bounded(path, MAX_BYTES).decode("utf-8")
+        except BoundsError as error:
+            raise StudyError(str(path), str(error)) from None
         except (OSError, UnicodeDecodeError) as error:
             raise StudyError(str(path), f"cannot read the file: {error}") from None
         return parse_study(text, str(path), path.parent)

@@ -8,8 +8,8 @@ list: each gets an error on the page and changes nothing. Accepted input becomes
 of one tab never blocks the page or another tab. A :class:`~leo.errors.LeoError` from a turn is
 shown on the page and the session goes on; as is a :class:`~learning.errors.LearningError` (a
 task file that cannot be saved, say); any other exception is a crash of this session only: it
-is shown and logged, and the tab is closed so its slot frees. Closing a tab stops its physics
-at the next step.
+is shown and logged, and the tab is closed so its slot frees (what it learned is saved).
+Closing a tab stops its physics at the next step.
 """
 
 import argparse
@@ -178,8 +178,10 @@ class Tab:
         self._worker.submit(lambda: None).result()
 
     def _finish(self) -> None:
-        """Merge what this session learned into the task file (not after a crash)."""
-        if self.tasks is not None and self.crashed is None:
+        """Merge what this session learned into the task file, after a crash too: the tasks it
+        finished are whole (a lesson left open is not one), and the save refuses a file the next
+        run could not load."""
+        if self.tasks is not None:
             try:
                 self.session.learner.save(self.tasks)
             except (LeoError, LearningError) as error:

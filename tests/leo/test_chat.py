@@ -142,6 +142,8 @@ def test_parse_line(line: str, parsed: tuple) -> None:
     ("@x Press this", "@x: point with a button number"),
     ("@-1 Press this", "@-1: point with a button number"),
     ("@2", "@2: say something while pointing"),
+    ("@² Press this", "@²: point with a button number"),  # a digit to str.isdigit, not to int
+    ("@" + "9" * 5000 + " Press this", "there is no such button here"),  # int: 4300 digits
 ])
 def test_parse_line_refuses_a_bad_pointing(line: str, message: str) -> None:
     with pytest.raises(ChatError, match=message):

@@ -5,6 +5,7 @@ import time
 import pytest
 import viser
 
+from learning import TaskLearner
 from leo.web.server import LeoServer
 
 CYCLES = 300
@@ -64,3 +65,31 @@ def test_a_stop_waits_a_bounded_time_for_a_session_that_does_not_stop(server, co
     assert late == [tab] and time.monotonic() - started < 10.0
     release.append(1)
     assert tab.finished(30.0)
+
+
+def test_a_crash_in_one_session_keeps_what_it_and_the_others_learned(tmp_path, peer_to,
+                                                                      monkeypatch):
+    tasks = tmp_path / "tasks.json"
+    server = LeoServer(port=0, tasks=tasks)
+    try:
+        victim, other = peer_to(server.port), peer_to(server.port)
+        for peer in (victim, other):
+            peer.hears("your turn")
+        tabs = sorted(server.tabs.values(), key=lambda tab: tab.number)
+        for peer, slot, task in ((victim, 0, "look-red"), (other, 1, "look-green")):
+            peer.say(f"Let's learn {task}")
+            peer.say(f"@{slot} Look at this")
+            peer.say(f"{task} is done")
+
+        def crash(*args, **kwargs):
+            raise RuntimeError("simulated fault")
+
+        monkeypatch.setattr(tabs[0].session, "say", crash)
+        victim.type_and_click("Good!")
+        victim.hears("This session crashed (RuntimeError: simulated fault)")
+        other.say("Do look-green")
+        assert tabs[0].finished(30.0) and len(server.tabs) == 1
+    finally:
+        assert server.stop() == []
+    learner = TaskLearner.load(tasks)
+    assert sorted(learner.tasks) == ["look-green", "look-red"]
