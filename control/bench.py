@@ -9,6 +9,7 @@ import math
 import time
 from collections.abc import Callable, Sequence
 
+import mink  # the reference rows call mink itself, not through the IK's stand-in
 import mujoco
 import numpy as np
 
@@ -21,7 +22,6 @@ from control.ik import (
     align,
     body_geoms,
     hand_geoms,
-    mink,
     obstacle_geoms,
     reach,
 )

@@ -36,19 +36,20 @@ class _ImportedOnFirstUse:
 
     It imports with `importlib.import_module`, whose module lock makes a thread that reads while
     another imports wait for the whole module (importlib's `LazyLoader` does not on Python 3.11:
-    a second thread could see mink half-initialised, without `PostureTask`)."""
+    a second thread could see mink half-initialised, without `PostureTask`). The module then
+    takes this stand-in's place in the namespace it was put in, so later reads cost nothing."""
 
-    def __init__(self, name: str) -> None:
+    def __init__(self, name: str, namespace: dict[str, object]) -> None:
         self._name = name
+        self._namespace = namespace
 
     def __getattr__(self, attribute: str) -> object:
-        module = self.__dict__.get("_module")
-        if module is None:  # import_module returns only a wholly imported module: keep it
-            module = self._module = importlib.import_module(self._name)
+        module = importlib.import_module(self._name)
+        self._namespace[self._name] = module
         return getattr(module, attribute)
 
 
-mink = _ImportedOnFirstUse("mink")
+mink = _ImportedOnFirstUse("mink", globals())
 
 SOLVERS = ("daqp", "osqp", "quadprog")
 """QP back ends the IK accepts."""
