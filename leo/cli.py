@@ -116,19 +116,20 @@ def _teach(args: argparse.Namespace) -> int:
             progress = sys.stderr.isatty() and not args.quiet
             video = VideoRecorder(temporary, args.camera, args.size, args.fps, progress=progress)
             stack.callback(video.close)
-        log = (lambda line: None) if args.quiet else (video.print if video else _say)
+        show = video.print if video else _say
+        log = (lambda line: None) if args.quiet else (lambda line: show(printable(line)))
         session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
         try:
             report = session.run()
         except BaseException:  # a crash or Ctrl-C: what was learned so far is still kept
             if tasks is not None and learner.tasks:
-                print(f"leo teach: stopped; learned tasks: {learner.save(tasks.target)}",
-                      file=sys.stderr)
+                print(printable(f"leo teach: stopped; learned tasks: "
+                                f"{learner.save(tasks.target)}"), file=sys.stderr)
             raise
     if "--report" in outputs:
         outputs["--report"].write_json(report)
     if tasks is not None:
-        print(f"learned tasks: {learner.save(tasks.target)}")
+        print(printable(f"learned tasks: {learner.save(tasks.target)}"))  # names from a file
     if not args.quiet:
         print(f"sim {report['sim_time_s']:.1f} s in {report['wall_time_s']:.1f} s wall "
               f"({report['real_time_factor']}x real time)")
@@ -140,9 +141,8 @@ def _teach(args: argparse.Namespace) -> int:
 
 
 def _say(line: str) -> None:
-    """A transcript line, out at once even through a pipe (a person watches it as it goes),
-    with the words of the lesson file escaped for the terminal."""
-    print(printable(line), flush=True)
+    """A transcript line, out at once even through a pipe (a person watches it as it goes)."""
+    print(line, flush=True)
 
 
 GOAL_MISSED = 3

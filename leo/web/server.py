@@ -18,6 +18,7 @@ from pathlib import Path
 import mink  # noqa: F401 (the IK stack imported once here, before any tab's thread needs it)
 import viser
 
+from learning.errors import LearningError
 from leo.errors import LeoError
 from leo.web.tab import Tab
 
@@ -127,7 +128,7 @@ class LeoServer:
         self._started += 1
         try:
             self.tabs[client.client_id] = Tab(client, self._started, self.tasks, self._crashed)
-        except LeoError as error:
+        except (LeoError, LearningError) as error:  # the task file, broken meanwhile, say
             client.gui.add_html(f"<b>This session could not start:</b> {html.escape(str(error))}")
         except Exception:  # a crash while starting one session must not stop the server
             traceback.print_exc()

@@ -34,6 +34,7 @@ from leo.arguments import buttons_list
 from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES
 from leo.interaction.live import MAX_TEXT, LiveSession
+from leo.vocabulary.transcript import printable
 from leo.web.panel import DEFAULT_BUTTONS, Handlers, Panel
 from leo.web.scene import SceneView
 
@@ -185,7 +186,7 @@ class Tab:
             try:
                 self.session.learner.save(self.tasks)
             except (LeoError, LearningError) as error:
-                print(f"leo serve: session {self.number}: tasks not saved: {error}")
+                print(printable(f"leo serve: session {self.number}: tasks not saved: {error}"))
             except Exception:  # one session's failed save must not stop the others' or the stop
                 traceback.print_exc()
                 print(f"leo serve: session {self.number}: tasks not saved")

@@ -93,3 +93,15 @@ def test_a_crash_in_one_session_keeps_what_it_and_the_others_learned(tmp_path, p
         assert server.stop() == []
     learner = TaskLearner.load(tasks)
     assert sorted(learner.tasks) == ["look-green", "look-red"]
+
+
+def test_a_task_file_broken_while_serving_is_shown_in_the_new_tab(tmp_path, peer_to):
+    tasks = tmp_path / "tasks.json"
+    server = LeoServer(port=0, tasks=tasks)
+    try:
+        tasks.write_text("[" * 100_000)  # another program wrote over it
+        peer = peer_to(server.port)
+        peer.hears(f"This session could not start:</b> {tasks}: nested more than 64 deep")
+        assert server.tabs == {}
+    finally:
+        server.stop()
