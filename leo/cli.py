@@ -3,9 +3,10 @@
 import argparse
 import importlib
 import math
+import signal
 import sys
-from collections.abc import Callable, Sequence
-from contextlib import ExitStack
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -120,8 +121,9 @@ def _teach(args: argparse.Namespace) -> int:
         log = (lambda line: None) if args.quiet else (lambda line: show(printable(line)))
         session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
         try:
-            report = session.run()
-        except BaseException:  # a crash or Ctrl-C: what was learned so far is still kept
+            with _signals_interrupt():
+                report = session.run()
+        except BaseException:  # a crash, Ctrl-C, kill: what was learned so far is still kept
             if tasks is not None and learner.tasks:
                 print(printable(f"leo teach: stopped; learned tasks: "
                                 f"{learner.save(tasks.target)}"), file=sys.stderr)
@@ -138,6 +140,26 @@ def _teach(args: argparse.Namespace) -> int:
     if "--report" in outputs:
         print(f"report: {args.report}")
     return _goal_check(report) if args.goal_check else 0
+
+
+@contextmanager
+def _signals_interrupt() -> Iterator[None]:
+    """While a session runs, SIGTERM (``kill``) and SIGHUP (the terminal closed) stop it as
+    Ctrl-C does, so what was learned is saved; the handlers before are put back after."""
+    def interrupt(number: int, frame: object) -> None:
+        for other in STOPS:  # once: a second signal must not cut the saving short
+            signal.signal(other, signal.SIG_IGN)
+        raise KeyboardInterrupt(f"{signal.Signals(number).name} received")
+
+    previous = {number: signal.signal(number, interrupt) for number in STOPS}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
+STOPS = (signal.SIGTERM, signal.SIGHUP)
 
 
 def _say(line: str) -> None:

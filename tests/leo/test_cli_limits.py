@@ -2,10 +2,14 @@
 exit 2 before anything runs, never with a traceback, and no file is touched."""
 
 import json
+import signal
+import subprocess
+import sys
 
 import pytest
 from PIL import Image
 
+from learning import TaskLearner
 from leo import chat
 from leo.cli import main
 from leo.vocabulary.transcript import printable
@@ -65,3 +69,23 @@ def test_leo_chat_escapes_every_line_it_prints_but_keeps_its_line_breaks(capsys)
 ])
 def test_printable_escapes_only_what_a_terminal_acts_on(text, shown):
     assert printable(text) == shown
+
+
+@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGHUP])
+def test_kill_or_a_hang_up_of_leo_teach_saves_what_was_learned(tmp_path, stop):
+    tasks = tmp_path / "tasks.json"
+    process = subprocess.Popen(
+        [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())",
+         "teach", "fig2-buttons-on", "--tasks", str(tasks)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        for line in process.stdout:
+            if "trial 2:" in line:  # trial 1 taught buttons-on
+                break
+        process.send_signal(stop)
+        _, err = process.communicate(timeout=120)
+    finally:
+        process.kill()
+    assert f"KeyboardInterrupt: {stop.name} received" in err
+    assert "leo teach: stopped; learned tasks:" in err
+    assert TaskLearner.load(tasks).task("buttons-on").examples == 1
