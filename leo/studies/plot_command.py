@@ -74,7 +74,9 @@ def run(args: argparse.Namespace) -> int:
     report = read_report(check_input("report", args.report))
     out = plan_outputs({"--out": args.out}, {"report": args.report}, {"--out": ".png"})["--out"]
     task = args.task or next((t["task"] for t in reversed(report["trials"]) if t["task"]), None)
-    if task is None or not any(t["task"] == task for t in report["trials"]):
+    if task is None:
+        raise PlotError(f"{args.report}: no trial names a task; nothing to plot")
+    if not any(t["task"] == task for t in report["trials"]):
         raise PlotError(f"--task {task}: no trial of {args.report} teaches it")
     with out.staged() as temporary:
         plot_report(report, task, temporary)
@@ -163,6 +165,11 @@ def _posterior_map(axes: plt.Axes, trials: list[dict], task: str) -> None:
             if name not in names:
                 names.append(name)
             cells[name, column] = entry["posterior"]
+    axes.set_title(f"Posterior of the top hypotheses of {task} after each trial")
+    if not names:  # Leo never had a hypothesis of it (a "Do X" of a task it was not taught)
+        axes.text(0.5, 0.5, f"no hypotheses of {task}", ha="center", va="center")
+        axes.set_axis_off()
+        return
     grid = [[cells.get((name, column), float("nan")) for column in range(len(trials))]
             for name in names]
     image = axes.imshow(grid, cmap="viridis", vmin=0, vmax=1, aspect="auto")
@@ -171,5 +178,4 @@ def _posterior_map(axes: plt.Axes, trials: list[dict], task: str) -> None:
                   color="white" if p < 0.6 else "black", fontsize=8)
     axes.set_xticks(range(len(trials)), [f"trial {t['index']}" for t in trials])
     axes.set_yticks(range(len(names)), [name[:60] for name in names], fontsize=7)
-    axes.set_title(f"Posterior of the top hypotheses of {task} after each trial")
     plt.colorbar(image, ax=axes, fraction=0.04, label="posterior")

@@ -90,3 +90,15 @@ def test_a_report_nested_too_deep_or_not_json_exits_2_in_one_line(tmp_path, caps
     assert main(["plot", str(source), "--out", str(tmp_path / "o.png")]) == 2
     err = capsys.readouterr().err
     assert error in err and err.count("\n") == 1
+
+
+def test_a_task_without_hypotheses_is_plotted_and_a_report_without_tasks_refused(
+        tmp_path, capsys) -> None:
+    source, out = tmp_path / "r.json", tmp_path / "o.png"
+    trial = {"index": 1, "task": "x", "confidence": None, "top_hypotheses": []}
+    source.write_text(json.dumps({"trials": [trial]}))
+    assert main(["plot", str(source), "--out", str(out)]) == 0
+    assert Image.open(out).size == (1430, 550)
+    source.write_text(json.dumps({"trials": [{**trial, "task": None}]}))
+    assert main(["plot", str(source), "--out", str(tmp_path / "p.png")]) == 2
+    assert capsys.readouterr().err.endswith(f"{source}: no trial names a task; nothing to plot\n")
