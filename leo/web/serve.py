@@ -83,6 +83,7 @@ class StopSignals:
     def __enter__(self) -> "StopSignals":
         for number in STOP_SIGNALS:
             self._previous[number] = signal.signal(number, self._handle)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, set(STOP_SIGNALS))  # a parent may block them
         return self
 
     def __exit__(self, *exc: object) -> None:

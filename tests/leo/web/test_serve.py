@@ -96,15 +96,23 @@ def test_two_tabs_saving_into_one_task_file_keep_both_tasks(tmp_path, peer_to):
     assert all(learner.task(name).examples == 1 for name in learner.tasks)
 
 
-@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGHUP, signal.SIGINT])
-def test_a_signal_stops_it_saving_what_the_open_tabs_learned(tmp_path, peer_to, stop):
+def ignore_ctrl_c() -> None:
+    """What a parent may leave a child with (a shell's background job, some test runners)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+
+
+@pytest.mark.parametrize(("stop", "parent"), [
+    (signal.SIGTERM, None), (signal.SIGHUP, None), (signal.SIGINT, None),
+    (signal.SIGINT, ignore_ctrl_c)])
+def test_a_signal_stops_it_saving_what_the_open_tabs_learned(tmp_path, peer_to, stop, parent):
     """A fresh process: three tabs connect at once (each session gets the IK stack whole), one
     teaches look-red, then SIGTERM, SIGHUP or Ctrl-C stops the server and its task is saved."""
     tasks = tmp_path / "tasks.json"
     process = subprocess.Popen(
         [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())",
          "serve", "--port", "0", "--tasks", str(tasks)],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=parent)
     try:
         port = next(int(found.group(1)) for line in process.stdout
                     if (found := re.match(r"leo serve: http://127.0.0.1:(\d+)/", line)))
