@@ -56,6 +56,8 @@ class LeoServer:
         self._gone: set[int] = set()
         """Tabs whose disconnect was handled before their connect."""
         self._stopped = False
+        self._closing: list[Tab] = []
+        """Tabs closed while serving whose session may still be stopping (a stop waits for them)."""
         self._lock = threading.Lock()
         self._started = 0
         self.viser = viser.ViserServer(host=host, port=port, label="Leo", verbose=False)
@@ -76,8 +78,10 @@ class LeoServer:
             tabs = list(self.tabs.values())
             self.tabs.clear()
             self.waiting.clear()
+            closing, self._closing = self._closing, []
         for tab in tabs:
             tab.close()
+        tabs += closing
         deadline = time.monotonic() + timeout
         late = [tab for tab in tabs if not tab.finished(max(0.0, deadline - time.monotonic()))]
         self.viser.stop()
@@ -104,7 +108,7 @@ class LeoServer:
             self.waiting.pop(client.client_id, None)
             tab = self.tabs.pop(client.client_id, None)
             if tab is not None:
-                tab.close()
+                self._close(tab)
             self._admit()
 
     def _crashed(self, tab: Tab) -> None:
@@ -112,8 +116,13 @@ class LeoServer:
         with self._lock:
             if self.tabs.get(tab.client.client_id) is tab:
                 del self.tabs[tab.client.client_id]
-                tab.close()
+                self._close(tab)
                 self._admit()
+
+    def _close(self, tab: Tab) -> None:
+        """Close a tab and keep it until its session stopped (the lock is held)."""
+        tab.close()
+        self._closing = [t for t in self._closing if not t.finished(0.0)] + [tab]
 
     def _admit(self) -> None:
         """Give free slots to the tabs waiting longest (the lock is held)."""

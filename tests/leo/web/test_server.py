@@ -54,12 +54,17 @@ def test_a_disconnect_handled_before_its_connect_opens_no_session(server, count)
     assert not server._present and not server._gone
 
 
-def test_a_stop_waits_a_bounded_time_for_a_session_that_does_not_stop(server, connect):
+@pytest.mark.parametrize("closed_first", [False, True])
+def test_a_stop_waits_a_bounded_time_for_a_session_that_does_not_stop(server, connect,
+                                                                      closed_first):
     peer = connect()
     peer.hears("your turn")
     (tab,) = server.tabs.values()
     release = []
     tab._worker.submit(lambda: [time.sleep(0.05) for _ in iter(lambda: release, [1])])
+    if closed_first:  # the tab went away, its session is still busy
+        peer.close()
+        settled(server)
     started = time.monotonic()
     late = server.stop(timeout=1.0)
     assert late == [tab] and time.monotonic() - started < 10.0
