@@ -211,6 +211,8 @@ class ScenarioChecker(TomlChecker):
         for number, answer in enumerate(answers):
             if not isinstance(answer, str):
                 self.fail((*path, number), f"expected a string, got {shown(answer)}")
+            if len(answer) > MAX_TEXT:  # said as an utterance: the session's limit
+                self.fail((*path, number), f"{len(answer)} characters; at most {MAX_TEXT}")
             try:
                 act = parse(answer)
             except ParseError as error:

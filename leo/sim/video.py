@@ -103,7 +103,7 @@ def load_font(size: int) -> Font:
 
 class Typesetter:
     """Makes text fit a font and a width: unknown glyphs become ``MISSING``, long text is cut
-    with an ellipsis. Every loop ends: each pass removes a character."""
+    with an ellipsis. Every loop ends: each pass halves what is left to try."""
 
     def __init__(self, font: Font) -> None:
         self.font = font
@@ -115,13 +115,23 @@ class Typesetter:
         return "".join(c if self._has(c) else MISSING for c in text)
 
     def fit(self, text: str, room: float) -> str:
-        """The printable text, cut to ``room`` pixels with a trailing "…" ("" if nothing fits)."""
-        text = self.printable(text)
-        if self.font.getlength(text) <= room:
+        """The printable text, cut to ``room`` pixels with a trailing "…" ("" if nothing fits).
+
+        A glyph is at least a pixel wide, so only the first ``room`` characters can fit; the
+        longest prefix that fits is found by bisection (its width grows with its length), in
+        a few measures however long the text (a lesson's description may be a megabyte)."""
+        whole = len(text) <= room
+        text = self.printable(text[: max(int(room) + 1, 0)])
+        if whole and self.font.getlength(text) <= room:
             return text
-        while text and self.font.getlength(text + "…") > room:
-            text = text[:-1]
-        return text + "…" if text else ""
+        low, high = 0, len(text)  # text[:low] + "…" fits; text[:high + 1] + "…" does not
+        while low < high:
+            middle = (low + high + 1) // 2
+            if self.font.getlength(text[:middle] + "…") <= room:
+                low = middle
+            else:
+                high = middle - 1
+        return text[:low] + "…" if low else ""
 
     def _has(self, char: str) -> bool:
         if char not in self._known:

@@ -51,6 +51,8 @@ LONG = "x" * 250
      "a task name has at most 200 characters, not 250"),
     (", ".join(['"Press the red button"'] * 99), "", "", 9, "trials[0].say",
      "101 utterances; a trial says at most 100"),
+    ('"Press the red button"', '"red-on is done",\n]\n', '"red-on is done",\n]\nanswers = '
+     '["yes' + " " * 500 + '"]\n', 14, "trials[0].answers[0]", "503 characters; at most 500"),
 ])
 def test_a_limit_of_the_run_is_refused_with_the_file(tmp_path, say, old, new, line, field,
                                                       reason):

@@ -140,6 +140,29 @@ def test_fitting_text_ends_at_any_width(room: float) -> None:
     assert fitted == "" or fitted.endswith("…")
 
 
+class Measured:
+    """A font that counts its measures, and fails past a budget (a fit that measures the text
+    once per character it cuts would take hours on a megabyte)."""
+
+    def __init__(self, font, budget: int = 100) -> None:
+        self.font, self.budget, self.measures = font, budget, 0
+
+    def getlength(self, text: str) -> float:
+        self.measures += 1
+        assert self.measures <= self.budget, "measured the text once per character"
+        return self.font.getlength(text)
+
+    def getmask(self, text: str):
+        return self.font.getmask(text)
+
+
+def test_a_megabyte_of_text_is_fitted_in_a_few_measures() -> None:
+    font = Measured(load_font(14))
+    fitted = Typesetter(font).fit("a lesson's description " * 50_000, 620)
+    assert fitted.endswith("…") and 600 < font.font.getlength(fitted) <= 620
+    assert font.measures <= 12
+
+
 def test_characters_the_font_lacks_are_shown_as_a_substitute() -> None:
     text = "café über 😀 漢字"
     for typesetter in (Typesetter(load_font(14)), Typesetter(ImageFont.load_default(size=14))):
