@@ -10,6 +10,7 @@ after that is left unsaved (and named), and the process exits all the same.
 """
 
 import argparse
+import contextlib
 import errno
 import ipaddress
 import os
@@ -98,6 +99,13 @@ class StopSignals:
 
     def _handle(self, number: int, frame: object) -> None:
         self.received.append(number)
+        if number == signal.SIGHUP:  # the terminal is gone: what is still printed goes nowhere
+            nowhere = os.open(os.devnull, os.O_WRONLY)
+            for stream in (sys.stdout, sys.stderr):
+                with contextlib.suppress(OSError, ValueError):
+                    stream.flush()
+                os.dup2(nowhere, stream.fileno())
+            os.close(nowhere)
 
 
 def is_loopback(host: str) -> bool:

@@ -3,6 +3,7 @@ the loopback, Ctrl-C stops it cleanly; and the task file it shares between tabs.
 
 import json
 import os
+import pty
 import re
 import signal
 import socket
@@ -129,4 +130,30 @@ def test_a_signal_stops_it_saving_what_the_open_tabs_learned(tmp_path, peer_to, 
     assert process.returncode == 0, err
     assert "leo serve: stopping" in out and "crashed" not in out + err
     assert not any(peer.said("crashed") for peer in peers)
+    assert TaskLearner.load(tasks).task("look-red").examples == 1
+
+
+def test_a_closed_terminal_stops_it_saving_what_the_open_tab_learned(tmp_path, peer_to):
+    """The terminal goes away (its writes fail from then on) and SIGHUP comes: the server
+    still stops and saves, printing nothing more."""
+    tasks = tmp_path / "tasks.json"
+    leader, terminal = pty.openpty()
+    process = subprocess.Popen(
+        [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())",
+         "serve", "--port", "0", "--tasks", str(tasks)],
+        stdin=subprocess.DEVNULL, stdout=terminal, stderr=terminal)
+    os.close(terminal)
+    try:
+        shown = b""
+        while (found := re.search(rb"leo serve: http://127.0.0.1:(\d+)/", shown)) is None:
+            shown += os.read(leader, 1024)
+        peer = peer_to(int(found.group(1)))
+        peer.hears("your turn")
+        for line in ("Let's learn look-red", "@0 Look at this", "look-red is done"):
+            peer.say(line)
+        os.close(leader)  # the terminal is gone
+        process.send_signal(signal.SIGHUP)
+        assert process.wait(timeout=60) == 0
+    finally:
+        process.kill()
     assert TaskLearner.load(tasks).task("look-red").examples == 1
