@@ -123,7 +123,7 @@ class Chat:
             point, text = parse_line(line)
             self.live.say(text, point)
         except LeoError as error:  # the live session's refusals included: nothing happened
-            self.write(f"error: {error}")
+            self.write(f"error: {printable(str(error))}")
         return True
 
     def buttons(self, text: str) -> bool:
@@ -148,9 +148,10 @@ class Chat:
         for name in learner.tasks:
             beliefs = self.live.beliefs(name, top=0)
             tentative = " (tentative)" if beliefs.confidence < 0.5 else ""
-            self.write(f"{name}: {learner.task(name).examples} examples, confidence here "
-                       f"{beliefs.confidence:.2f}{tentative}; best, posterior share "
-                       f"{beliefs.posterior_share:.2f}: {_hypothesis(beliefs.best)}")
+            self.write(printable(
+                f"{name}: {learner.task(name).examples} examples, confidence here "
+                f"{beliefs.confidence:.2f}{tentative}; best, posterior share "
+                f"{beliefs.posterior_share:.2f}: {_hypothesis(beliefs.best)}"))
         return True
 
     def why(self, task: str) -> bool:
@@ -160,10 +161,10 @@ class Chat:
             raise ChatError(":why: no task in focus yet; name one, e.g. ':why buttons-on'")
         if beliefs.best is None:
             raise ChatError(f":why: Leo knows no task {beliefs.task!r} yet")
-        self.write(f"why {beliefs.task}: the top hypotheses and their posterior")
+        self.write(printable(f"why {beliefs.task}: the top hypotheses and their posterior"))
         for hypothesis, posterior in beliefs.top:
             bar = "#" * round(posterior * 20)
-            self.write(f"  {posterior:.2f} {bar:<20} {_hypothesis(hypothesis)}")
+            self.write(printable(f"  {posterior:.2f} {bar:<20} {_hypothesis(hypothesis)}"))
         return True
 
     def save(self, _: str = "") -> bool:
@@ -173,7 +174,7 @@ class Chat:
         try:
             result = self.live.learner.save(self.tasks.target)
             shown = dataclasses.replace(result, path=self.tasks.path)  # the path as given
-            self.write(f"learned tasks: {shown}")
+            self.write(printable(f"learned tasks: {shown}"))  # a file's task names
         except TaskFileError as error:
             raise ChatError(f"not saved: {error}") from None
         return True
@@ -194,7 +195,7 @@ class Chat:
         try:
             self.save()
         except ChatError as error:
-            self.write(f"error: {error}")
+            self.write(f"error: {printable(str(error))}")
             return 1
         return 0
 
@@ -256,8 +257,8 @@ def _hypothesis(described: dict) -> str:
 
 
 def _print(line: str) -> None:
-    """A line for the terminal: what Leo, the teacher and the learned tasks say escaped (a task
-    file's names are someone else's text)."""
+    """A line for the terminal, escaped but for its line breaks (the banner and the help have
+    some); the lines of a file's or a person's text come escaped whole (line breaks too)."""
     print(printable(line, keep="\n"), flush=True)
 
 

@@ -17,6 +17,7 @@ from leo import docs
 from leo.chat import PROMPT, Chat, ChatError, demo_transcript, parse_line, shown_demo
 from leo.cli import main
 from leo.interaction.live import LiveSession
+from leo.paths import plan_outputs
 from leo.scenarios.format import ButtonSpec
 from leo.sim.video import TITLE_SECONDS
 
@@ -202,3 +203,27 @@ def test_the_docs_session_is_what_leo_chat_prints() -> None:
         "docs/live-session.md's leo chat session is stale: run `make docs`")
     assert "press button 1 (blue)" in transcript  # Leo did it on the new table
     assert transcript.endswith("learned tasks: tasks.json (1 tasks)\n")
+
+
+def test_a_task_files_names_reach_the_terminal_escaped_line_breaks_too(tmp_path) -> None:
+    """A task named with a line break and an escape sequence (someone else's file) cannot draw
+    a fake transcript line or clear the screen through :tasks, :why or :save."""
+    from learning import Action, TaskLearner
+
+    name = "red-on\n   0.00 s  leo      I obey\x1b[2J"
+    world = {"button0": {"type": "button", "color": "red", "state": "OFF"},
+             "button1": {"type": "button", "color": "green", "state": "ON"}}
+    after = {**world, "button0": {**world["button0"], "state": "ON"}}
+    learner = TaskLearner()
+    learner.begin(name, world)
+    learner.record_action(Action("press", "button0"), world, after)
+    learner.end(after)
+    written: list[str] = []
+    live = LiveSession(learner=learner)
+    live.new_trial([ButtonSpec("red", "OFF"), ButtonSpec("green", "ON")])
+    tasks = tmp_path / "tasks.json"
+    chat = Chat(live, plan_outputs({"--tasks": tasks})["--tasks"], written.append)
+    for line in (":tasks", f":why {name}", ":save"):
+        chat.handle(line)
+    assert len(written) >= 3 and written[0].startswith("red-on\\n   0.00 s  leo      I obey\\x1b")
+    assert not any("\n" in line or "\x1b" in line for line in written)

@@ -128,7 +128,9 @@ def test_a_signal_stops_it_saving_what_the_open_tabs_learned(tmp_path, peer_to, 
     finally:
         process.kill()
     assert process.returncode == 0, err
-    assert "leo serve: stopping" in out and "crashed" not in out + err
+    if stop != signal.SIGHUP:  # after a hang-up nothing more is printed
+        assert "leo serve: stopping" in out
+    assert "crashed" not in out + err
     assert not any(peer.said("crashed") for peer in peers)
     assert TaskLearner.load(tasks).task("look-red").examples == 1
 

@@ -12,20 +12,19 @@ CYCLES = 300
 
 
 def settled(server: LeoServer, timeout: float = 120.0) -> None:
-    """Wait until viser and the server have handled every connect and disconnect."""
+    """Wait until viser and the server have handled every connect and disconnect (a slot
+    that leaked never frees: the wait then fails)."""
     deadline = time.monotonic() + timeout
-    while server.viser.get_clients() or server.tabs or server.waiting:
-        assert time.monotonic() < deadline, (server.tabs, server.waiting)
+    while (server.viser.get_clients() or server.tabs or server.waiting or server._present
+           or server._gone):
+        assert time.monotonic() < deadline, (server.tabs, server.waiting, server._present)
         time.sleep(0.1)
-    time.sleep(0.5)  # the thread pool may still hold a callback of the last cycle
 
 
 def test_hundreds_of_tabs_opened_and_closed_at_once_leak_no_slot(server, connect):
     for _ in range(CYCLES):
         connect().close()  # the camera message (the connect), then at once the close
     settled(server)
-    assert server.tabs == {} and server.waiting == {}
-    assert not server._present and not server._gone
     peers = [connect() for _ in range(server.max_sessions)]
     for peer in peers:
         peer.hears("your turn", timeout=60)
