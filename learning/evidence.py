@@ -25,17 +25,20 @@ from learning.goal import GoalBelief
 from learning.hypothesis import Hypothesis
 from learning.literal import literal
 from learning.space import (
+    DONE,
     NOWHERE,
     Answer,
     Atom,
     Behaviour,
     GeneralEvidence,
+    Still,
     general_atoms,
     literal_atom,
+    literal_behaviour,
     literal_specificity,
     specificity,
 )
-from learning.world import World, features
+from learning.world import World, changes, features
 
 REAL_MASS = 0.1
 """The posterior share a behaviour needs to count as a real alternative (to act on, or to ask
@@ -95,14 +98,13 @@ class EvidenceTask:
         self.history.append(example)
         self._forget_sums()
 
-    def add_answer(self, answer: Answer, asked: tuple) -> None:
-        """The teacher's answer to the question ``asked`` (its key), as evidence."""
+    def add_answer(self, answer: Answer) -> None:
+        """What the teacher said (an answer) or undid (a correction), as evidence."""
         self.answers.append(answer)
-        self.note_asked(asked)
         self._forget_sums()
 
     def note_asked(self, asked: tuple) -> None:
-        """Remember a question, answered or not, so it is not asked again."""
+        """Remember an answered question (its key), so it is never asked again."""
         if asked not in self.asked:
             self.asked.append(asked)
 
@@ -122,14 +124,15 @@ class EvidenceTask:
         key = None if world is None else _frozen(world)
         if key in self._cache:
             return self._cache[key]
-        general, literals, fallback, base, largest = self._prepared()
+        general, literals, fallback, base, largest, still = self._prepared()
         n = self.examples
         atoms = []
         for action in sorted({e.action for e in general}):
-            atoms += general_atoms(action, general, self.answers, n, base, largest, world)
+            atoms += general_atoms(action, general, self.answers, n, base, largest, world,
+                                   still=still)
         for hypothesis in fallback:
-            atoms.append(literal_atom(hypothesis, literals[hypothesis], self.answers, n, base,
-                                      largest, world))
+            atoms.append(literal_atom(hypothesis, _literal_coverage(hypothesis, literals, still),
+                                      self.answers, n, base, largest, world))
         if len(self._cache) >= _CACHED:
             self._cache.clear()
         self._cache[key] = atoms
@@ -137,8 +140,9 @@ class EvidenceTask:
 
     def _prepared(self) -> tuple:
         """What the examples say, whatever the world: the generalizable examples (identical
-        ones counted once), the literal hypotheses, and the prior's base and largest
-        specificity. Kept until the evidence changes."""
+        ones counted once), the literal hypotheses, the prior's base and largest specificity,
+        and the examples in which nothing was done (:class:`Still`). Kept until the evidence
+        changes."""
         if self._evidence is not None:
             return self._evidence
         if not self.history:
@@ -152,6 +156,7 @@ class EvidenceTask:
         general: list[GeneralEvidence] = []
         literals: Counter[Hypothesis] = Counter()
         fallback: list[Hypothesis] = []
+        still: list[Still] = []
         for key, count in groups.items():
             example = first[key]
             own = literal(example)
@@ -159,6 +164,9 @@ class EvidenceTask:
             expansion = expand(example)
             if expansion.cgb is None:
                 fallback.append(own)
+                if not example.steps and not changes(example.start, example.end):
+                    end = tuple(features(b) for b in example.end.values())
+                    still.append(Still(end, own, count))
                 continue
             end = tuple(features(b) for b in example.end.values())
             evidence = GeneralEvidence(expansion.action, expansion.cgb.criteria,
@@ -171,7 +179,8 @@ class EvidenceTask:
             [specificity(e.criteria | e.expectation) for e in general]
             + [literal_specificity(h) for h in fallback]
         ) or 1.0
-        self._evidence = (general, literals, fallback, 1.0 + 1.0 / self.examples, largest)
+        self._evidence = (general, literals, fallback, 1.0 + 1.0 / self.examples, largest,
+                          tuple(still))
         return self._evidence
 
     def best(self) -> tuple[Hypothesis, float]:
@@ -184,16 +193,17 @@ class EvidenceTask:
         """The posterior share of each atom's most specific member, features of different
         names kept apart (so that "red" and "left" are listed apart even where every red object
         was on the left) when there are few enough features to list them."""
-        general, literals, fallback, base, largest = self._prepared()
+        general, literals, fallback, base, largest, still = self._prepared()
         names = frozenset(f[0] for e in general for f in e.criteria)
         atoms = []
         if sum(len(e.criteria) + len(e.expectation) for e in general) <= _LISTED:
             for action in sorted({e.action for e in general}):
                 atoms += general_atoms(action, general, self.answers, self.examples, base,
-                                       largest, None, names)
+                                       largest, None, names, still)
             for hypothesis in fallback:
-                atoms.append(literal_atom(hypothesis, literals[hypothesis], self.answers,
-                                          self.examples, base, largest, None))
+                atoms.append(literal_atom(hypothesis,
+                                          _literal_coverage(hypothesis, literals, still),
+                                          self.answers, self.examples, base, largest, None))
         else:
             atoms = self.atoms()
         total = sum(a.mass for a in atoms)
@@ -243,6 +253,16 @@ class EvidenceTask:
             "hypotheses": sum(a.members for a in atoms),
             "contradiction": self.contradiction,
         }
+
+
+def _literal_coverage(hypothesis: Hypothesis, literals: Counter, still: tuple[Still, ...]) -> int:
+    """The examples a literal hypothesis explains: its own, and each example in which nothing
+    was done where its goal already held."""
+    return literals[hypothesis] + sum(
+        s.count for s in still
+        if s.literal != hypothesis
+        and literal_behaviour(hypothesis, {str(i): dict(f) for i, f in enumerate(s.end)}) == DONE
+    )
 
 
 def _survives(evidence: GeneralEvidence) -> bool:

@@ -157,6 +157,8 @@ class Execution:
         self.actions: list[Action] = []
         self.gave_up: list[GiveUp] = []
         self.steps: list[PrimitiveStep | SubtaskStep] = []
+        self.targets: list[str | None] = []
+        """The object id each of :attr:`steps` was done on (None: a sub-task)."""
         self.done = False
         self._resolve_task = resolve_task
         self._stack: list[_Frame] = [_TaskFrame(0, task, hypothesis, (task,))]
@@ -184,6 +186,7 @@ class Execution:
                 self._stack.pop()
                 if isinstance(frame, _TaskFrame) and frame.depth == 1:
                     self.steps.append(SubtaskStep(frame.name))
+                    self.targets.append(None)
             elif isinstance(result, list):
                 self._stack.extend(reversed(result))
             else:
@@ -200,6 +203,7 @@ class Execution:
             action, before, top_level = self._pending
             if top_level:
                 self.steps.append(primitive_step(action, before, self.world))
+                self.targets.append(action.target)
             self._pending = None
 
     def example(self) -> Example:

@@ -10,8 +10,8 @@ lesson for the teacher to complete (refinement), closed again by "Good!".
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Mapping
-from dataclasses import dataclass
+from collections.abc import Collection, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 
@@ -31,8 +31,9 @@ from learning.question import (
     propose,
     resolve_contradiction,
 )
+from learning.space import LabelEvidence
 from learning.task import Task
-from learning.world import World, snapshot
+from learning.world import World, features, snapshot
 
 MAX_NESTING = 64
 """How deep lessons may nest ("Let's learn X" inside the lesson of Y, ...), and how deep a
@@ -41,13 +42,18 @@ summary lists sub-tasks within sub-tasks."""
 
 @dataclass
 class _Lesson:
-    """A task being taught (or refined): where it started, what was done, the latest world."""
+    """A task being taught (or refined): where it started, what was done (and on which object
+    id), the latest world; for a refinement, how many of the steps were Leo's own attempt and
+    the world that attempt left."""
 
     name: str
     start: World
     steps: list[PrimitiveStep | SubtaskStep]
     world: World
     refinement: bool = False
+    targets: list[str | None] = field(default_factory=list)
+    attempted: int = 0
+    attempt_end: World | None = None
 
 
 MODES = ("default", "paper")
@@ -134,6 +140,7 @@ class TaskLearner:
         """An action the teacher led the robot through, with the worlds before and after it."""
         lesson = self._open_lesson(f"record {action.name}")
         lesson.steps.append(primitive_step(action, before, after))
+        lesson.targets.append(action.target)
         lesson.world = snapshot(after)
 
     def record_subtask(self, name: str) -> None:
@@ -143,6 +150,7 @@ class TaskLearner:
         if any(open_lesson.name == name for open_lesson in self._lessons):
             raise TeachingError(f"{name!r} is being taught; it cannot be its own sub-task")
         lesson.steps.append(SubtaskStep(name))
+        lesson.targets.append(None)
         self._attempt = None
 
     def end(self, world: World, name: str | None = None) -> dict:
@@ -151,11 +159,21 @@ class TaskLearner:
         if name is not None and name != lesson.name:
             raise TeachingError(f"{name!r} is done, but the task being taught is {lesson.name!r}")
         self._lessons.pop()
-        example = Example(lesson.start, snapshot(world), tuple(lesson.steps))
-        summary = self._learn(lesson.name, example)
+        end = snapshot(world)
+        steps, undone = lesson.steps, []
+        if lesson.refinement and self.mode == "default":
+            steps, undone = _corrected(lesson, end)
+        summary = self._learn(lesson.name, Example(lesson.start, end, tuple(steps)))
+        task = self._tasks[lesson.name]
+        for action, target in undone:
+            if isinstance(task, EvidenceTask):
+                task.add_answer(_undone(action, target, lesson.start))
+        if undone:
+            summary = self.summary(lesson.name)
         if self._lessons:
             self._lessons[-1].steps.append(SubtaskStep(lesson.name))
-            self._lessons[-1].world = example.end
+            self._lessons[-1].targets.append(None)
+            self._lessons[-1].world = end
         return summary
 
     # -- knowledge ------------------------------------------------------------------------
@@ -233,32 +251,33 @@ class TaskLearner:
 
     # -- questions (default mode) ---------------------------------------------------------
 
-    def question(self, name: str, world: World, asked: int = 0) -> Question | None:
-        """The question to ask about task ``name`` before acting in ``world`` (``asked``: how
-        many were asked in this trial already), or None: when the hypotheses that carry real
-        mass agree here, in paper mode, or past the cap."""
+    def question(
+        self, name: str, world: World, asked: Sequence[Question] = ()
+    ) -> Question | None:
+        """The question to ask about task ``name`` before acting in ``world`` (``asked``: the
+        questions asked in this trial already, answered or not), or None: when the hypotheses
+        that carry real mass agree here, in paper mode, past the cap, or when the question
+        was answered before (in any trial) or asked in this one."""
         if self.mode == "paper" or not self.knows(name):
             return None
-        return propose(self._tasks[name], world, asked)
+        return propose(self._tasks[name], world, [q.key for q in asked])
 
     def answer(self, question: Question, reply: Reply | None) -> dict:
         """The teacher's reply to a question (None: no answer came), taken as evidence and
-        kept with the task; returns the task's summary."""
+        kept with the task, with the question (it is never asked again); returns the task's
+        summary. "Only the red ones" is evidence about the colour, whatever the question."""
         task = self.task(question.task)
         if not isinstance(task, EvidenceTask):
             raise TeachingError("the paper learner asks no questions")
         if reply is None:
-            task.note_asked(question.key)
-        elif question.kind == CONTRADICTION_QUERY:
-            task.note_asked(question.key)
+            return self.summary(question.task)
+        if question.kind == CONTRADICTION_QUERY and reply.only is None:
             if reply.agree is not None:
                 task.forget(resolve_contradiction(task, latest_holds=reply.agree))
         else:
-            found = evidence(question, reply)
-            if not found:
-                task.note_asked(question.key)
-            for item in found:
-                task.add_answer(item, question.key)
+            for item in evidence(question, reply):
+                task.add_answer(item)
+        task.note_asked(question.key)
         return self.summary(question.task)
 
     def good(self, world: World | None = None) -> dict | None:
@@ -285,9 +304,10 @@ class TaskLearner:
         attempt, self._attempt = self._attempt, None
         if world is not None:
             attempt.observe(world)
-        self._lessons.append(
-            _Lesson(attempt.task, attempt.start, list(attempt.steps), attempt.world, True)
-        )
+        self._lessons.append(_Lesson(
+            attempt.task, attempt.start, list(attempt.steps), attempt.world, True,
+            list(attempt.targets), len(attempt.steps), attempt.world,
+        ))
 
     def end_refinement(self, world: World | None = None) -> dict:
         """Close a refinement: the whole attempt, start to ``world`` (default: the latest world
@@ -360,6 +380,43 @@ class TaskLearner:
         else:
             self._tasks.setdefault(name, EvidenceTask(name)).add_example(example)
         return self.summary(name)
+
+
+def _corrected(lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
+    """A refinement's steps without the ones the teacher undid, and what was undone.
+
+    An object Leo changed in its attempt that the teacher led back to how it was at the start
+    ("Not quite", then "Press this" on the button Leo should have left alone) was undone: Leo's
+    step on it and the teacher's step that undid it both leave the example, which keeps only
+    what the task is (an attempt that did nothing right ends as an example in which nothing
+    was done), and the pair (action, object id) is returned to count against every hypothesis
+    that would do it again in that world."""
+    steps, targets = list(lesson.steps), list(lesson.targets)
+    changed_by_leo = lesson.attempt_end or lesson.start
+    attempted = lesson.attempted
+    undone: list[tuple[str, str]] = []
+    for index in reversed(range(attempted)):
+        target = targets[index]
+        if target is None or target not in end or target not in lesson.start:
+            continue
+        started, left = features(lesson.start[target]), features(changed_by_leo[target])
+        if started == left or features(end[target]) != started:
+            continue
+        led = next((i for i in range(attempted, len(steps))
+                    if targets[i] == target and steps[i].action == steps[index].action), None)
+        if led is None:
+            continue
+        undone.append((steps[index].action, target))
+        for i in (led, index):
+            del steps[i], targets[i]
+        attempted -= 1
+    return steps, list(dict.fromkeys(undone))
+
+
+def _undone(action: str, target: str, world: World) -> LabelEvidence:
+    """What undoing Leo's ``action`` on ``target`` says: in ``world`` it is not one to act on."""
+    frozen = tuple((i, features(b)) for i, b in world.items())
+    return LabelEvidence(action, features(world[target]), frozen, target, pending=False)
 
 
 def _copy(task: Task | EvidenceTask) -> Task | EvidenceTask:

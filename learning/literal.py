@@ -42,8 +42,17 @@ def distinguishing(target: Features, world: World, varying: frozenset[str]) -> F
 
 
 def varying_features(example: Example) -> frozenset[str]:
-    """The names of the features any object changed during the example (e.g. ``state``)."""
-    return frozenset(name for c in changes(example.start, example.end) for name, _ in c.changed)
+    """The names of the features any object changed during the example (e.g. ``state``), over
+    the whole example or in any one step (a press undone later changed ``state`` too)."""
+    overall = {name for c in changes(example.start, example.end) for name, _ in c.changed}
+    stepwise = {
+        name
+        for step in example.steps
+        if isinstance(step, PrimitiveStep)
+        for belief in step.goal.beliefs
+        for name, _ in belief.expectation
+    }
+    return frozenset(overall | stepwise)
 
 
 def literal(example: Example) -> Hypothesis:
@@ -68,8 +77,10 @@ def _identity(belief: ObjectBelief) -> Features:
 def _step(step: PrimitiveStep | SubtaskStep, start: World, varying: frozenset[str]):
     if isinstance(step, SubtaskStep) or step.target is None:
         return step
-    target = distinguishing(step.target, start, varying)
     goal = step.goal
+    expected = {name for b in goal.beliefs for name, _ in b.expectation}
+    # A feature the step's goal changes cannot also name its object: that goal could not hold.
+    target = distinguishing(step.target, start, varying | expected)
     if goal.kind is GoalKind.JUST_DO_IT:
         return PrimitiveStep(step.action, target, Goal.just_do_it(target))
     (belief, *rest) = goal.beliefs

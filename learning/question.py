@@ -11,12 +11,20 @@ do here:
 * after two examples that no hypothesis explains together, "Should I forget the earlier
   example?": which one holds.
 
-A question already asked about a task (answered or not) is not asked again; at most
-``MAX_QUESTIONS`` are asked per trial (the caller counts).
+A question is known by what it asks (:func:`question_key`: its kind, task, object and feature,
+not how many examples there were): once answered it is never asked again (the task keeps it, in the
+tasks file too); unanswered, it may come again in a later trial but not in the same one. At most
+``MAX_QUESTIONS`` are asked per trial (the caller passes the trial's questions).
+
+An answer becomes evidence in one place, :func:`evidence`, whoever gave it (the teacher in
+``leo chat``, a scenario's scripted ``answers``, the automatic teacher): "only the red ones" says
+that the colour matters and is red, whatever the question was; to a label query it is a yes
+for a red object and a no for any other.
 """
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass
 
 from learning.evidence import REAL_MASS, Choice, EvidenceTask
@@ -44,7 +52,7 @@ class Question:
 
     ``action`` and ``target`` (an object id of the world it was asked in) for a label query,
     ``feature`` (a feature name) for a feature query; ``world`` is the world it was asked in
-    (for a contradiction: the end of the latest example).
+    (for a contradiction: the end of the latest example); ``key`` is its :func:`question_key`.
     """
 
     task: str
@@ -73,28 +81,44 @@ class Reply:
     only: tuple[str, FeatureValue] | None = None
 
 
-def propose(task: EvidenceTask, world: World, asked: int = 0) -> Question | None:
-    """The question to ask before acting in ``world``, or None."""
-    if asked >= MAX_QUESTIONS:
+def question_key(
+    kind: str, task: str, subject: object = None, feature: str | None = None
+) -> tuple:
+    """What makes two questions the same question: its kind, task, object (for a label query:
+    the action and the features that set the object apart) and feature."""
+    return (kind, task, subject, feature)
+
+
+def propose(
+    task: EvidenceTask, world: World, asked: Collection[tuple] = ()
+) -> Question | None:
+    """The question to ask before acting in ``world``, or None; ``asked``: the keys of the
+    questions asked in this trial already (answered or not)."""
+    if len(asked) >= MAX_QUESTIONS:
         return None
+
+    def fresh(question: Question) -> bool:
+        return question.key not in task.asked and question.key not in asked
+
     if task.contradiction:
         question = Question(
             task.name, CONTRADICTION_QUERY,
             "That does not fit what you showed me before. Should I forget the earlier example?",
-            (CONTRADICTION_QUERY, task.examples), world=_frozen(task.history[-1].end),
+            question_key(CONTRADICTION_QUERY, task.name),
+            world=_frozen(task.history[-1].end),
         )
-        return None if question.key in task.asked else question
+        return question if fresh(question) else None
     choice = task.choice(world)
     real = [b for b, m in choice.behaviours.items() if m >= REAL_MASS]
     if choice.behaviour == NOWHERE:
         question = Question(task.name, DEMONSTRATION_QUERY,
                             f"I can't find what {task.name} is about here. Can you show me?",
-                            (DEMONSTRATION_QUERY, _frozen(world)))
-        return None if question.key in task.asked else question
+                            question_key(DEMONSTRATION_QUERY, task.name))
+        return question if fresh(question) else None
     if len(real) < 2:
         return None
     candidates = _label_queries(task, choice, world) + _feature_queries(task, choice, world)
-    candidates = [(gain, q) for gain, q in candidates if q.key not in task.asked]
+    candidates = [(gain, q) for gain, q in candidates if fresh(q)]
     if not candidates:
         return None
     gain, question = max(candidates, key=lambda c: c[0])
@@ -102,19 +126,30 @@ def propose(task: EvidenceTask, world: World, asked: int = 0) -> Question | None
 
 
 def evidence(question: Question, reply: Reply) -> list[LabelEvidence | FeatureEvidence]:
-    """What an answer to a question says about the task's hypotheses."""
-    found: list[LabelEvidence | FeatureEvidence] = []
+    """What an answer to a question says about the task's hypotheses: the one mapping from a
+    teacher's answer to evidence. "Only the <value> ones" (``only``) is "the feature matters and
+    its value is <value>" to any question, and decides a label query by the object's own value
+    (a "no" before it is the teacher's "not like that", not "the feature does not matter")."""
+    if reply.only is not None:
+        name, value = reply.only
+        found: list[LabelEvidence | FeatureEvidence] = [FeatureEvidence(name, True, value)]
+        if question.kind == LABEL_QUERY:
+            found.append(_label(question, (question.subject or {}).get(name) == value))
+        return found
+    found = []
     if question.kind == LABEL_QUERY and reply.agree is not None:
-        world = question.world
-        subject = dict(world)[question.target]
-        found.append(LabelEvidence(question.action, subject, world, question.target, reply.agree))
+        found.append(_label(question, reply.agree))
     if question.kind == FEATURE_QUERY and reply.agree is not None and reply.feature is None:
         found.append(FeatureEvidence(question.feature, reply.agree))
     if reply.feature is not None and reply.matters is not None:
         found.append(FeatureEvidence(reply.feature, reply.matters))
-    if reply.only is not None:
-        found.append(FeatureEvidence(reply.only[0], True, reply.only[1]))
     return found
+
+
+def _label(question: Question, pending: bool) -> LabelEvidence:
+    """A label query's answer: whether its object is one to act on, in the world asked in."""
+    subject = dict(question.world)[question.target]
+    return LabelEvidence(question.action, subject, question.world, question.target, pending)
 
 
 def _expected_confidence(atoms: tuple[Atom, ...], agrees) -> float:
@@ -150,7 +185,8 @@ def _label_queries(task: EvidenceTask, choice: Choice, world: World) -> list:
         too = planned and (action, target) not in choice.behaviour and choice.behaviour != DONE
         words = describe(world, target)
         text = f"Should I {action} {words}{' too' if too else ''}?"
-        key = (LABEL_QUERY, action, tuple(sorted(_identity(world, target).items())))
+        key = question_key(LABEL_QUERY, task.name,
+                           (action, tuple(sorted(_identity(world, target).items()))))
         question = Question(task.name, LABEL_QUERY, text, key, action, target, world=frozen)
         found.append((_expected_confidence(choice.atoms, acts), question))
     return found
@@ -167,7 +203,8 @@ def _feature_queries(task: EvidenceTask, choice: Choice, world: World) -> list:
         if all(uses(a) for a in choice.atoms) or not any(uses(a) for a in choice.atoms):
             continue
         text = f"Does the {_FEATURE_WORDS.get(name, name)} matter?"
-        question = Question(task.name, FEATURE_QUERY, text, (FEATURE_QUERY, name), feature=name)
+        key = question_key(FEATURE_QUERY, task.name, feature=name)
+        question = Question(task.name, FEATURE_QUERY, text, key, feature=name)
         found.append((_expected_confidence(choice.atoms, uses), question))
     return found
 

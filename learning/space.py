@@ -98,6 +98,18 @@ Answer = LabelEvidence | FeatureEvidence
 
 
 @dataclass(frozen=True)
+class Still:
+    """An example in which nothing was done and nothing changed, ``count`` times: the teacher
+    saying the task already held in its end state (a correction that undid all Leo did). A
+    generalized hypothesis explains it if its criteria select some object there and its goal
+    holds; a literal one if its goal holds there."""
+
+    end: tuple[Features, ...]
+    literal: Hypothesis
+    count: int
+
+
+@dataclass(frozen=True)
 class Atom:
     """Hypotheses that agree on everything the evidence and the world can show: their summed
     weight, their most specific member and what they would do here."""
@@ -170,9 +182,11 @@ def general_atoms(
     largest: float,
     world: World | None,
     names: frozenset[str] = frozenset(),
+    still: Sequence[Still] = (),
 ) -> list[Atom]:
     """The atoms of the generalized hypotheses of one action (``names``: feature names whose
-    features are kept in blocks of their own, e.g. to list hypotheses one by one)."""
+    features are kept in blocks of their own, e.g. to list hypotheses one by one; ``still``:
+    the examples in which nothing was done)."""
     evidence = [e for e in evidence if e.action == action]
     labels = [a for a in answers if isinstance(a, LabelEvidence) and a.action == action]
     named = [a for a in answers if isinstance(a, FeatureEvidence)]
@@ -184,6 +198,11 @@ def general_atoms(
         start = len(objects)
         objects.extend(e.end)
         ends.append(((1 << len(objects)) - 1) ^ ((1 << start) - 1))
+    still_ends = []
+    for s in still:
+        start = len(objects)
+        objects.extend(s.end)
+        still_ends.append(((1 << len(objects)) - 1) ^ ((1 << start) - 1))
     subject_bits = []
     for a in labels:
         subject_bits.append(1 << len(objects))
@@ -206,6 +225,10 @@ def general_atoms(
                 e.count
                 for g, e in enumerate(evidence)
                 if inside >> g & 1 and not matched & ends[g] & ~shows
+            ) + sum(
+                s.count
+                for s, bits in zip(still, still_ends, strict=True)
+                if matched & bits and not matched & bits & ~shows
             )
             misses = examples - coverage + answer_misses + sum(
                 bool(matched & bit and not shows & bit) != a.pending

@@ -1,10 +1,11 @@
 """Questions: asked only when the hypotheses with real mass disagree here, chosen to leave Leo
-most confident, taken as evidence, not asked twice, at most two per trial."""
+most confident, taken as evidence, never again once answered, at most two per trial."""
 
 import pytest
 
 from learning import TaskLearner
-from learning.question import MAX_QUESTIONS, Reply, describe
+from learning.question import MAX_QUESTIONS, Question, Reply, describe, evidence
+from learning.space import FeatureEvidence, LabelEvidence
 
 
 def fig2_trial_1(buttons, teach):
@@ -26,11 +27,12 @@ def test_after_one_ambiguous_example_leo_asks_a_label_query(buttons, teach):
 def test_a_yes_prunes_the_hypotheses_that_would_not_press_it(buttons, teach, run):
     leo = fig2_trial_1(buttons, teach)
     world = buttons("red:OFF", "green:OFF", "blue:OFF", prefix="q")
-    leo.answer(leo.question("on", world), Reply(agree=True))
+    question = leo.question("on", world)
+    leo.answer(question, Reply(agree=True))
     hypothesis, confidence = leo.choose("on", world)
     assert hypothesis.goal.describe()["goal"] == {"type": "button", "state": "ON"}
     assert confidence == pytest.approx(0.932, abs=1e-3)
-    assert leo.question("on", world, asked=1) is None
+    assert leo.question("on", world, asked=[question]) is None
     _, actions = run(leo.execute("on", world), world)
     assert [a.target for a in actions] == ["q0", "q1", "q2"]
 
@@ -52,14 +54,51 @@ def test_no_question_when_the_hypotheses_agree_here(buttons, teach):
     assert leo.question("on", buttons("red:OFF", "green:OFF", "blue:OFF")) is None
 
 
-def test_the_same_question_is_not_asked_twice(buttons, teach):
+def test_an_unanswered_question_comes_again_only_in_a_later_trial(buttons, teach):
     leo = fig2_trial_1(buttons, teach)
     world = buttons("red:OFF", "green:OFF", "blue:OFF", prefix="q")
     first = leo.question("on", world)
     leo.answer(first, None)  # unanswered
-    second = leo.question("on", world)
+    second = leo.question("on", world, asked=[first])
     assert second is None or second.key != first.key
-    assert first.key in leo.task("on").asked
+    assert first.key not in leo.task("on").asked
+    assert leo.question("on", world).key == first.key  # the next trial
+
+
+def test_an_answered_question_is_never_asked_again_whatever_was_learned_since(
+    buttons, teach, tmp_path
+):
+    """Its identity is what it asks, not how many examples there were: a later lesson, a
+    saved and loaded tasks file, a new trial do not bring it back."""
+    leo = fig2_trial_1(buttons, teach)
+    world = buttons("red:OFF", "green:OFF", "blue:OFF", prefix="q")
+    first = leo.question("on", world)
+    assert first.key == ("label", "on", ("press", (("color", "green"),)), None)
+    leo.answer(first, Reply(agree=True))
+    teach(leo, "on", buttons("red:OFF", "green:ON", prefix="c"), ["c0"])
+    leo.save(tmp_path / "tasks.json")
+    loaded = TaskLearner.load(tmp_path / "tasks.json")
+    for learner in (leo, loaded):
+        again = learner.question("on", world)
+        assert again is None or again.key != first.key
+
+
+def test_a_contradiction_is_asked_about_once(buttons, teach):
+    """After "Should I forget the earlier example?" is answered, a further contradicting
+    lesson does not bring the same question back (it used to carry the example count)."""
+    leo = TaskLearner()
+    teach(leo, "t", buttons("red:OFF", "green:OFF", "red:OFF"), ["button0", "button2"])
+    teach(leo, "t", buttons("red:OFF", "green:OFF", "blue:OFF", prefix="b"), ["b0", "b1", "b2"])
+    world = buttons("red:OFF", "green:OFF")
+    question = leo.question("t", world)
+    assert question.kind == "contradiction"
+    leo.answer(question, Reply(agree=False))
+    teach(leo, "t", buttons("red:OFF", "blue:OFF", prefix="d"), ["d0", "d1"])
+    teach(leo, "t", buttons("red:OFF", "green:OFF", prefix="e"), ["e0"])
+    asked = []
+    while (again := leo.question("t", world, asked=asked)) is not None:
+        asked.append(again)
+    assert all(q.kind != "contradiction" for q in asked)
 
 
 def test_at_most_two_questions_per_trial(buttons, teach):
@@ -67,7 +106,7 @@ def test_at_most_two_questions_per_trial(buttons, teach):
     teach(leo, "red", buttons("green:OFF", "blue:OFF", "red:OFF"), ["button2"])
     world = buttons("blue:OFF", "red:OFF", "green:OFF", prefix="n")
     asked = []
-    while (question := leo.question("red", world, asked=len(asked))) is not None:
+    while (question := leo.question("red", world, asked=asked)) is not None:
         asked.append(question)
         leo.answer(question, None)
     assert len(asked) == MAX_QUESTIONS
@@ -94,6 +133,47 @@ def test_only_the_red_ones(buttons, teach, run):
     leo.answer(question, Reply(agree=False, only=("color", "red")))
     _, actions = run(leo.execute("on", world), world)
     assert [a.target for a in actions] == ["q1", "q2"]
+
+
+@pytest.mark.parametrize("words", [
+    Reply(only=("color", "red")),                # "only the red ones"
+    Reply(agree=False, only=("color", "red")),   # "no, only the red ones"
+])
+def test_only_the_red_ones_alone_settles_the_task(buttons, teach, run, words):
+    """To whatever Leo asks, "only the red ones" is "the colour matters and is red": no second
+    question, confidence at least 0.9, and only the red buttons pressed."""
+    leo = TaskLearner()
+    teach(leo, "t", buttons("red:OFF", "green:OFF", "blue:ON", prefix="a"), ["a0"])
+    world = buttons("green:OFF", "red:OFF", "red:OFF", prefix="q")
+    before = leo.choose("t", world)[1]
+    question = leo.question("t", world)
+    assert question is not None
+    leo.answer(question, words)
+    assert leo.question("t", world, asked=[question]) is None
+    hypothesis, confidence = leo.choose("t", world)
+    assert confidence >= 0.9 > before
+    assert ("color", "red") in next(iter(hypothesis.goal.beliefs)).criteria
+    _, actions = run(leo.execute("t", world), world)
+    assert [a.target for a in actions] == ["q1", "q2"]
+
+
+@pytest.mark.parametrize("kind", ["label", "feature"])
+def test_only_the_red_ones_is_one_piece_of_evidence_to_any_question(buttons, teach, kind):
+    """It does not also say "the colour does not matter" to a feature query, and to a label
+    query about a red button it is a yes."""
+    leo = TaskLearner()
+    teach(leo, "t", buttons("red:OFF", "green:OFF", "blue:ON", prefix="a"), ["a0"])
+    world = buttons("green:OFF", "red:OFF", "red:OFF", prefix="q")
+    if kind == "label":
+        question = Question("t", "label", "Should I press the red button?", (), "press", "q1",
+                            world=tuple((i, frozenset(b.items())) for i, b in world.items()))
+    else:
+        question = Question("t", "feature", "Does the colour matter?", (), feature="color")
+    found = evidence(question, Reply(agree=False, only=("color", "red")))
+    assert FeatureEvidence("color", True, "red") in found
+    assert FeatureEvidence("color", False) not in found
+    labels = [e for e in found if isinstance(e, LabelEvidence)]
+    assert [e.pending for e in labels] == ([True] if kind == "label" else [])
 
 
 def test_answers_persist_with_the_task(buttons, teach, tmp_path):
