@@ -447,11 +447,28 @@ def lean_forward(
     model: mujoco.MjModel, qpos: np.ndarray, angle: float = LEAN_ANGLE,
     sides: Sequence[str] = ("l", "r"),
 ) -> Gesture:
-    """Lean the torso forward by `angle`, the shoulders of `sides` turning back so those hands
-    stay clear (leave out a side whose arm another gesture is moving)."""
+    """Lean the torso forward to `angle` from the `home` posture, the shoulders of `sides`
+    turning back by as much so those hands stay clear (leave out a side whose arm another
+    gesture is moving). The posture is absolute: leaning again from a lean leans no further."""
     joints = ("torso_pitch", *(f"shoulder_pitch_{side}" for side in sides))
-    lean = {j: v + angle for j, v in _current(model, qpos, joints).items()}
+    lean = {j: v + angle for j, v in home(model, joints).items()}
     return joint_gesture("lean forward", model, qpos, [lean])
+
+
+LEAN_JOINTS = ("torso_pitch", "shoulder_pitch_l", "shoulder_pitch_r")
+"""The joints a lean moves off `home`."""
+
+
+def is_upright(model: mujoco.MjModel, qpos: np.ndarray, tolerance: float = 0.01) -> bool:
+    """Whether the torso and shoulders are within `tolerance` (rad) of `home` (not leaning)."""
+    now = _current(model, qpos, LEAN_JOINTS)
+    return all(abs(now[j] - v) <= tolerance for j, v in home(model, LEAN_JOINTS).items())
+
+
+def home(model: mujoco.MjModel, joints: Sequence[str]) -> dict[str, float]:
+    """The `home` keyframe's values of some joints."""
+    ready = model.key("home").qpos
+    return {j: float(ready[model.joint(j).qposadr[0]]) for j in joints}
 
 
 def blink(model: mujoco.MjModel, qpos: np.ndarray) -> Gesture:

@@ -16,6 +16,7 @@ unconfident task execution     glances to teacher                  conveys uncer
 completion of demonstration    perks ears, leans forward           solicits feedback
 "Can you ...?"                 performs, or nods / shakes head     communicates task knowledge
 "Do task X"                    performs X                          demonstrates hypothesis for X
+"Do task X", X already holds   nods, says "X is already done"      tells done from not understood
 task done; "Not quite"         subtle nod                          confirms, expects refinement
 task done; "Good!"             nods                                confirms task hypothesis
 turn-taking                    makes / breaks eye contact          frames turns
@@ -119,6 +120,7 @@ class Agent:
         not)."""
         self.questions: list[dict] = []
         """The questions Leo asked this trial: ``{"text", "answer"}`` (None: unanswered)."""
+        self._asked: list[Question] = []
         self._pending: _Pending | None = None
         self._heard = ""
 
@@ -134,7 +136,10 @@ class Agent:
         self.feedback_pending = False
         self.confidence = None
         self.questions = []
+        self._asked = []
         self._pending = None
+        if not g.is_upright(self._model, self._qpos):  # a trial starts from home
+            self._body.perform([self._upright()])
 
     @property
     def question(self) -> Question | None:
@@ -224,6 +229,11 @@ class Agent:
     # -- answering ----------------------------------------------------------------------
 
     def _answer(self, act: DialogAct) -> None:
+        if not isinstance(act, Good | NotQuite | Answer) and not g.is_upright(self._model,
+                                                                               self._qpos):
+            # The teacher moved on from a request without feedback: Leo straightens up first.
+            self.feedback_pending = False
+            self._body.perform([self._upright()])
         pending, self._pending = self._pending, None
         if pending is not None and isinstance(act, Answer):
             self._take_answer(pending, act)
@@ -297,6 +307,7 @@ class Agent:
         """Ask the teacher, then wait for the answer looking at them, ears perked."""
         self._log(Event(self._body.time, Who.LEO, Kind.QUESTION, question.text))
         self.questions.append({"text": question.text, "answer": None})
+        self._asked.append(question)
         self.make_eye_contact()
         self.cue("perks ears", g.perk_ears(self._model, self._qpos))
         self._pending = _Pending(task, question, then_execute)
@@ -312,7 +323,7 @@ class Agent:
         """After a lesson that no hypothesis explains together with the earlier ones."""
         if self.learner.teaching is not None:
             return
-        question = self.learner.question(task, self.beliefs(), len(self.questions))
+        question = self.learner.question(task, self.beliefs(), self._asked)
         if question is not None and question.kind == CONTRADICTION_QUERY:
             self._ask(task, question, then_execute=False)
 
@@ -323,7 +334,7 @@ class Agent:
             return
         teaching = self.learner.teaching
         if teaching is None and ask:
-            question = self.learner.question(task, self.beliefs(), len(self.questions))
+            question = self.learner.question(task, self.beliefs(), self._asked)
             if question is not None:
                 self._ask(task, question, then_execute=True)
                 return
@@ -333,9 +344,12 @@ class Agent:
         acted_on = HypothesisSummary.of(execution.hypothesis.describe())
         self.note(f"{task}: [{acted_on.executable}] until {acted_on.goal_words()}, "
                   f"confidence {execution.confidence:.2f}", hypothesis=acted_on)
-        self.cue("performs", self._ears_back())
+        action = execution.next(self.beliefs())
+        already = action is None and not execution.gave_up and execution.achieved
+        if not already:
+            self.cue("performs", self._ears_back())
         unlit = None
-        while (action := execution.next(self.beliefs())) is not None:
+        while action is not None:
             button = button_of(action.target) if action.target else None
             if button is not None and button == unlit:
                 self.say(f"button {button} did not light; trying again")
@@ -343,6 +357,7 @@ class Agent:
                 self.cue("glances to teacher", self._glance(button))
             if button is not None:
                 unlit = button if did_not_light(self._act(action.name, button)) else None
+            action = execution.next(self.beliefs())
         for give_up in execution.gave_up:
             if give_up.target is None:  # nothing here is what the task is about
                 self.cue("shakes head", g.shake(self._model, self._qpos))
@@ -355,6 +370,10 @@ class Agent:
             return
         self.feedback_pending = True
         self.make_eye_contact()
+        if already:  # said, so that the teacher can tell it from "did not understand"
+            self.cue("nods", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+            self.say(f"{task} is already done")
+            return
         self.cue("perks ears, leans forward", g.perk_ears(self._model, self._qpos),
                  g.lean_forward(self._model, self._qpos))
 

@@ -22,20 +22,14 @@ Way = tuple[str, Callable[[], list[g.Gesture]]]
 """How a cue is performed (in words, for the transcript) and its gestures, posed when asked."""
 
 
-def home_values(model: mujoco.MjModel, joints: tuple[str, ...]) -> dict[str, float]:
-    """The home keyframe's values of some joints."""
-    ready = model.key("home").qpos
-    return {j: float(ready[model.joint(j).qposadr[0]]) for j in joints}
-
-
 def ears_back(model: mujoco.MjModel, qpos: np.ndarray) -> g.Gesture:
     """The ears back to the home keyframe."""
-    return g.joint_gesture("ears back", model, qpos, [home_values(model, EARS)])
+    return g.joint_gesture("ears back", model, qpos, [g.home(model, EARS)])
 
 
 def upright(model: mujoco.MjModel, qpos: np.ndarray) -> g.Gesture:
     """Ears, torso and shoulders back to the home keyframe, after a lean."""
-    pose = home_values(model, (*EARS, "torso_pitch", "shoulder_pitch_l", "shoulder_pitch_r"))
+    pose = g.home(model, (*EARS, *g.LEAN_JOINTS))
     return g.joint_gesture("upright", model, qpos, [pose])
 
 
@@ -47,8 +41,8 @@ def hand_to_ear_ways(model: mujoco.MjModel, qpos: np.ndarray) -> list[Way]:
 
     ``qpos`` is the live state (``data.qpos``): each way is posed from it when it is tried.
     """
-    facing = home_values(model, ("torso_yaw", "torso_roll", *JOINT_GROUPS["neck"]))
-    arms = home_values(model, (*g.arm_joints("l"), *g.arm_joints("r")))
+    facing = g.home(model, ("torso_yaw", "torso_roll", *JOINT_GROUPS["neck"]))
+    arms = g.home(model, (*g.arm_joints("l"), *g.arm_joints("r")))
 
     def way(side: str, turn: bool, lean: bool) -> Callable[[], list[g.Gesture]]:
         def gestures() -> list[g.Gesture]:

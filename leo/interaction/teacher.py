@@ -115,7 +115,8 @@ class ScriptedTeacher:
         if view.question is not None:
             answer = next(self._answers, None)
             if answer is None and self._goal is not None and view.asked is not None:
-                answer = phrase(goal_answer(self._goal, view.asked, view.beliefs))
+                truth = goal_answer(self._goal, view.asked, view.beliefs)
+                answer = None if truth is None else phrase(truth)
             return None if answer is None else Utterance(answer)
         return next(self._lines, None)
 
@@ -145,7 +146,8 @@ class AutoTeacher:
     def next_utterance(self, view: TeacherView) -> Utterance | None:
         """What the teacher says next, judging the world as it is now."""
         if view.question is not None and view.asked is not None:
-            return Utterance(phrase(goal_answer(self.goal, view.asked, view.beliefs)))
+            truth = goal_answer(self.goal, view.asked, view.beliefs)
+            return None if truth is None else Utterance(phrase(truth))
         if not self._started:
             self._started = True
             self._done = not view.feedback_pending

@@ -417,8 +417,8 @@ def _answer(words: list[str]) -> Answer | None:
     if tail == ("that", "too"):
         return Answer(agree=True)
     only = _only(list(tail))
-    if only is not None:
-        return Answer(agree=False if agree is None else agree, only=only)
+    if only is not None:  # "only the red ones" means what it says, whatever came before it
+        return Answer(agree=agree, only=only)
     feature = _feature_matters(list(tail))
     if feature is not None:
         return Answer(agree=agree, feature=feature[0], matters=feature[1])

@@ -256,6 +256,21 @@ def test_shake_lean_blink_and_hand_to_ear(
     _assert_tracked(run)
 
 
+def test_a_lean_is_a_posture_not_a_step(scene5: mujoco.MjModel) -> None:
+    """Leaning from a lean targets the same absolute pitch, home plus the lean angle."""
+    q = scene5.key("home").qpos.copy()
+    torso = scene5.joint("torso_pitch").qposadr[0]
+    for _ in range(3):
+        lean = g.lean_forward(scene5, q)
+        index = lean.joints.index("torso_pitch")
+        assert lean.keyframes[-1].q[index] == pytest.approx(
+            scene5.key("home").qpos[torso] + g.LEAN_ANGLE)
+        q[torso] = lean.keyframes[-1].q[index]
+    assert not g.is_upright(scene5, q)
+    q[torso] = scene5.key("home").qpos[torso]
+    assert g.is_upright(scene5, q)
+
+
 def test_gestures_compose(scene5: mujoco.MjModel, runner5: Runner, ready5: mujoco.MjData) -> None:
     button = 3
     target = ready5.site(f"button{button}_cap_top").xpos.copy()

@@ -22,7 +22,7 @@ def _said(goal: GoalSpec, question: Question) -> str:
 def test_the_ground_truth_answers_leos_questions():
     assert _said(REDS, _label("b0")) == "Yes"
     assert _said(REDS, _label("b1")) == "No, only the red ones"
-    assert _said(REDS, _label("b2")) == "No, only the red ones"  # it is ON already
+    assert _said(REDS, _label("b2")) == "No"  # a red one, but ON already
     assert _said(GoalSpec(where={"type": "button"}, state="ON"), _label("b1")) == "Yes"
     colour = Question("t", "feature", "Does the colour matter?", (), feature="color")
     assert _said(REDS, colour) == "Yes, the colour matters"
@@ -38,3 +38,10 @@ def test_a_contradiction_is_answered_by_whether_the_latest_example_met_the_goal(
     missed = Question("t", "contradiction", "?", (), world=WORLD[:1])
     assert goal_answer(REDS, met, []) == Answer(agree=True)
     assert goal_answer(REDS, missed, []) == Answer(agree=False)
+
+
+def test_the_truth_answers_a_contradiction_only_where_it_selects_something():
+    """An example that ended with no red button at all is not one that "achieved" the red
+    goal: the truth says nothing (Leo acts on its guess), not "Yes, forget the earlier one"."""
+    nothing_red = Question("t", "contradiction", "?", (), world=WORLD[1:2])
+    assert goal_answer(REDS, nothing_red, []) is None
