@@ -19,7 +19,7 @@ tasks file too); unanswered, it may come again in a later trial but not in the s
 An answer becomes evidence in one place, :func:`evidence`, whoever gave it (the teacher in
 ``leo chat``, a scenario's scripted ``answers``, the automatic teacher): "only the red ones" says
 that the colour matters and is red, whatever the question was; to a label query it is a yes
-for a red object and a no for any other.
+for a red object and a no for any other, to "Does the place matter?" also a no.
 """
 
 from __future__ import annotations
@@ -129,12 +129,15 @@ def evidence(question: Question, reply: Reply) -> list[LabelEvidence | FeatureEv
     """What an answer to a question says about the task's hypotheses: the one mapping from a
     teacher's answer to evidence. "Only the <value> ones" (``only``) is "the feature matters and
     its value is <value>" to any question, and decides a label query by the object's own value
-    (a "no" before it is the teacher's "not like that", not "the feature does not matter")."""
+    (a "no" before it is the teacher's "not like that", not "the feature does not matter");
+    asked whether another feature matters, it also says that one does not."""
     if reply.only is not None:
         name, value = reply.only
         found: list[LabelEvidence | FeatureEvidence] = [FeatureEvidence(name, True, value)]
         if question.kind == LABEL_QUERY:
             found.append(_label(question, (question.subject or {}).get(name) == value))
+        if question.kind == FEATURE_QUERY and question.feature != name:
+            found.append(FeatureEvidence(question.feature, False))  # "just the red ones"
         return found
     found = []
     if question.kind == LABEL_QUERY and reply.agree is not None:

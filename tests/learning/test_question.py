@@ -176,6 +176,23 @@ def test_only_the_red_ones_is_one_piece_of_evidence_to_any_question(buttons, tea
     assert [e.pending for e in labels] == ([True] if kind == "label" else [])
 
 
+def test_just_the_red_ones_to_does_the_place_matter(buttons, teach):
+    """Red pressed on the left, now ON on the right: Leo asks whether the place matters; "just
+    the red ones" says it does not, and that the colour does: red-on is already done here,
+    and on a new table the red one is pressed, confidently."""
+    leo = TaskLearner()
+    teach(leo, "t", buttons("red:OFF", "green:OFF", "blue:OFF", prefix="a"), ["a0"])
+    world = buttons("green:OFF", "blue:OFF", "red:ON", prefix="q")
+    question = leo.question("t", world)
+    assert question.text == "Does the place matter?"
+    leo.answer(question, Reply(only=("color", "red")))
+    assert leo.task("t").choice(world).behaviour == "done"
+    assert leo.choose("t", world)[1] >= 0.9
+    new = buttons("blue:OFF", "red:OFF", "green:OFF", prefix="n")
+    assert leo.task("t").choice(new).behaviour == frozenset({("press", "n1")})
+    assert leo.choose("t", new)[1] >= 0.9
+
+
 def test_answers_persist_with_the_task(buttons, teach, tmp_path):
     leo = fig2_trial_1(buttons, teach)
     world = buttons("red:OFF", "green:OFF", "blue:OFF", prefix="q")
