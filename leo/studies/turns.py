@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from leo.interaction.dialog import (
+from leo.vocabulary.dialog import (
     BeginTask,
     CanYou,
     DoTask,

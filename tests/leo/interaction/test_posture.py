@@ -10,11 +10,14 @@ from control import gestures as g
 from control.dynamics import Dynamics
 from control.ik import angle_deg
 from learning import TaskLearner
-from leo.interaction.agent import Agent, Event
-from leo.interaction.dialog import LOCATIONS, Recognizer
-from leo.scenarios.format import ButtonSpec, Utterance
+from leo.interaction.agent import Agent
 from leo.sim.body import Body
 from leo.sim.world import World
+from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.dialog import Recognizer
+from leo.vocabulary.features import LOCATIONS
+from leo.vocabulary.transcript import Event, Who
+from leo.vocabulary.utterance import Utterance
 
 TABLE = tuple(ButtonSpec(c, "OFF") for c in ("green", "blue", "red", "yellow", "white"))
 PRESS_OFF_CENTRE_MM = 3.0
@@ -109,4 +112,4 @@ def test_every_slot_is_pressed_pointed_at_and_looked_at(after_unanswered_request
     assert world.is_on(slot) != was
     assert aim.touch_mm and max(aim.touch_mm) <= PRESS_OFF_CENTRE_MM, (
         f"slot {slot}: touched {max(aim.touch_mm, default=np.inf):.1f} mm off centre")
-    assert not [e for e in events if e.who == "leo" and e.text.startswith("I cannot")]
+    assert not [e for e in events if e.who is Who.LEO and e.text.startswith("I cannot")]
