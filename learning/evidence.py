@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 from learning.choice import TENTATIVE_BELOW
 from learning.expansion import Example, expand
-from learning.goal import GoalBelief
+from learning.goal import Goal, GoalBelief
 from learning.hypothesis import Hypothesis
 from learning.literal import literal
 from learning.space import (
@@ -31,6 +31,7 @@ from learning.space import (
     Atom,
     Behaviour,
     GeneralEvidence,
+    LabelEvidence,
     Still,
     general_atoms,
     literal_atom,
@@ -212,7 +213,8 @@ class EvidenceTask:
     def choice(self, world: World) -> Choice:
         """What to do in ``world``: the behaviour with the most posterior mass among those that
         act on something here, done by its likeliest member; NOWHERE (Leo cannot find what the
-        task is about) when none of those carries real mass (``REAL_MASS``)."""
+        task is about) when none of those carries real mass (``REAL_MASS``). A behaviour that
+        does what the teacher refused in this very world is never chosen."""
         atoms = self.atoms(world)
         total = sum(a.mass for a in atoms)
         mass: dict[Behaviour, float] = {}
@@ -222,9 +224,24 @@ class EvidenceTask:
             known = leader.get(atom.behaviour)
             if known is None or atom.best_weight > known.best_weight:
                 leader[atom.behaviour] = atom
-        somewhere = [b for b in mass if b != NOWHERE and mass[b] >= REAL_MASS] or [NOWHERE]
-        behaviour = max(somewhere, key=mass.__getitem__)
+        undone = self._refused(world)
+        allowed = [b for b in mass if not (isinstance(b, frozenset) and b & undone)]
+        somewhere = [b for b in allowed if b != NOWHERE and mass[b] >= REAL_MASS]
+        if not somewhere:
+            somewhere = [NOWHERE] if NOWHERE in mass or not allowed else allowed
+        behaviour = max(somewhere, key=mass.get)
+        if behaviour not in leader:  # everything that acts here was refused: nothing to do
+            return Choice(Hypothesis((), Goal.just_do_it()), 0.0, NOWHERE, mass, tuple(atoms))
         return Choice(leader[behaviour].best, mass[behaviour], behaviour, mass, tuple(atoms))
+
+    def _refused(self, world: World) -> frozenset:
+        """The (action, object id) pairs the teacher refused in exactly this world ("No" to
+        "Should I press it?", or a press undone after "Not quite"): never done here again."""
+        here = _frozen(world)
+        return frozenset(
+            (a.action, a.subject_id) for a in self.answers
+            if isinstance(a, LabelEvidence) and not a.pending and frozenset(a.world) == here
+        )
 
     @property
     def contradiction(self) -> bool:

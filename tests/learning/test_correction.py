@@ -109,3 +109,22 @@ def test_nothing_undone_nothing_changed(buttons, press, teach, run, mode):
     leo.record_action(Action("press", "w1"), after, more)
     assert leo.good(more)["examples"] == 2
     assert leo.task("on").examples == 2
+
+
+def test_a_refused_press_is_never_chosen_in_that_world(buttons, teach, run):
+    """However much mass pressing green has, after "No" to "Should I press the green button
+    too?" in this world, green is left alone here (and pressed on another table)."""
+    from learning.question import Reply
+
+    leo = TaskLearner()
+    teach(leo, "on", buttons("red:OFF", "green:ON", prefix="a"), ["a0"])
+    world = buttons("red:OFF", "green:OFF", "blue:OFF", prefix="q")
+    question = leo.question("on", world)
+    assert question.text == "Should I press the green button too?"
+    leo.answer(question, Reply(agree=False))
+    for _ in range(3):  # lessons that press every button, in another world
+        teach(leo, "on", buttons("red:OFF", "green:OFF", "blue:OFF", prefix="b"),
+              ["b0", "b1", "b2"])
+    assert ("press", "q1") not in leo.task("on").choice(world).behaviour
+    other = buttons("red:OFF", "green:OFF", "blue:OFF", prefix="r")
+    assert ("press", "r1") in leo.task("on").choice(other).behaviour
