@@ -57,8 +57,8 @@ def test_every_lesson_is_tested() -> None:
 
 TURNS = {
     # lesson: (default: examples, leading, answers, questions, alone from), (paper: ...)
-    "ask-again": ((1, 1, 0, 0, 2), (1, 1, 0, 0, 2)),
-    "next-trial": ((1, 1, 0, 1, 2), (2, 2, 0, 0, None)),
+    "ask-again": ((1, 13, 0, 0, None), (1, 13, 0, 0, None)),  # trial 2 asks for every slot
+    "next-trial": ((1, 1, 0, 1, 2), (2, 4, 0, 0, None)),
     "only-the-red-ones": ((1, 1, 1, 1, 2), (2, 3, 0, 0, 3)),
     "no-only-the-red-ones": ((1, 1, 1, 1, 2), (2, 3, 0, 0, 3)),
     "just-the-red-ones": ((1, 1, 1, 1, 2), (1, 1, 0, 0, 2)),

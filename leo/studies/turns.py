@@ -3,8 +3,8 @@
 The measure of docs/learner.md's table: over the trials up to the first one Leo does the
 task alone, the teacher's **examples** (lessons closed by "X is done", and refinements opened
 by "Not quite"), **leading** (actions the teacher asked for: "Press the red button" in a lesson,
-"Press this" after "Not quite"; a command outside teaching is not counted) and **answers** to
-Leo's questions, beside the questions Leo asked. Leo does the task alone in a trial where the
+"Press this" after "Not quite", any command of a trial) and **answers** to Leo's questions,
+beside the questions Leo asked. Leo does the task alone in a trial where the
 teacher asked for it ("Do X"), led nothing, did not say "Not quite", and the ground truth (if
 the scenario has one) held at the end.
 """
@@ -14,11 +14,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from leo.vocabulary.dialog import (
-    BeginTask,
     CanYou,
     DoTask,
     EndTask,
-    Good,
     LookAt,
     NotQuite,
     ParseError,
@@ -61,7 +59,7 @@ def turns_to_alone(report: dict, task: str | None = None) -> TurnsToAlone:
     alone = None
     for trial, acts in zip(trials, spoken, strict=True):
         trial_examples = sum(isinstance(a, EndTask | NotQuite) for a in acts)
-        trial_leading = _leading(acts)
+        trial_leading = sum(_leads(a) for a in acts)
         examples += trial_examples
         leading += trial_leading
         questions += len(trial["questions"])
@@ -73,25 +71,6 @@ def turns_to_alone(report: dict, task: str | None = None) -> TurnsToAlone:
             alone = trial["index"]
             break
     return TurnsToAlone(task, examples, leading, answers, questions, alone)
-
-
-def _leading(acts: list[object]) -> int:
-    """How many actions the teacher asked for while teaching: in a lesson ("Let's learn X" to
-    "X is done") or a refinement ("Not quite" to "Good!")."""
-    count = depth = 0
-    refining = False
-    for act in acts:
-        if isinstance(act, BeginTask):
-            depth += 1
-        elif isinstance(act, EndTask):
-            depth = max(depth - 1, 0)
-        elif isinstance(act, NotQuite):
-            refining = True
-        elif isinstance(act, Good):
-            refining = False
-        elif (depth or refining) and _leads(act):
-            count += 1
-    return count
 
 
 def _leads(act: object) -> bool:
