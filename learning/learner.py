@@ -165,10 +165,9 @@ class TaskLearner:
             steps, undone = _corrected(lesson, end)
         summary = self._learn(lesson.name, Example(lesson.start, end, tuple(steps)))
         task = self._tasks[lesson.name]
-        for action, target in undone:
-            if isinstance(task, EvidenceTask):
+        if undone and isinstance(task, EvidenceTask):
+            for action, target in undone:
                 task.add_answer(_undone(action, target, lesson.start))
-        if undone:
             summary = self.summary(lesson.name)
         if self._lessons:
             self._lessons[-1].steps.append(SubtaskStep(lesson.name))
