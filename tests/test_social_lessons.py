@@ -1,5 +1,6 @@
-"""The lessons of examples/lessons/social/ (issue 21), each run in physics with both learners:
-what a user expects to see, and the teacher's turns until Leo does the task by itself."""
+"""The lessons a step off the script (issue 21): examples/lessons/social/ and three built-ins
+(only-the-red-ones, undo-a-press, already-done), each run in physics with both learners: what
+a user expects to see, and the teacher's turns until Leo does the task by itself."""
 
 import functools
 import json
@@ -11,13 +12,16 @@ from leo.cli import main
 from leo.studies.turns import turns_to_alone
 
 LESSONS = Path(__file__).resolve().parents[1] / "examples" / "lessons" / "social"
+BUILTIN = ("only-the-red-ones", "undo-a-press", "already-done")
+"""The lessons kept with the built-in scenarios: run by name."""
 
 
 @functools.cache
 def report(lesson: str, learner: str, tmp: Path) -> dict:
     out = tmp / f"{lesson}-{learner}.json"
-    assert main(["teach", str(LESSONS / f"{lesson}.toml"), "--learner", learner, "--quiet",
-                 "--no-goal-check", "--report", str(out)]) == 0
+    scenario = lesson if lesson in BUILTIN else str(LESSONS / f"{lesson}.toml")
+    assert main(["teach", scenario, "--learner", learner, "--quiet", "--no-goal-check",
+                 "--report", str(out)]) == 0
     return json.loads(out.read_text())
 
 
@@ -52,7 +56,7 @@ def questions(report: dict, trial: int) -> list[tuple[str, str | None]]:
 
 
 def test_every_lesson_is_tested() -> None:
-    assert sorted(p.stem for p in LESSONS.glob("*.toml")) == sorted(TURNS)
+    assert sorted([*(p.stem for p in LESSONS.glob("*.toml")), *BUILTIN]) == sorted(TURNS)
 
 
 TURNS = {

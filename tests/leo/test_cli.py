@@ -45,7 +45,7 @@ def test_scenarios_lists_every_builtin(capsys: pytest.CaptureFixture) -> None:
     assert main(["scenarios"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert lines[0].startswith("fig2-buttons-on")
-    assert len(lines) == 13
+    assert len(lines) == 16
 
 
 def test_snapshot_writes_a_frame_of_the_asked_size(tmp_path: Path) -> None:

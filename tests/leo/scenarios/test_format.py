@@ -33,6 +33,9 @@ BUILTINS = {
     "new-layout",
     "ask-first",
     "contradiction",
+    "only-the-red-ones",
+    "undo-a-press",
+    "already-done",
 }
 
 # Line numbers of this text are referred to by the bad-file cases below.
