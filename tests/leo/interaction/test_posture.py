@@ -36,13 +36,13 @@ class Aim:
     def __init__(self) -> None:
         self.target: np.ndarray | None = None
         self.button: int | None = None
-        self.point = self.gaze = self.miss_mm = np.inf
+        self.point = self.gaze = self.miss_mm = self.gaze_mm = np.inf
         self.touch_mm: list[float] = []
 
     def aim_at(self, data: mujoco.MjData, button: int) -> None:
         self.button = button
         self.target = data.site(f"button{button}_cap_top").xpos.copy()
-        self.point = self.gaze = self.miss_mm = np.inf
+        self.point = self.gaze = self.miss_mm = self.gaze_mm = np.inf
         self.touch_mm = []
 
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -55,9 +55,12 @@ class Aim:
             if angle < self.point:
                 self.point = angle
                 self.miss_mm = 1000 * np.linalg.norm(off) * np.sin(np.radians(angle))
-        self.gaze = min(self.gaze, max(
-            angle_deg(data.site(s).xmat.reshape(3, 3)[:, 0], self.target - data.site(s).xpos)
-            for s in ("gaze_l", "gaze_r")))
+        eyes = [(angle_deg(data.site(s).xmat.reshape(3, 3)[:, 0], self.target - data.site(s).xpos),
+                 np.linalg.norm(self.target - data.site(s).xpos)) for s in ("gaze_l", "gaze_r")]
+        angle, distance = max(eyes)
+        if angle < self.gaze:
+            self.gaze = angle
+            self.gaze_mm = 1000 * distance * np.sin(np.radians(angle))
         cap = f"button{self.button}_cap"
         for contact in data.contact[: data.ncon]:
             names = {model.geom(contact.geom1).name, model.geom(contact.geom2).name}
@@ -106,6 +109,7 @@ def test_every_slot_is_pressed_pointed_at_and_looked_at(after_unanswered_request
     aim.aim_at(world.data, slot)
     agent.hear(Utterance(f"Look at {place}"))
     assert aim.gaze <= GAZE_DEG, f"slot {slot}: looked {aim.gaze:.2f} deg off"
+    assert aim.gaze_mm <= 10.0, f"slot {slot}: the gaze passed {aim.gaze_mm:.1f} mm off"
     aim.aim_at(world.data, slot)
     was = world.is_on(slot)
     agent.hear(Utterance(f"Press {place}"))
@@ -113,3 +117,22 @@ def test_every_slot_is_pressed_pointed_at_and_looked_at(after_unanswered_request
     assert aim.touch_mm and max(aim.touch_mm) <= PRESS_OFF_CENTRE_MM, (
         f"slot {slot}: touched {max(aim.touch_mm, default=np.inf):.1f} mm off centre")
     assert not [e for e in events if e.who is Who.LEO and e.text.startswith("I cannot")]
+
+
+def test_a_new_trial_starts_from_home() -> None:
+    """Leo leans for feedback that never comes; the next trial's world carries that posture,
+    and Leo is upright before the teacher says anything."""
+    agent = Agent(TaskLearner(), Recognizer(0.0, 0), lambda event: None)
+    world = World(TABLE)
+    dynamics = Dynamics(world.model)
+    agent.enter(Body(world, dynamics))
+    for text in ("Let's learn show-red", "Point at the red button", "show-red is done",
+                 "Do show-red"):
+        agent.hear(Utterance(text))
+    assert not g.is_upright(world.model, world.data.qpos)
+    carried = World(TABLE, leo_state=world.leo())
+    assert not g.is_upright(carried.model, carried.data.qpos)
+    agent.enter(Body(carried, dynamics))
+    torso = carried.model.joint("torso_pitch").qposadr[0]
+    home = carried.model.key("home").qpos[torso]
+    assert abs(carried.data.qpos[torso] - home) <= np.radians(1.0)
