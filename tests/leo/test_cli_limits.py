@@ -89,3 +89,34 @@ def test_kill_or_a_hang_up_of_leo_teach_saves_what_was_learned(tmp_path, stop):
     assert f"KeyboardInterrupt: {stop.name} received" in err
     assert "leo teach: stopped; learned tasks:" in err
     assert TaskLearner.load(tasks).task("buttons-on").examples == 1
+
+
+def test_the_other_learner_saving_first_into_a_new_file_leaves_it_loadable(
+        tmp_path, capsys, monkeypatch):
+    """Two runs start on one new task file, the paper learner's and the default one's; the
+    paper run saves first (here: while the default run teaches); the default run's save is
+    refused in a line, exit 2, and the file still loads with the paper learner."""
+    from leo.interaction.session import Session
+
+    tasks = tmp_path / "tasks.json"
+    paper = tmp_path / "paper.json"
+    assert main(["teach", "just-do-it", "--quiet", "--learner", "paper",
+                 "--tasks", str(paper)]) == 0
+    document = json.loads(paper.read_text())
+    document["tasks"][0]["name"] = "taught-on-paper"  # another task than the default run's
+    paper.write_text(json.dumps(document))
+    run = Session.run
+
+    def paper_saves_meanwhile(session):
+        report = run(session)
+        tasks.write_bytes(paper.read_bytes())
+        return report
+
+    monkeypatch.setattr(Session, "run", paper_saves_meanwhile)
+    capsys.readouterr()
+    assert main(["teach", "just-do-it", "--quiet", "--tasks", str(tasks)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "not saved, the next run could not load it" in err
+    assert "a task file keeps the tasks of one learner" in err
+    assert tasks.read_bytes() == paper.read_bytes()
+    assert TaskLearner.load(tasks, mode="paper").tasks
