@@ -7,7 +7,7 @@ Leo's midline, at a fixed distance in front of Leo on the table top.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -30,8 +30,17 @@ SLOT_X = 0.2
 """Distance of the slot row in front of Leo's base (m)."""
 TABLE_TOP_Z = 0.66
 """Height of the table surface (m)."""
+CAP_TOP_HEIGHT = 0.034
+"""Height of a resting cap's top face above the table (button.xml) (m)."""
+CAP_RADIUS = 0.017
+"""Radius of a button's cap (button.xml) (m)."""
 PLUNGER_TRAVEL = 0.01
 """Full travel of a button's cap (m)."""
+COVER_EYE = (0.12, 0.89)
+"""Nominal (x, z) of Leo's eye while it looks over the table, which a cover's height is for
+(seen from the side, past the screen's end, more of the cap shows)."""
+COVER_GAP = 0.035
+"""How far in front of a button's centre (towards Leo) a cover stands (m)."""
 
 COLORS: dict[str, tuple[float, float, float]] = {
     "red": (0.85, 0.12, 0.1),
@@ -105,20 +114,55 @@ def button_slots(colors: Sequence[str]) -> list[ButtonSlot]:
     ]
 
 
-def build_spec(colors: Sequence[str]) -> mujoco.MjSpec:
-    """The scene's MjSpec with one button per colour, Leo's left first."""
+def build_spec(colors: Sequence[str], covers: Mapping[int, float] | None = None) -> mujoco.MjSpec:
+    """The scene's MjSpec with one button per colour, Leo's left first.
+
+    ``covers`` maps a slot to the share of its cap (0..1, from Leo's side) that a cardboard
+    screen standing in front of it hides from Leo's eye: a visual-only prop for perceptual
+    trouble, which nothing collides with.
+    """
     import mujoco
 
     spec = mujoco.MjSpec.from_file(str(SCENE_XML))
-    for slot in button_slots(colors):
+    slots = button_slots(colors)
+    for slot in slots:
         _attach_button(spec, slot)
+    for index, share in (covers or {}).items():
+        if not (0 <= index < len(slots) and 0.0 < share <= 1.0):
+            raise SceneError(f"cover of button {index}: a slot 0..{len(slots) - 1} and a "
+                             f"share in (0, 1], got {share!r}")
+        _add_cover(spec, slots[index], share)
     _pad_keyframes(spec)
     return spec
 
 
-def build_scene(colors: Sequence[str]) -> mujoco.MjModel:
-    """The compiled scene with one button per colour, Leo's left first."""
-    return build_spec(colors).compile()
+def build_scene(colors: Sequence[str], covers: Mapping[int, float] | None = None) -> mujoco.MjModel:
+    """The compiled scene with one button per colour, Leo's left first (and covers)."""
+    return build_spec(colors, covers).compile()
+
+
+def cover_height(share: float) -> float:
+    """How tall a screen in front of a button must be to hide ``share`` of its cap (m).
+
+    The line from Leo's eye (``COVER_EYE``) over the screen's top grazes the cap top at
+    ``share`` of its diameter from its near edge."""
+    eye_x, eye_z = COVER_EYE
+    cap_z = TABLE_TOP_Z + CAP_TOP_HEIGHT
+    grazed = SLOT_X - CAP_RADIUS + 2 * CAP_RADIUS * share
+    screen = SLOT_X - COVER_GAP
+    return cap_z + (eye_z - cap_z) * (grazed - screen) / (grazed - eye_x) - TABLE_TOP_Z
+
+
+def _add_cover(spec: mujoco.MjSpec, slot: ButtonSlot, share: float) -> None:
+    import mujoco
+
+    height = cover_height(share)
+    x, y, _ = slot.position
+    spec.worldbody.add_geom(
+        name=button_part(slot.index, "cover"), type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[0.003, 0.04, height / 2], pos=[x - COVER_GAP, y, TABLE_TOP_Z + height / 2],
+        rgba=[0.62, 0.6, 0.58, 1.0], contype=0, conaffinity=0, group=1,
+    )
 
 
 def _check_count(n: int) -> None:

@@ -13,10 +13,13 @@ class ActionRecord:
     button: int
     color: str
     lit: bool | None = None
+    """For a press: whether the LED toggled (the physics' ground truth)."""
     touched: tuple[int, ...] = ()
     """For a press: the buttons whose cap the fingertip's contact pushed."""
     led: bool = False
     """Whether the teacher asked for it ("Press this"), not Leo while executing a task."""
+    lit_seen: bool | None = None
+    """For a press: whether Leo perceived the LED toggle (with ``state`` perception, ``lit``)."""
 
     def to_json(self) -> dict:
         record = {"action": self.action, "button": self.button, "color": self.color,
@@ -27,5 +30,5 @@ class ActionRecord:
 
 
 def did_not_light(record: ActionRecord | None) -> bool:
-    """Whether an action was a full press that did not light its button."""
-    return record is not None and record.lit is False
+    """Whether an action was a full press that Leo perceived not to light its button."""
+    return record is not None and record.lit_seen is False

@@ -36,7 +36,9 @@ from learning.question import CONTRADICTION_QUERY, Question, Reply
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
+from leo.interaction.looking import Looking
 from leo.interaction.teacher import TeacherBody
+from leo.perception.vision import Vision
 from leo.sim.body import Body
 from leo.sim.perception import Perception, button_of, object_id, pressed_by_fingertip
 from leo.vocabulary.dialog import (
@@ -100,16 +102,19 @@ class Agent:
         learner: The task learner (kept across trials).
         recognizer: The speech recogniser in front of the parser.
         log: Called with every transcript event as it happens.
+        perception: ``state`` (read off the simulation) or ``vision`` (:mod:`leo.perception`).
     """
 
     def __init__(
-        self, learner: TaskLearner, recognizer: Recognizer, log: Callable[[Event], None]
+        self, learner: TaskLearner, recognizer: Recognizer, log: Callable[[Event], None],
+        perception: str = "state",
     ) -> None:
         self.learner = learner
         self.recognizer = recognizer
         self._log = log
+        self.vision = perception == "vision"
         self.body: Body | None = None
-        self.perception: Perception | None = None
+        self.perception: Perception | Vision | None = None
         self.teacher: TeacherBody | None = None
         self.actions: list[ActionRecord] = []
         self.not_understood: list[str] = []
@@ -121,16 +126,22 @@ class Agent:
         self.questions: list[dict] = []
         """The questions Leo asked this trial: ``{"text", "answer"}`` (None: unanswered)."""
         self._asked: list[Question] = []
+        self.looking: Looking | None = None  # with vision: what Leo does with its eyes
         self._pending: _Pending | None = None
         self._heard = ""
 
     # -- the trial's world --------------------------------------------------------------
 
-    def enter(self, body: Body) -> None:
-        """Start a trial in a new world (new buttons, same Leo, same learner)."""
+    def enter(self, body: Body, pointing_error: float = 0.0, seed: int = 0) -> None:
+        """Start a trial in a new world (new buttons, same Leo, same learner), the teacher
+        pointing ``pointing_error`` degrees off (directions drawn from ``seed``)."""
+        if self.looking is not None:
+            self.looking.vision.close()
         self.body = body
-        self.perception = Perception(body.world)
-        self.teacher = TeacherBody(body.world)
+        self.perception = Vision(body.world) if self.vision else Perception(body.world)
+        self.looking = (Looking(self.perception, body, self.cue, self.note, self.say)
+                        if isinstance(self.perception, Vision) else None)
+        self.teacher = TeacherBody(body.world, pointing_error, seed)
         self.actions = []
         self.not_understood = []
         self.feedback_pending = False
@@ -159,6 +170,10 @@ class Agent:
 
     def beliefs(self) -> dict[str, dict[str, str]]:
         return self._perception.beliefs()
+
+    def _observe(self) -> None:
+        if self.looking is not None:
+            self.looking.observe()
 
     # -- the teacher's turn -------------------------------------------------------------
 
@@ -190,6 +205,8 @@ class Agent:
             self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
                      "tries; let's go on.")
         self._teacher.rest()
+        if self.looking is not None:
+            self.looking.vision.arm_rests()
 
     def say(self, text: str) -> None:
         """Leo speaks (a short report, e.g. that it gave up on a button)."""
@@ -219,9 +236,12 @@ class Agent:
         start = self._body.time
         self.cue("perks ears", g.perk_ears(self._model, self._qpos),
                  g.blink(self._model, self._qpos))  # a blink as attention turns to the speaker
+        if self.looking is not None and utterance.point is not None:
+            self.looking.follow_hand(utterance.point, self._teacher.point_at, MAX_REPEATS)
         pointed = self._perception.pointed_button()
         if pointed is not None:
             self.cue("looks at object", self._look(pointed))
+            self._observe()
         remaining = speech - (self._body.time - start)
         if remaining > 0:
             self._body.wait(remaining)
@@ -396,6 +416,8 @@ class Agent:
         teacher asked for it. Returns its record, or None if it could not be planned."""
         self.cue("breaks eye contact")
         self.cue("looks at object", self._look(button))
+        self._observe()
+        seen_before = self.beliefs().get(object_id(button), {}).get("state")
         color = self._body.world.buttons[button].color
         presses = len(self._body.world.presses)
         self._log(Event(self._body.time, Who.LEO, Kind.ACTION,
@@ -408,20 +430,22 @@ class Agent:
         if action != "press":
             self.actions.append(ActionRecord(action, button, color, led=led))
             return self.actions[-1]
+        self._observe()
         touched = pressed_by_fingertip(log)
         if touched != [button]:
             self.note(f"the fingertip touched buttons {touched}, not only button {button}")
         events = self._body.world.presses[presses:]
         lit = any(e.button == button and not e.failed for e in events)
-        self.actions.append(ActionRecord(action, button, color, lit, tuple(touched), led))
-        state = "ON" if self._body.world.is_on(button) else "OFF"
-        self.note(f"button {button} is {state}" + ("" if lit else " (the press did not light)"))
+        state = self.beliefs().get(object_id(button), {}).get("state", "unseen")
+        saw = lit if self.looking is None else state != seen_before  # saw it light
+        self.actions.append(ActionRecord(action, button, color, lit, tuple(touched), led, saw))
+        self.note(f"button {button} is {state}" + ("" if saw else " (the press did not light)"))
         return self.actions[-1]
 
     def _gesture(self, action: str, button: int) -> g.Gesture:
         target = self._perception.cap_top(button)
-        if action == "press":
-            return g.press(self._model, self._qpos, button)
+        if action == "press":  # with vision, the press aims at the cap where Leo sees it
+            return g.press(self._model, self._qpos, target if self.vision else button)
         if action == "point":
             return g.point(self._model, self._qpos, target)
         return g.look_at(self._model, self._qpos, target, hold=0.6)

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from numbers import Real
 
 from leo.errors import LeoError
+from leo.sim.world import Viewing
 from leo.vocabulary.buttons import (
     BUTTON_COUNTS,
     COLORS,
@@ -16,6 +17,11 @@ from leo.vocabulary.buttons import (
     ButtonSpec,
 )
 from leo.vocabulary.utterance import MAX_TEXT
+
+PERCEPTIONS = ("state", "vision")
+"""Leo's perceptions: features read off the simulation, or seen through its eye camera."""
+MAX_POINTING_ERROR = 30.0
+"""The largest pointing error a trial may give the teacher (degrees)."""
 
 
 class LiveSessionError(LeoError):
@@ -78,3 +84,36 @@ def checked_presses(presses: object) -> tuple[int, ...]:
         if isinstance(press, bool) or not isinstance(press, int) or press < 1:
             raise LiveSessionError("fail_presses", f"{press!r} is not a press number (1, 2, ...)")
     return tuple(presses)
+
+
+def check_perception(perception: object) -> None:
+    if perception not in PERCEPTIONS:
+        raise LiveSessionError("perception", f"{perception!r}: one of {', '.join(PERCEPTIONS)}")
+
+
+def check_pointing_error(error: object) -> None:
+    if not is_number(error) or not 0.0 <= error <= MAX_POINTING_ERROR:
+        raise LiveSessionError("pointing_error", f"must be 0 to {MAX_POINTING_ERROR} degrees, "
+                               f"got {error!r}")
+
+
+def checked_viewing(viewing: object, buttons: int) -> Viewing:
+    """The trial's perceptual trouble (None: none), each value in its range."""
+    if viewing is None:
+        return Viewing()
+    if not isinstance(viewing, Viewing):
+        raise LiveSessionError("viewing", f"must be a Viewing or None, got {viewing!r}")
+    if not is_number(viewing.light) or not 0.05 <= viewing.light <= 1.0:
+        raise LiveSessionError("viewing.light", "a share of the normal light, 0.05 to 1, "
+                               f"got {viewing.light!r}")
+    if not is_number(viewing.led) or not 0.0 <= viewing.led <= 1.0:
+        raise LiveSessionError("viewing.led", "a share of the LEDs' brightness, 0 to 1, "
+                               f"got {viewing.led!r}")
+    for slot, share in viewing.covers:
+        if isinstance(slot, bool) or not isinstance(slot, int) or not 0 <= slot < buttons:
+            raise LiveSessionError("viewing.covers", f"{slot!r} is not a button here "
+                                   f"(0 to {buttons - 1})")
+        if not is_number(share) or not 0.0 < share <= 1.0:
+            raise LiveSessionError("viewing.covers", f"button {slot}: a share in (0, 1], "
+                                   f"got {share!r}")
+    return viewing

@@ -27,16 +27,21 @@ from leo.interaction.agent import Agent
 from leo.interaction.checks import (  # noqa: F401  (MAX_TEXT, LiveSessionError: kept here too)
     MAX_TEXT,
     LiveSessionError,
+    check_perception,
+    check_pointing_error,
     check_rate,
     check_session,
     check_text,
     checked_buttons,
     checked_presses,
+    checked_viewing,
 )
+from leo.interaction.pacer import Pacer
 from leo.interaction.teacher import Teacher, TeacherView
 from leo.sim.body import Body
+from leo.sim.perception import Perception
 from leo.sim.video import VideoRecorder
-from leo.sim.world import FaultModel, LeoState, World
+from leo.sim.world import FaultModel, LeoState, Viewing, World
 from leo.vocabulary.buttons import ButtonSpec
 from leo.vocabulary.dialog import (
     TASK_NAME,
@@ -107,25 +112,6 @@ class _Trial:
     first_event: int
 
 
-class _Pacer:
-    """Sleeps after a physics step whenever sim time runs ahead of wall time times ``pace``."""
-
-    def __init__(self, pace: float) -> None:
-        self.pace = pace
-        self._wall = time.perf_counter()
-        self._sim = 0.0
-
-    def restart(self, sim_time: float) -> None:
-        """Pace from here: a person's thinking time between turns is not made up for."""
-        self._wall = time.perf_counter()
-        self._sim = sim_time
-
-    def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        ahead = (data.time - self._sim) / self.pace - (time.perf_counter() - self._wall)
-        if ahead > 0:
-            time.sleep(ahead)
-
-
 class LiveSession:
     """One teacher, one Leo, one learner, one world at a time; the teacher acts one turn a call.
 
@@ -140,6 +126,8 @@ class LiveSession:
         pace: None runs as fast as possible; 1.0 keeps sim time at wall time, 0.5 half speed.
         log: Called with each transcript event as it happens.
         trials: How many trials are planned, for the video's "Trial i/n" caption.
+        perception: ``state`` (Leo's beliefs read off the simulation) or ``vision`` (seen
+            through its eye camera); the teacher and the report judge the simulation's truth.
     """
 
     def __init__(
@@ -154,14 +142,16 @@ class LiveSession:
         pace: float | None = None,
         log: Callable[[Event], None] | None = None,
         trials: int | None = None,
+        perception: str = "state",
     ) -> None:
         check_session(pace, seed)
+        check_perception(perception)
         self._learner = learner if learner is not None else TaskLearner()
         self.seed = seed
         self.name = name
         self.video = video
         self._on_step = on_step
-        self._pacer = _Pacer(pace) if pace is not None else None
+        self._pacer = Pacer(pace) if pace is not None else None
         self._log = log
         self._planned = trials
         self._events: list[Event] = []
@@ -172,7 +162,8 @@ class LiveSession:
         self._leo: LeoState | None = None
         self._focus: str | None = None
         self._busy = 0.0
-        self.agent = Agent(self._learner, Recognizer(0.0, seed), self._event)
+        self.perception = perception
+        self.agent = Agent(self._learner, Recognizer(0.0, seed), self._event, perception)
         self._dynamics = Dynamics(mujoco.MjModel.from_xml_path(str(LEO_XML)))
         if video is not None:
             video.captions.title = name
@@ -241,6 +232,15 @@ class LiveSession:
         """Perception's feature dict of every button, in slot order (empty before a trial)."""
         return list(self.agent.beliefs().values()) if self._world is not None else []
 
+    def true_beliefs(self) -> list[dict]:
+        """The feature dict of every button as the simulation has it (labels as taught), in
+        slot order: what the teacher and the report judge by (with ``state`` perception, the
+        same as :meth:`world_beliefs`)."""
+        if self._world is None:
+            return []
+        labels = self.agent.perception.labels if self.agent.perception is not None else {}
+        return list(Perception(self._world, dict(labels)).beliefs().values())
+
     def buttons(self) -> list[dict]:
         """``{"color", "state"}`` of every button now, in slot order."""
         world = self._world
@@ -262,11 +262,15 @@ class LiveSession:
         fault_rate: float = 0.0,
         fail_presses: Sequence[int] = (),
         speech_failure_rate: float = 0.0,
+        viewing: Viewing | None = None,
+        pointing_error: float = 0.0,
     ) -> Turn:
         """Set up a new world of buttons (an open trial is ended first, its entry kept).
 
         ``task`` is the trial's task in the report (default: the first task its words name),
         ``goal`` the teacher's ground truth, judged into ``goal_achieved`` at the end.
+        ``viewing`` dims the light or the LEDs or covers buttons, ``pointing_error`` turns the
+        teacher's pointing that many degrees off (perceptual trouble, for ``vision``).
         """
         buttons = checked_buttons(buttons)
         if task is not None and not (isinstance(task, str) and TASK_NAME.fullmatch(task)):
@@ -276,16 +280,18 @@ class LiveSession:
         check_rate("fault_rate", fault_rate)
         check_rate("speech_failure_rate", speech_failure_rate)
         fail_presses = checked_presses(fail_presses)
+        viewing = checked_viewing(viewing, len(buttons))
+        check_pointing_error(pointing_error)
         with self._turn() as start:
             if self._open is not None:
                 self._close()
             self._index += 1
             seed = self.seed * 1000 + self._index
-            world = World(buttons, FaultModel(fault_rate, seed, fail_presses), self._leo)
+            world = World(buttons, FaultModel(fault_rate, seed, fail_presses), self._leo, viewing)
             stops = [self.video.next_frame_time] if self.video is not None else []
             body = Body(world, self._dynamics, self._callbacks(world), stops)
             self._world = world
-            self.agent.enter(body)
+            self.agent.enter(body, float(pointing_error), seed)
             self.agent.recognizer = Recognizer(speech_failure_rate, seed)
             if task is not None:
                 self._focus = task
@@ -293,6 +299,8 @@ class LiveSession:
             layout = ", ".join(f"{b.color}:{b.state}" for b in buttons)
             self._event(Event(body.time, Who.SYSTEM, Kind.TRIAL, f"trial {self._index}: {layout}"))
             body.wait(SETTLE)
+            if self.agent.looking is not None:
+                self.agent.looking.survey()
             self.agent.make_eye_contact()
         return self._result(start)
 
@@ -410,7 +418,7 @@ class LiveSession:
     def _view(self, trial: _Trial) -> TeacherView:
         return TeacherView(
             events=self._events[trial.first_event:],
-            beliefs=self.world_beliefs(),
+            beliefs=self.true_beliefs(),
             question=self.agent.question.text if self.agent.question is not None else None,
             feedback_pending=self.agent.feedback_pending,
             asked=self.agent.question,
@@ -436,7 +444,7 @@ class LiveSession:
         for name in abandoned:
             self.agent.say(f"I stop learning {name}: nobody said it was done, so I keep "
                            "nothing of it.")
-        beliefs = self.world_beliefs()
+        beliefs = self.true_beliefs()
         judged = trial.goal is not None and trial.goal.selects(beliefs)
         if trial.goal is not None and not judged:
             where = ", ".join(f"{k}={v}" for k, v in sorted(trial.goal.where.items()))
@@ -465,6 +473,8 @@ class LiveSession:
                 {"hypothesis": hypothesis, "posterior": round(p, 4)}
                 for hypothesis, p in self.beliefs(trial.task).top
             ]
+        if self.agent.looking is not None:
+            entry["vision"] = self.agent.looking.record(beliefs)
         self._trials.append(entry)
         self._event(Event(self.time, Who.SYSTEM, Kind.RESULT, self._result_line(trial)))
         self._leo = trial.world.leo()

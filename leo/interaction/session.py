@@ -28,6 +28,7 @@ class Session:
         video: A recorder to film the session with, if any.
         log: Called with each transcript line as it happens.
         learner: The learner to teach (default: one that knows nothing yet).
+        perception: ``state`` or ``vision`` (Leo's eye camera, :mod:`leo.perception`).
     """
 
     scenario: Scenario
@@ -35,6 +36,7 @@ class Session:
     video: VideoRecorder | None = None
     log: Callable[[str], None] = lambda line: None
     learner: TaskLearner = field(default_factory=TaskLearner)
+    perception: str = "state"
 
     def __post_init__(self) -> None:
         if self.seed is None:
@@ -43,6 +45,7 @@ class Session:
             learner=self.learner, seed=self.seed, name=self.scenario.name,
             description=self.scenario.description, video=self.video,
             log=lambda event: self.log(str(event)), trials=len(self.scenario.trials),
+            perception=self.perception,
         )
 
     @property

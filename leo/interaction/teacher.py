@@ -37,11 +37,17 @@ class TeacherBody:
     """The teacher's mocap head and pointing arm in one trial's world.
 
     The head's face looks along its body's -x axis; the arm's pointing ray is its x axis.
+    ``pointing_error`` (degrees) turns every pointing ray off the target, towards a side
+    drawn from ``seed`` each time, as a sloppy teacher points: the angle between the ray and
+    the line from the fingertip to the target is the error (as a person's pointing error is
+    measured, from the hand).
     """
 
-    def __init__(self, world: World) -> None:
+    def __init__(self, world: World, pointing_error: float = 0.0, seed: int = 0) -> None:
         self._data = world.data
         self._world = world
+        self.pointing_error = pointing_error
+        self._rng = np.random.default_rng(seed)
         self._arm = world.model.body("teacher_arm").mocapid[0]
         self._head = world.model.body("teacher_head").mocapid[0]
         self.rest()
@@ -50,8 +56,25 @@ class TeacherBody:
         """Aim the arm's ray at a button's cap, and look at it."""
         target = self._data.site(button_part(button, "cap_top")).xpos.copy()
         ray = target - self._data.mocap_pos[self._arm]
+        if self.pointing_error:
+            ray = self._off_target(ray, np.radians(self.pointing_error),
+                                   self._rng.uniform(0, 2 * np.pi))
         self._data.mocap_quat[self._arm] = _quat_x_towards(ray)
         self._look_at(target)
+
+    def _off_target(self, ray: np.ndarray, error: float, side: float) -> np.ndarray:
+        """The arm's direction whose ray misses the target (``ray`` from the shoulder) by the
+        angle ``error`` seen from the fingertip, towards ``side`` (bisection on the turn at
+        the shoulder, which is smaller: the fingertip is nearer the target)."""
+        reach = float(self._world.model.site("teacher_fingertip").pos[0])
+        low, high = 0.0, error
+        for _ in range(40):
+            turn = (low + high) / 2
+            direction = _turned(ray, turn, side)
+            to_target = ray - reach * direction
+            seen = np.arccos(np.clip(direction @ to_target / np.linalg.norm(to_target), -1, 1))
+            low, high = (turn, high) if seen < error else (low, turn)
+        return _turned(ray, (low + high) / 2, side) * np.linalg.norm(ray)
 
     def rest(self) -> None:
         """Let the arm hang by the teacher's side and look at Leo's face."""
@@ -62,6 +85,16 @@ class TeacherBody:
         away = self._data.mocap_pos[self._head] - target
         self._data.mocap_quat[self._head] = _quat_x_towards(away)
         mujoco.mj_kinematics(self._world.model, self._data)
+
+
+def _turned(direction: np.ndarray, angle: float, about: float) -> np.ndarray:
+    """A direction turned ``angle`` off itself, towards the side at angle ``about`` around it."""
+    d = direction / np.linalg.norm(direction)
+    side = np.cross(d, [0.0, 0.0, 1.0])
+    side /= np.linalg.norm(side)
+    up = np.cross(side, d)
+    off = np.cos(about) * side + np.sin(about) * up
+    return np.cos(angle) * d + np.sin(angle) * off
 
 
 def _quat_x_towards(direction: np.ndarray) -> np.ndarray:

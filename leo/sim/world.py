@@ -68,6 +68,21 @@ class _Latch:
     armed: bool = True
 
 
+@dataclass(frozen=True)
+class Viewing:
+    """How the scene looks, for perceptual trouble: the light, the LEDs, covered buttons.
+
+    Args:
+        light: The room's light as a share of the normal (the headlight and the key light).
+        led: A lit LED's brightness as a share of the normal; at 0 a lit button looks unlit.
+        covers: Slot -> the share of its cap a screen in front of it hides from Leo's eye.
+    """
+
+    light: float = 1.0
+    led: float = 1.0
+    covers: tuple[tuple[int, float], ...] = ()
+
+
 @dataclass
 class World:
     """The simulated scene of one trial and its buttons' latches.
@@ -79,9 +94,10 @@ class World:
     buttons: tuple[ButtonSpec, ...]
     faults: FaultModel = field(default_factory=FaultModel)
     leo_state: LeoState | None = None
+    viewing: Viewing = field(default_factory=Viewing)
 
     def __post_init__(self) -> None:
-        self.model = build_scene([b.color for b in self.buttons])
+        self.model = build_scene([b.color for b in self.buttons], dict(self.viewing.covers))
         self.data = mujoco.MjData(self.model)
         mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key("home").id)
         if self.leo_state is not None:
@@ -94,6 +110,7 @@ class World:
              for i in range(len(self.buttons))]
         )
         self._lamps = [self._lamp_geoms(i) for i in range(len(self.buttons))]
+        self._light(self.viewing)
         self._latches = [_Latch(on=b.on) for b in self.buttons]
         self._all_armed = True
         self.presses: list[PressEvent] = []
@@ -144,6 +161,20 @@ class World:
                        for name in lamp_materials(button, lamp))
             lamps.append((self.model.geom(button_part(button, lamp)).id, off, on))
         return lamps
+
+    def _light(self, viewing: Viewing) -> None:
+        """Dim the room's lights and the LEDs' lit materials as ``viewing`` asks."""
+        if viewing.light != 1.0:
+            headlight = self.model.vis.headlight
+            headlight.ambient = np.asarray(headlight.ambient) * viewing.light
+            headlight.diffuse = np.asarray(headlight.diffuse) * viewing.light
+            self.model.light_diffuse *= viewing.light
+        if viewing.led != 1.0:
+            for lamps in self._lamps:
+                for _, off, on in lamps:
+                    rgba = self.model.mat_rgba
+                    rgba[on] = rgba[off] + viewing.led * (rgba[on] - rgba[off])
+                    self.model.mat_emission[on] *= viewing.led
 
     def _show(self, button: int) -> None:
         on = self._latches[button].on

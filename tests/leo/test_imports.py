@@ -11,9 +11,9 @@ ROOT = Path(__file__).resolve().parents[2]
 FLOORS = (
     ("leo", "leo.errors", "leo.paths", "leo.arguments", "leo.vocabulary"),
     ("leo.scenarios",),
-    ("leo.sim",),
+    ("leo.sim", "leo.perception"),
     ("leo.interaction",),
-    ("leo.studies", "leo.web", "leo.chat", "leo.bench"),
+    ("leo.studies", "leo.web", "leo.chat", "leo.bench", "leo.perception.measure"),
     ("leo.cli", "leo.docs"),
 )
 """The floors of leo/, lowest first: a module imports only from its floor and those below."""
