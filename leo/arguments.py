@@ -25,6 +25,8 @@ from leo.vocabulary.buttons import (
 
 MAX_SEED = 2**32 - 1
 """The largest seed: numpy's and Python's generators take any, the report stores it as JSON."""
+PERCEPTION_HELP = ("how Leo perceives: state (read off the simulation) or vision (its eye "
+                   "camera, leo.perception; slower)")
 
 
 @dataclass(frozen=True)
@@ -113,6 +115,11 @@ class choice_of:  # noqa: N801
 
     def __str__(self) -> str:
         return ", ".join(self.words)
+
+
+PERCEPTION = choice_of(("state", "vision"))
+"""leo.interaction.checks.PERCEPTIONS, spelled out so that parsing arguments imports no
+session."""
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ from pathlib import Path
 
 from learning import TaskLearner
 from learning.errors import TaskFileError
-from leo.arguments import MAX_SEED, buttons_list, int_in
+from leo.arguments import MAX_SEED, PERCEPTION, PERCEPTION_HELP, buttons_list, int_in
 from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES
 from leo.interaction.live import LiveSession
@@ -312,6 +312,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                       "merged back into it (locked, atomically) on :save, :quit and exit")
     chat.add_argument("--seed", type=SEED, default=0, help=f"seed, {SEED} (default: 0)")
     chat.add_argument("--video", help="film the session offscreen into this .mp4")
+    chat.add_argument("--perception", type=PERCEPTION, default="state",
+                      help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
     chat.add_argument("--fast", action="store_true",
                       help="do not pace the simulation to the wall clock")
     chat.set_defaults(run=run)
@@ -335,7 +337,8 @@ def run(args: argparse.Namespace) -> int:
             stack.callback(video.close)
         live = LiveSession(learner=learner, seed=args.seed, name="leo chat",
                            description="taught live at a terminal", video=video,
-                           pace=None if args.fast else 1.0, log=lambda e: _print(printable(str(e))))
+                           pace=None if args.fast else 1.0, log=lambda e: _print(printable(str(e))),
+                           perception=args.perception)
         chat = Chat(live, tasks, _print)
         chat.start(args.buttons)
         chat.loop(input)

@@ -10,7 +10,16 @@ from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from leo.arguments import MAX_SEED, buttons_list, choice_of, floats_in, int_in, size_in
+from leo.arguments import (
+    MAX_SEED,
+    PERCEPTION,
+    PERCEPTION_HELP,
+    buttons_list,
+    choice_of,
+    floats_in,
+    int_in,
+    size_in,
+)
 from leo.errors import UsageError, exit_status
 from leo.scenarios.format import DEFAULT_SCENARIO, builtin_scenarios, load_scenario
 from leo.sim.render import CAMERAS
@@ -119,7 +128,8 @@ def _teach(args: argparse.Namespace) -> int:
             stack.callback(video.close)
         show = video.print if video else _say
         log = (lambda line: None) if args.quiet else (lambda line: show(printable(line)))
-        session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner)
+        session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner,
+                          perception=args.perception)
         try:
             with _signals_interrupt():
                 report = session.run()
@@ -308,6 +318,8 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
                        "merged back into it (locked, atomically) at the end")
     teach.add_argument("--learner", type=LEARNER, default="default",
                        help=f"the default learner, or the paper's 2004 one: {LEARNER}")
+    teach.add_argument("--perception", type=PERCEPTION, default="state",
+                       help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
     teach.add_argument("--quiet", action="store_true",
                        help="no transcript on stdout and no progress bar")
     teach.add_argument("--no-goal-check", dest="goal_check", action="store_false",

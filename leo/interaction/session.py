@@ -15,6 +15,7 @@ from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher
 from leo.scenarios.scenario import Scenario
 from leo.sim.video import VideoRecorder
+from leo.sim.world import Viewing
 from leo.vocabulary.transcript import Event
 
 
@@ -60,6 +61,8 @@ class Session:
             self.live.new_trial(
                 trial.buttons, task=trial.task, goal=goal, fault_rate=trial.fault_rate,
                 fail_presses=trial.fail_presses, speech_failure_rate=trial.speech_failure_rate,
+                viewing=Viewing(trial.light, trial.led, trial.covers),
+                pointing_error=trial.pointing_error,
             )
             auto = trial.feedback == "auto" and goal is not None
             self.live.teach(ScriptedTeacher(trial, goal if auto else None))

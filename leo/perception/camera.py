@@ -8,8 +8,8 @@ along their -z axis, with +y up in the image).
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
-from functools import cache
 
 import mujoco
 import numpy as np
@@ -163,8 +163,13 @@ class EyeCamera:
         self._context.free()
 
 
-@cache
+_THREADS = threading.local()
+
+
 def _gl_context() -> mujoco.GLContext:
-    """One offscreen OpenGL context for every eye camera of the process: making one costs
+    """One offscreen OpenGL context for every eye camera of a thread (a context is current in
+    one thread at a time; the web page runs a session per worker thread): making one costs
     more than a trial's frames, and a trial's scene only needs its own MjrContext in it."""
-    return mujoco.GLContext(max(SIZE), max(SIZE))
+    if not hasattr(_THREADS, "context"):
+        _THREADS.context = mujoco.GLContext(max(SIZE), max(SIZE))
+    return _THREADS.context

@@ -37,10 +37,15 @@ from leo.vocabulary.utterance import MAX_TEXT, MAX_UTTERANCES, Utterance
 
 _TOP_KEYS = ("name", "description", "seed", "goals", "trials", "fault_rate", "speech_failure_rate")
 _TRIAL_KEYS = ("buttons", "say", "answers", "feedback", "faults", "fault_rate",
-               "speech_failure_rate")
+               "speech_failure_rate", "light", "led", "covers", "pointing_error")
 _GOAL_KEYS = ("where", "state")
 _FAULT_KEYS = ("fail_presses",)
 _UTTERANCE_KEYS = ("text", "point", "heard")
+_COVER_KEYS = ("button", "share")
+MIN_LIGHT = 0.05
+"""The dimmest room a trial may ask for (share of the normal light)."""
+MAX_POINTING_ERROR = 30.0
+"""The largest pointing error a trial may give the teacher (degrees)."""
 
 
 class ScenarioChecker(TomlChecker):
@@ -149,7 +154,43 @@ class ScenarioChecker(TomlChecker):
             fail_presses=self.faults(trial.get("faults", {}), (*path, "faults")),
             fault_rate=self.rate(trial, path, "fault_rate", fault_rate),
             speech_failure_rate=self.rate(trial, path, "speech_failure_rate", speech_rate),
+            light=self.number(trial, path, "light", 1.0, (MIN_LIGHT, 1.0)),
+            led=self.number(trial, path, "led", 1.0, (0.0, 1.0)),
+            covers=self.covers(trial.get("covers", []), (*path, "covers"), len(buttons)),
+            pointing_error=self.number(trial, path, "pointing_error", 0.0,
+                                       (0.0, MAX_POINTING_ERROR)),
         )
+
+    def number(self, table: dict[str, Any], path: FieldPath, key: str, default: float,
+               bounds: tuple[float, float]) -> float:
+        """A number from ``bounds[0]`` to ``bounds[1]`` under ``key``, or ``default``."""
+        value = table.get(key, default)
+        low, high = bounds
+        if isinstance(value, bool) or not isinstance(value, int | float) or not (
+                low <= value <= high):
+            self.fail((*path, key), f"expected a number from {low:g} to {high:g}, "
+                      f"got {shown(value)}")
+        return float(value)
+
+    def covers(self, covers: Any, path: FieldPath, slots: int) -> tuple[tuple[int, float], ...]:
+        """``covers = [{ button = 1, share = 0.5 }]``: screens in front of buttons, each hiding
+        a share (0 to 1, from Leo's side) of its cap from Leo's eye."""
+        if not isinstance(covers, list):
+            self.fail(path, f"expected a list of {{ button, share }} tables, got {shown(covers)}")
+        checked: list[tuple[int, float]] = []
+        for number, cover in enumerate(covers):
+            self.keys(cover, (*path, number), _COVER_KEYS, required=_COVER_KEYS)
+            button = self.whole(cover["button"], (*path, number, "button"), minimum=0)
+            if button >= slots:
+                self.fail((*path, number, "button"), f"button {button} is out of range: the "
+                          f"trial has {slots} buttons (slots 0..{slots - 1})")
+            if button in dict(checked):
+                self.fail((*path, number, "button"), f"button {button} is covered twice")
+            share = self.number(cover, (*path, number), "share", 0.0, (0.0, 1.0))
+            if share == 0:
+                self.fail((*path, number, "share"), "a cover hides more than nothing (0 < share)")
+            checked.append((button, share))
+        return tuple(checked)
 
     def buttons(self, buttons: Any, path: FieldPath) -> tuple[ButtonSpec, ...]:
         """The ``buttons`` list: 2 to 5 "colour:state" strings."""

@@ -313,7 +313,19 @@ def scenario_toml(scenario: Scenario) -> str:
             lines.append(f"fault_rate = {trial.fault_rate!r}")
         if trial.speech_failure_rate != scenario.speech_failure_rate:
             lines.append(f"speech_failure_rate = {trial.speech_failure_rate!r}")
+        lines.extend(_trouble(trial))
     return "\n".join(lines) + "\n"
+
+
+def _trouble(trial: Trial) -> list[str]:
+    """The TOML lines of a trial's perceptual trouble, where it has any."""
+    normal = {"light": 1.0, "led": 1.0, "pointing_error": 0.0}
+    lines = [f"{key} = {getattr(trial, key)!r}" for key in normal
+             if getattr(trial, key) != normal[key]]
+    if trial.covers:
+        shown = ", ".join(f"{{ button = {b}, share = {share!r} }}" for b, share in trial.covers)
+        lines.append(f"covers = [{shown}]")
+    return lines
 
 
 def _trial_buttons(trial: Trial) -> str:

@@ -32,6 +32,14 @@ class Trial:
     fail_presses: tuple[int, ...] = ()
     fault_rate: float = 0.0
     speech_failure_rate: float = 0.0
+    light: float = 1.0
+    """The room's light, a share of the normal (perceptual trouble for ``vision``)."""
+    led: float = 1.0
+    """A lit LED's brightness, a share of the normal."""
+    covers: tuple[tuple[int, float], ...] = ()
+    """Screens in front of buttons: (slot, share of its cap hidden from Leo's eye)."""
+    pointing_error: float = 0.0
+    """How far off the teacher points (degrees, seen from the fingertip)."""
 
     @property
     def task(self) -> str | None:

@@ -37,7 +37,8 @@ def identity(cell: Cell) -> dict:
         "family": cell.lesson.family, "condition": condition.name,
         "learner": condition.learner, "questions": int(condition.questions),
         "teacher": condition.teacher, "fault_rate": condition.fault_rate,
-        "speech_failure_rate": condition.speech_failure_rate, "seed": cell.seed,
+        "speech_failure_rate": condition.speech_failure_rate,
+        "perception": condition.perception, "seed": cell.seed,
     }
 
 
@@ -46,7 +47,7 @@ def _run(cell: Cell, start: float) -> dict:
     condition = cell.condition
     learner = LEARNERS[condition.learner].make(condition.questions)
     live = LiveSession(learner=learner, seed=cell.seed, name=cell.lesson.label,
-                       description=scenario.description)
+                       description=scenario.description, perception=condition.perception)
     strategy = TEACHERS[condition.teacher].make(
         scenario, truth, budget=cell.turn_budget, fault_rate=condition.fault_rate,
         speech_failure_rate=condition.speech_failure_rate,

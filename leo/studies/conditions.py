@@ -1,4 +1,4 @@
-"""The conditions table: learner modes and teacher strategies a study can name.
+"""The conditions table: learner modes, teacher strategies and perceptions a study can name.
 
 A new learner mode or teacher strategy is one entry here: a name, a line of description, and
 how to make it.
@@ -68,6 +68,14 @@ TEACHERS: dict[str, TeacherStrategy] = {
         lambda *args, **kwargs: teachers.Demonstrating(*args, answer_error=0.25, **kwargs)),
 }
 """The teacher strategies by name."""
+
+
+PERCEPTIONS: dict[str, str] = {
+    "state": "features read off the simulation (LED from the latch, the pointing arm's ray)",
+    "vision": "Leo's eye camera: colour segmentation, depth, beliefs merged by location, the "
+              "forearm's ray (leo.perception)",
+}
+"""How Leo may perceive, by name (``leo.interaction.checks.PERCEPTIONS``)."""
 
 
 def truth_of(scenario: Scenario) -> Truth | None:

@@ -18,6 +18,7 @@ questions = [true, false]       # whether Leo may ask (a learner that never asks
 teacher = ["demonstrating"]     # teacher strategies (leo.studies.conditions.TEACHERS)
 fault_rate = [0.0, 0.2]         # probability that a press fails to light
 speech_failure_rate = [0.0]     # probability that an utterance is not recognised
+perception = ["state", "vision"]  # how Leo perceives (default: state)
 ```
 
 ``[[conditions]]`` (an array of such tables) gives several products; each table may name the
@@ -45,14 +46,14 @@ from leo.scenarios.generator import FAMILIES, Truth, generate
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import Scenario
 from leo.scenarios.toml import MAX_BYTES, TomlChecker, read_toml
-from leo.studies.conditions import LEARNERS, TEACHERS, truth_of
+from leo.studies.conditions import LEARNERS, PERCEPTIONS, TEACHERS, truth_of
 
 _BUILTIN = resources.files("leo.studies").joinpath("builtin")
 """The folder of the built-in studies."""
 _TOP_KEYS = ("name", "description", "seeds", "turn_budget", "lessons", "conditions")
 _LESSON_KEYS = ("builtin", "files", "generated", "generator_seed")
 _CONDITION_KEYS = ("learner", "questions", "teacher", "fault_rate", "speech_failure_rate",
-                   "lessons")
+                   "perception", "lessons")
 LESSON_KINDS = ("builtin", "files", "generated")
 """The kinds of lesson a ``[[conditions]]`` table may apply to (``LessonRef.kind`` + "s")."""
 DEFAULT_TURN_BUDGET = 60
@@ -104,13 +105,16 @@ class Condition:
     teacher: str
     fault_rate: float = 0.0
     speech_failure_rate: float = 0.0
+    perception: str = "state"
 
     @property
     def name(self) -> str:
-        """A short name, e.g. ``default+q/demonstrating/f0.2/s0``."""
+        """A short name, e.g. ``default+q/demonstrating/f0.2/s0`` (``/vision`` appended when
+        Leo perceives through its eye camera)."""
         asks = "+q" if self.questions else ""
+        seen = "" if self.perception == "state" else f"/{self.perception}"
         return (f"{self.learner}{asks}/{self.teacher}/f{self.fault_rate:g}"
-                f"/s{self.speech_failure_rate:g}")
+                f"/s{self.speech_failure_rate:g}{seen}")
 
 
 @dataclass(frozen=True)
@@ -273,10 +277,11 @@ class _StudyChecker(TomlChecker):
                      for i, value in enumerate(self.items(table, path, "questions", [False]))]
         faults = self.rates(table, path, "fault_rate")
         speech = self.rates(table, path, "speech_failure_rate")
+        seen = self.names(table, path, "perception", PERCEPTIONS) or ["state"]
         return tuple(dict.fromkeys(
-            Condition(learner, asks and LEARNERS[learner].asks, teacher, fault, misheard)
-            for learner, asks, teacher, fault, misheard in itertools.product(
-                learners, questions, teachers, faults, speech)
+            Condition(learner, asks and LEARNERS[learner].asks, teacher, fault, misheard, eyes)
+            for learner, asks, teacher, fault, misheard, eyes in itertools.product(
+                learners, questions, teachers, faults, speech, seen)
         ))
 
     def seeds(self, value: Any) -> tuple[int, ...]:

@@ -19,7 +19,7 @@ import socket
 import sys
 import time
 
-from leo.arguments import int_in
+from leo.arguments import PERCEPTION, PERCEPTION_HELP, int_in
 from leo.errors import UsageError
 from leo.paths import plan_outputs
 
@@ -39,6 +39,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                        help=f"port, {PORT} (0: any free port; default: 8000)")
     serve.add_argument("--tasks", help="learned tasks: every session starts from this JSON if it "
                        "exists and merges what it learns back into it (locked, atomically)")
+    serve.add_argument("--perception", type=PERCEPTION, default="state",
+                       help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
     serve.set_defaults(run=run)
 
 
@@ -59,7 +61,8 @@ def run(args: argparse.Namespace) -> int:
               "who can reach it\n  can teach Leo here and save into the task file. "
               "Use --host 127.0.0.1 to keep it local.\n", file=sys.stderr)
     with StopSignals() as stop:
-        server = LeoServer(args.host, args.port, tasks.target if tasks is not None else None)
+        server = LeoServer(args.host, args.port, tasks.target if tasks is not None else None,
+                           perception=args.perception)
         print(f"leo serve: http://{args.host}:{server.port}/ (Ctrl-C stops)", flush=True)
         stop.wait()
         print(f"leo serve: stopping (saving what the open tabs learned, at most {STOP_WAIT:g} s)",

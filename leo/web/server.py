@@ -38,6 +38,7 @@ class LeoServer:
         port: The port (0: any free port; viser moves up from a busy one).
         tasks: The task file every session starts from and saves into, if any.
         max_sessions: Sessions at once; later tabs wait.
+        perception: How Leo perceives in every session (``state`` or ``vision``).
     """
 
     def __init__(
@@ -46,8 +47,10 @@ class LeoServer:
         port: int = 8000,
         tasks: Path | None = None,
         max_sessions: int = MAX_SESSIONS,
+        perception: str = "state",
     ) -> None:
         self.tasks = tasks
+        self.perception = perception
         self.max_sessions = max_sessions
         self.tabs: dict[int, Tab] = {}
         self.waiting: dict[int, tuple[viser.ClientHandle, viser.GuiHtmlHandle]] = {}
@@ -136,7 +139,8 @@ class LeoServer:
         """Start a session for a tab (the lock is held); a failure stays in that tab."""
         self._started += 1
         try:
-            self.tabs[client.client_id] = Tab(client, self._started, self.tasks, self._crashed)
+            self.tabs[client.client_id] = Tab(client, self._started, self.tasks, self._crashed,
+                                            self.perception)
         except (LeoError, LearningError) as error:  # the task file, broken meanwhile, say
             client.gui.add_html(f"<b>This session could not start:</b> {html.escape(str(error))}")
         except Exception:  # a crash while starting one session must not stop the server

@@ -66,6 +66,7 @@ class Tab:
         number: The session's number, shown on the page.
         tasks: The task file to start from and save to, if the server has one.
         on_crash: Called (from the worker) when the session crashed, to free its slot.
+        perception: How Leo perceives (``state`` or ``vision``).
     """
 
     def __init__(
@@ -74,6 +75,7 @@ class Tab:
         number: int,
         tasks: Path | None = None,
         on_crash: Callable[["Tab"], None] = lambda tab: None,
+        perception: str = "state",
     ) -> None:
         self.client = client
         self.number = number
@@ -97,7 +99,7 @@ class Tab:
         if tasks is not None and tasks.exists():
             learner = TaskLearner.load(tasks, primitives=set(PRIMITIVES.values()))
         self.session = LiveSession(learner=learner, name="leo serve", on_step=self._on_step,
-                                   pace=PACE)
+                                   pace=PACE, perception=perception)
         self.new_trial(DEFAULT_BUTTONS)
 
     # -- the page's input ---------------------------------------------------------------------
