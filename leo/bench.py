@@ -24,6 +24,7 @@ import numpy as np
 from control import bench, ik
 from learning.bench import expansion_benchmark, learner_benchmark
 from leo.interaction.session import Session
+from leo.perception.bench import vision_rows
 from leo.scenarios.format import load_scenario
 from leo.scenarios.scenario import Scenario
 from leo.sim.render import FrameRenderer
@@ -310,7 +311,8 @@ def cli_rows(samples: int = 5) -> list[Row]:
 
 
 SECTIONS: tuple[Callable[[], list[Row]], ...] = (
-    ik_rows, control_rows, learner_rows, session_rows, cli_rows,
+    ik_rows, control_rows, learner_rows, session_rows,
+    lambda: [Row(**row) for row in vision_rows(SESSION_SCENARIO)], cli_rows,
     lambda: [Row(**row) for row in study_rows()],
 )
 
@@ -321,7 +323,8 @@ def run(quick: bool = False) -> list[Row]:
         return [row for section in SECTIONS for row in section()]
     size, fps = QUICK_VIDEO
     return [*ik_rows(30), *control_rows(100, presses=1),
-            *session_rows(QUICK_SCENARIO, size, fps, 10, repeats=1), *cli_rows(1)]
+            *session_rows(QUICK_SCENARIO, size, fps, 10, repeats=1),
+            *(Row(**row) for row in vision_rows(QUICK_SCENARIO, repeats=1)), *cli_rows(1)]
 
 
 def format_table(rows: list[Row]) -> str:

@@ -13,7 +13,8 @@ FLOORS = (
     ("leo.scenarios",),
     ("leo.sim", "leo.perception"),
     ("leo.interaction",),
-    ("leo.studies", "leo.web", "leo.chat", "leo.bench", "leo.perception.measure"),
+    ("leo.studies", "leo.web", "leo.chat", "leo.bench", "leo.perception.measure",
+     "leo.perception.bench"),
     ("leo.cli", "leo.docs"),
 )
 """The floors of leo/, lowest first: a module imports only from its floor and those below."""
