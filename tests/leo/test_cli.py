@@ -72,6 +72,10 @@ def test_snapshot_writes_a_frame_of_the_asked_size(tmp_path: Path) -> None:
     (["teach", "--video", "x.mp4", "--size", "321x240"], "needs an even width and height"),
     (["teach", "--video", "x.mp4", "--fps", "0"], "argument --fps: 0 is out of range (1 to 120)"),
     (["teach", "no-such-scenario"], "no such file or built-in scenario"),
+    (["teach", "--perception", "eyes"], "argument --perception: 'eyes' is not one of state, "
+     "vision"),
+    (["chat", "--perception", "sonar"], "argument --perception: 'sonar'"),
+    (["serve", "--perception", "x"], "argument --perception: 'x'"),
 ])
 def test_bad_arguments_exit_2_naming_the_argument(
     args: list[str], reason: str, capsys: pytest.CaptureFixture, tmp_path: Path,
