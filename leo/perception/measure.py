@@ -196,15 +196,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m leo.perception.measure",
                                      description=__doc__.splitlines()[0])
     parser.add_argument("--layouts", type=int, default=200, help="generated layouts (200)")
+    parser.add_argument("--trouble-layouts", type=int, default=50,
+                        help="of those, how many are measured under each trouble key (50)")
     parser.add_argument("--colour-layouts", type=int, default=100,
                         help="layouts in every colour of the scene (100)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", help="write the results here")
     args = parser.parse_args(argv)
-    if args.layouts < 1 or args.colour_layouts < 0:
-        parser.error("--layouts must be at least 1 and --colour-layouts at least 0")
-    results = measure_layouts(generated_layouts(args.layouts, args.seed), list(TROUBLE), True,
-                              args.seed)
+    if args.layouts < 1 or args.colour_layouts < 0 or args.trouble_layouts < 0:
+        parser.error("--layouts must be at least 1, the others at least 0")
+    layouts = generated_layouts(args.layouts, args.seed)
+    results = measure_layouts(layouts, ["normal light"], True, args.seed)
+    troubled = measure_layouts(layouts[:args.trouble_layouts], list(TROUBLE)[1:], False,
+                               args.seed) if args.trouble_layouts else {"conditions": {}}
+    results["conditions"].update(troubled["conditions"])
     if args.colour_layouts:
         colours = measure_layouts(colour_layouts(args.colour_layouts, args.seed),
                                   ["normal light"], False, args.seed)
