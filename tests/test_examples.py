@@ -32,6 +32,8 @@ CHECKS = {
     and "button 0 did not light; trying again" in _said(r, "leo", "speech"),
     "speech-failures": lambda r: "hand to ear" in _said(r, "leo", "cue")
     and _presses(r["trials"][0]) == [(1, True)],
+    "perceptual-trouble": lambda r: _presses(r["trials"][0]) == [(1, True), (0, True)]
+    and [b["state"] for b in r["trials"][1]["buttons_after"]] == ["ON"] * 4,
     "subtasks": lambda r: [s["name"] for s in
                            r["tasks"]["red-then-green"]["best_hypothesis"]["subtasks"]]
     == ["red-on"],

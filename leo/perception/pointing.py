@@ -1,11 +1,12 @@
 """The teacher's pointing, read from Leo's eye: the forearm found by colour, a 3-D ray, a referent.
 
 The teacher's forearm and finger are skin-coloured capsules; in the frame they are the longest
-skin-coloured region on the teacher's side of the table (the face is skin too, but round). Its
-pixels' depth gives surface points; pushed back along their lines of sight by the capsule's
-radius they lie about its axis, and their principal axis is the pointing ray, aimed away from
-the teacher. The referent is the believed object nearest the ray by angle (seen from the
-fingertip); when the two nearest are within ``MARGIN`` of each other, Leo is not sure which.
+skin-coloured region (by chromaticity, which a dim light leaves alone) above the teacher's side
+of the table (the face is skin too, but round). Its pixels' depth gives surface points; the
+forearm's straight part is fitted as a cylinder of its known radius (SciPy's robust least
+squares), and its axis, out to the fingertip, is the pointing ray. The referent is the believed
+object nearest the ray by angle, seen from the fingertip; when the two nearest are within
+``MARGIN`` of each other, Leo is not sure which.
 """
 
 from __future__ import annotations
@@ -15,16 +16,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from description.scene import TABLE_TOP_Z
 from leo.perception.camera import Frame
-from leo.perception.segment import delta_e, lab_of, regions
+from leo.perception.segment import regions
 
 SKIN = (0.87, 0.7, 0.58)
 """The teacher's skin material colour (description/scene.xml, ``teacher_skin``)."""
-SKIN_DELTA = 18.0
-"""ΔE under which a pixel is the teacher's skin."""
+SKIN_CHROMA = 0.035
+"""How far (in rgb chromaticity) a pixel may be from the skin's and be the teacher's skin."""
+SKIN_BRIGHTNESS = (0.45, 1.6)
+"""The brightness a skin pixel may have, as shares of the skin's under the light measured."""
 TEACHER_SIDE_X = 0.45
 """Points beyond this (m, world x) are on the teacher's side of the table; Leo's own skin is
 nearer."""
+ABOVE_TABLE = 0.05
+"""How far above the table top a pointing arm's pixels are (m): the table is not skin."""
 FOREARM_RADIUS = 0.032
 FINGER_RADIUS = 0.01
 FINGER_LENGTH = 0.08
@@ -59,14 +65,24 @@ class Pointed:
     """Every object's angle off the ray (degrees)."""
 
 
-def skin_mask(lab: np.ndarray, gain: float) -> np.ndarray:
-    """Pixels of the teacher's skin colour under a light of this gain."""
-    return delta_e(lab, lab_of(np.multiply(SKIN, gain))) < SKIN_DELTA
+def skin_mask(rgb: np.ndarray, gain: float) -> np.ndarray:
+    """Pixels (n, 3, uint8) of the teacher's skin colour under a light of this gain: their
+    chromaticity (colour over brightness, the classic skin detector's space, which a dimmer
+    light leaves alone) near the skin's, and their brightness near the skin's in this light."""
+    colour = rgb.astype(np.float32) / 255.0
+    brightness = colour.sum(axis=-1)
+    chroma = colour / np.maximum(brightness, 1e-6)[..., None]
+    skin = np.asarray(SKIN, dtype=np.float32)
+    near = np.linalg.norm(chroma - skin / skin.sum(), axis=-1) < SKIN_CHROMA
+    expected = skin.sum() * gain
+    return near & (brightness > SKIN_BRIGHTNESS[0] * expected) & (
+        brightness < SKIN_BRIGHTNESS[1] * expected)
 
 
-def arm_ray(frame: Frame, lab: np.ndarray, points: np.ndarray, gain: float) -> Ray | None:
+def arm_ray(frame: Frame, points: np.ndarray, gain: float) -> Ray | None:
     """The teacher's pointing ray, if a forearm shows in the frame."""
-    mask = skin_mask(lab, gain) & (points[..., 0] > TEACHER_SIDE_X)
+    mask = (points[..., 0] > TEACHER_SIDE_X) & (points[..., 2] > TABLE_TOP_Z + ABOVE_TABLE)
+    mask[mask] = skin_mask(frame.rgb[mask], gain)
     best, best_length = None, MIN_LENGTH
     for region in regions(mask):
         xyz = points[region.rows, region.cols]

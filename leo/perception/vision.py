@@ -80,15 +80,15 @@ class Vision:
 
     # -- looking -----------------------------------------------------------------------
 
-    def _see(self) -> tuple[Frame, np.ndarray, np.ndarray, float]:
+    def _see(self) -> tuple[Frame, np.ndarray, float]:
         frame = self.camera.capture(self.world.data)
-        lab = to_lab(frame.rgb)
         points = frame.world_points()
-        return frame, lab, points, light_gain(frame, points)
+        return frame, points, light_gain(frame, points)
 
     def observe(self) -> int:
         """Take one frame and merge its button percepts; returns how many it saw."""
-        frame, lab, points, gain = self._see()
+        frame, points, gain = self._see()
+        lab = to_lab(frame.rgb)
         radii = self.world.model.geom_rbound[self._hands] + HAND_MARGIN
         hands = (self.world.data.geom_xpos[self._hands], radii)
         percepts = button_percepts(frame, lab, points, gain, hands)
@@ -97,8 +97,8 @@ class Vision:
 
     def read_pointing(self) -> PointingRead:
         """Take one frame of the teacher's hand and resolve its pointing among the beliefs."""
-        frame, lab, points, gain = self._see()
-        ray = arm_ray(frame, lab, points, gain)
+        frame, points, gain = self._see()
+        ray = arm_ray(frame, points, gain)
         positions = {slot: b.position for slot, b in self._slotted().items()}
         found = referent(ray, positions) if ray is not None else Pointed(None)
         self.pointing = PointingRead(frame.time, ray, found)

@@ -169,6 +169,8 @@ class World:
             headlight.ambient = np.asarray(headlight.ambient) * viewing.light
             headlight.diffuse = np.asarray(headlight.diffuse) * viewing.light
             self.model.light_diffuse *= viewing.light
+            self.model.light_specular *= viewing.light
+            self.model.light_ambient *= viewing.light
         if viewing.led != 1.0:
             for lamps in self._lamps:
                 for _, off, on in lamps:

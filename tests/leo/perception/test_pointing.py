@@ -7,7 +7,7 @@ from leo.interaction.teacher import TeacherBody
 from leo.perception.measure import gaze_at
 from leo.perception.pointing import MARGIN, Ray, referent
 from leo.perception.vision import WATCH, Vision
-from leo.sim.world import World
+from leo.sim.world import Viewing, World
 from leo.vocabulary.buttons import ButtonSpec
 
 ROW = {i: np.array([0.2, y, 0.694]) for i, y in enumerate((0.16, 0.08, 0.0, -0.08, -0.16))}
@@ -40,9 +40,12 @@ def test_a_ray_far_from_every_button_points_at_nothing() -> None:
     assert (found.target, found.unsure) == (None, ())
 
 
-@pytest.mark.parametrize("target", [0, 2, 4])
-def test_the_forearm_seen_gives_the_teachers_ray_within_half_a_degree(target: int) -> None:
-    world = World(tuple(ButtonSpec(c, "OFF") for c in ("red", "green", "blue", "white", "yellow")))
+@pytest.mark.parametrize(("target", "light"), [(0, 1.0), (2, 1.0), (4, 1.0), (1, 0.4), (3, 0.1)])
+def test_the_forearm_seen_gives_the_teachers_ray_within_half_a_degree(
+    target: int, light: float,
+) -> None:
+    colours = ("red", "green", "blue", "white", "yellow")
+    world = World(tuple(ButtonSpec(c, "OFF") for c in colours), viewing=Viewing(light=light))
     vision = Vision(world)
     gaze_at(world, WATCH)
     teacher = TeacherBody(world)
