@@ -162,7 +162,6 @@ class LiveSession:
         self._leo: LeoState | None = None
         self._focus: str | None = None
         self._busy = 0.0
-        self.perception = perception
         self.agent = Agent(self._learner, Recognizer(0.0, seed), self._event, perception)
         self._dynamics = Dynamics(mujoco.MjModel.from_xml_path(str(LEO_XML)))
         if video is not None:
