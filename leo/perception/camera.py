@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import threading
 from dataclasses import dataclass
+from functools import cache
 
 import mujoco
 import numpy as np
@@ -37,9 +38,9 @@ class Intrinsics:
         return cls(float(focal), (width - 1) / 2, (height - 1) / 2, width, height)
 
     def grid(self) -> np.ndarray:
-        """Every pixel's direction in the camera frame (height, width, 3), with z = -1."""
-        v, u = np.mgrid[0:self.height, 0:self.width]
-        return _cached_grid(self, u, v)
+        """Every pixel's direction in the camera frame (height, width, 3), with z = -1
+        (computed once per camera: the same for every frame)."""
+        return _grid(self)
 
     def rays(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Directions (n, 3) in the camera frame (x right, y up, -z forward), with z = -1."""
@@ -56,15 +57,11 @@ class Intrinsics:
         return np.column_stack([u, v])
 
 
-_GRIDS: dict[Intrinsics, np.ndarray] = {}
-
-
-def _cached_grid(intrinsics: Intrinsics, u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """The pixel grid's rays of one camera, computed once."""
-    if intrinsics not in _GRIDS:
-        rays = intrinsics.rays(u.ravel(), v.ravel()).astype(np.float32)
-        _GRIDS[intrinsics] = rays.reshape(intrinsics.height, intrinsics.width, 3)
-    return _GRIDS[intrinsics]
+@cache
+def _grid(intrinsics: Intrinsics) -> np.ndarray:
+    v, u = np.mgrid[0:intrinsics.height, 0:intrinsics.width]
+    rays = intrinsics.rays(u.ravel(), v.ravel()).astype(np.float32)
+    return rays.reshape(intrinsics.height, intrinsics.width, 3)
 
 
 @dataclass(frozen=True)

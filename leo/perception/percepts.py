@@ -19,7 +19,6 @@ import numpy as np
 from description.scene import CAP_RADIUS, CAP_TOP_HEIGHT, COLORS, TABLE_TOP_Z
 from leo.perception.camera import Frame
 from leo.perception.segment import Region, delta_e, lab_of, regions
-from leo.sim.perception import location_word
 
 WOOD = (0.55, 0.41, 0.28)
 """The table top's material colour (description/scene.xml, ``wood``)."""
@@ -68,10 +67,6 @@ class ButtonPercept:
     """How far the seen cap and ring are from the named colour and state's look (ΔE)."""
     cap_pixels: int
     ring_pixels: int
-
-    @property
-    def location(self) -> str:
-        return location_word(float(self.position[1]))
 
 
 def light_gain(frame: Frame, points: np.ndarray) -> float:

@@ -32,8 +32,6 @@ SURVEY = ((0.2, 0.08), (0.2, -0.08))
 WATCH = (0.65, -0.05, 0.93)
 """Where Leo looks to follow the teacher's hand when the teacher raises an arm (m): above the
 table's far half, in front of the teacher."""
-
-
 HAND_MARGIN = 0.006
 """How far around the bounding sphere of each of its hands' geoms Leo takes a pixel for its own
 hand (m)."""
@@ -74,7 +72,6 @@ class Vision:
         self.camera = EyeCamera(self.world.model)
         self.store = BeliefStore()
         self.pointing: PointingRead | None = None
-        self.readings: list[PointingRead] = []
         self._slots = slot_positions(self.world.n_buttons)[:, :2]
         self._hands = _hand_geoms(self.world.model)
 
@@ -102,7 +99,6 @@ class Vision:
         positions = {slot: b.position for slot, b in self._slotted().items()}
         found = referent(ray, positions) if ray is not None else Pointed(None)
         self.pointing = PointingRead(frame.time, ray, found)
-        self.readings.append(self.pointing)
         return self.pointing
 
     def settle(self, button: int) -> None:
