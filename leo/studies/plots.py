@@ -53,9 +53,10 @@ def _by(rows: Iterable[dict], *keys: str) -> dict[tuple, list[dict]]:
 
 
 def _conditions(sessions: Iterable[dict]) -> list[list[dict]]:
-    """The sessions by condition: by learner, teacher, then the rates in numeric order."""
+    """The sessions by condition: by learner, teacher, then the rates in numeric order (and
+    then the name, which alone tells a ``vision`` condition from its ``state`` twin)."""
     return list(_by(sessions, "learner", "questions", "teacher", "fault_rate",
-                    "speech_failure_rate").values())
+                    "speech_failure_rate", "condition").values())
 
 
 def _learner(row: dict) -> str:
