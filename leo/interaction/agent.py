@@ -36,7 +36,7 @@ from learning.question import CONTRADICTION_QUERY, Question, Reply
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
-from leo.interaction.looking import Looking
+from leo.interaction.looking import Looking, eyes
 from leo.interaction.teacher import TeacherBody
 from leo.perception.vision import Vision
 from leo.sim.body import Body
@@ -58,7 +58,7 @@ from leo.vocabulary.dialog import (
     Referent,
     UtteranceError,
 )
-from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who
+from leo.vocabulary.transcript import CUES, Event, HypothesisSummary, Kind, Who
 from leo.vocabulary.utterance import Utterance
 
 SPEECH_BASE = 0.35
@@ -69,22 +69,6 @@ MAX_REPEATS = 5
 PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
 QUESTION_WAIT = 2.0
 """How long Leo waits for an answer to its question before acting on its best guess (s)."""
-
-CUES = (
-    "looks at object",
-    "subtle nod",
-    "perks ears",
-    "glances to teacher",
-    "perks ears, leans forward",
-    "nods",
-    "shakes head",
-    "performs",
-    "makes eye contact",
-    "breaks eye contact",
-    "hand to ear",
-)
-"""Leo's cue vocabulary in the transcript, one per kind of expression of Table I."""
-
 
 @dataclass(frozen=True)
 class _Pending:
@@ -126,7 +110,7 @@ class Agent:
         self.questions: list[dict] = []
         """The questions Leo asked this trial: ``{"text", "answer"}`` (None: unanswered)."""
         self._asked: list[Question] = []
-        self.looking: Looking | None = None  # with vision: what Leo does with its eyes
+        self.looking: Looking | None = None  # what Leo does with its eyes (with state: nothing)
         self._pending: _Pending | None = None
         self._heard = ""
 
@@ -135,12 +119,8 @@ class Agent:
     def enter(self, body: Body, pointing_error: float = 0.0, seed: int = 0) -> None:
         """Start a trial in a new world (new buttons, same Leo, same learner), the teacher
         pointing ``pointing_error`` degrees off (directions drawn from ``seed``)."""
-        if self.looking is not None:
-            self.looking.vision.close()
         self.body = body
-        self.perception = Vision(body.world) if self.vision else Perception(body.world)
-        self.looking = (Looking(self.perception, body, self.cue, self.note, self.say)
-                        if isinstance(self.perception, Vision) else None)
+        self.perception, self.looking = eyes(body, self.vision, self.cue, self.note, self.say)
         self.teacher = TeacherBody(body.world, pointing_error, seed)
         self.actions = []
         self.not_understood = []
@@ -170,10 +150,6 @@ class Agent:
 
     def beliefs(self) -> dict[str, dict[str, str]]:
         return self._perception.beliefs()
-
-    def _observe(self) -> None:
-        if self.looking is not None:
-            self.looking.observe()
 
     # -- the teacher's turn -------------------------------------------------------------
 
@@ -205,8 +181,7 @@ class Agent:
             self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
                      "tries; let's go on.")
         self._teacher.rest()
-        if self.looking is not None:
-            self.looking.vision.arm_rests()
+        self._looking.arm_rests()
 
     def say(self, text: str) -> None:
         """Leo speaks (a short report, e.g. that it gave up on a button)."""
@@ -236,12 +211,11 @@ class Agent:
         start = self._body.time
         self.cue("perks ears", g.perk_ears(self._model, self._qpos),
                  g.blink(self._model, self._qpos))  # a blink as attention turns to the speaker
-        if self.looking is not None and utterance.point is not None:
-            self.looking.follow_hand(utterance.point, self._teacher.point_at, MAX_REPEATS)
+        self._looking.follow_hand(utterance.point, self._teacher.point_at, MAX_REPEATS)
         pointed = self._perception.pointed_button()
         if pointed is not None:
             self.cue("looks at object", self._look(pointed))
-            self._observe()
+            self._looking.observe()
         remaining = speech - (self._body.time - start)
         if remaining > 0:
             self._body.wait(remaining)
@@ -416,8 +390,7 @@ class Agent:
         teacher asked for it. Returns its record, or None if it could not be planned."""
         self.cue("breaks eye contact")
         self.cue("looks at object", self._look(button))
-        self._observe()
-        seen_before = self.beliefs().get(object_id(button), {}).get("state")
+        seen_before = self._looking.state_of(button)
         color = self._body.world.buttons[button].color
         presses = len(self._body.world.presses)
         self._log(Event(self._body.time, Who.LEO, Kind.ACTION,
@@ -430,14 +403,13 @@ class Agent:
         if action != "press":
             self.actions.append(ActionRecord(action, button, color, led=led))
             return self.actions[-1]
-        self._observe()
+        state = self._looking.state_of(button)
         touched = pressed_by_fingertip(log)
         if touched != [button]:
             self.note(f"the fingertip touched buttons {touched}, not only button {button}")
         events = self._body.world.presses[presses:]
         lit = any(e.button == button and not e.failed for e in events)
-        state = self.beliefs().get(object_id(button), {}).get("state", "unseen")
-        saw = lit if self.looking is None else state != seen_before  # saw it light
+        saw = lit if not self.vision else state != seen_before  # saw it light
         self.actions.append(ActionRecord(action, button, color, lit, tuple(touched), led, saw))
         self.note(f"button {button} is {state}" + ("" if saw else " (the press did not light)"))
         return self.actions[-1]
@@ -508,6 +480,11 @@ class Agent:
     def _perception(self) -> Perception:
         assert self.perception is not None, "enter() a world first"
         return self.perception
+
+    @property
+    def _looking(self) -> Looking:
+        assert self.looking is not None, "enter() a world first"
+        return self.looking
 
     @property
     def _teacher(self) -> TeacherBody:

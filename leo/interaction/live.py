@@ -126,8 +126,7 @@ class LiveSession:
         pace: None runs as fast as possible; 1.0 keeps sim time at wall time, 0.5 half speed.
         log: Called with each transcript event as it happens.
         trials: How many trials are planned, for the video's "Trial i/n" caption.
-        perception: ``state`` (Leo's beliefs read off the simulation) or ``vision`` (seen
-            through its eye camera); the teacher and the report judge the simulation's truth.
+        perception: ``state`` (read off the simulation) or ``vision`` (Leo's eye camera).
     """
 
     def __init__(
@@ -298,8 +297,7 @@ class LiveSession:
             layout = ", ".join(f"{b.color}:{b.state}" for b in buttons)
             self._event(Event(body.time, Who.SYSTEM, Kind.TRIAL, f"trial {self._index}: {layout}"))
             body.wait(SETTLE)
-            if self.agent.looking is not None:
-                self.agent.looking.survey()
+            self.agent.looking.survey()  # with vision: Leo looks over the table
             self.agent.make_eye_contact()
         return self._result(start)
 
@@ -472,7 +470,7 @@ class LiveSession:
                 {"hypothesis": hypothesis, "posterior": round(p, 4)}
                 for hypothesis, p in self.beliefs(trial.task).top
             ]
-        if self.agent.looking is not None:
+        if self.agent.vision:
             entry["vision"] = self.agent.looking.record(beliefs)
         self._trials.append(entry)
         self._event(Event(self.time, Who.SYSTEM, Kind.RESULT, self._result_line(trial)))

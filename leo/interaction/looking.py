@@ -17,7 +17,7 @@ from leo.perception.percepts import CAP_TOP
 from leo.perception.pointing import Pointed
 from leo.perception.vision import SURVEY, WATCH, Vision
 from leo.sim.body import Body
-from leo.sim.perception import object_id
+from leo.sim.perception import Perception, object_id
 
 FRAME_GAP = 0.1
 """Sim time between two frames Leo takes while it keeps looking at one place (s)."""
@@ -26,11 +26,23 @@ Cue = Callable[..., None]
 Line = Callable[[str], None]
 
 
-class Looking:
-    """Leo's looking in one trial's world: ``cue``, ``note`` and ``say`` are the agent's."""
+def eyes(body: Body, vision: bool, cue: Cue, note: Line, say: Line,
+         ) -> tuple[Perception | Vision, Looking]:
+    """A trial's perception (``vision``: through Leo's eye camera, else read off the
+    simulation) and what Leo does with its eyes; ``cue``, ``note`` and ``say`` are the
+    agent's."""
+    perception = Vision(body.world) if vision else Perception(body.world)
+    return perception, Looking(perception, body, cue, note, say)
 
-    def __init__(self, vision: Vision, body: Body, cue: Cue, note: Line, say: Line) -> None:
-        self.vision = vision
+
+class Looking:
+    """Leo's looking in one trial's world; with a ``state`` perception it takes no frames and
+    makes no gestures (everything is known without looking)."""
+
+    def __init__(self, perception: Perception | Vision, body: Body, cue: Cue, note: Line,
+                 say: Line) -> None:
+        self.perception = perception
+        self.vision = perception if isinstance(perception, Vision) else None
         self._body = body
         self._cue, self._note, self._say = cue, note, say
         self.pointings: list[dict] = []
@@ -47,6 +59,8 @@ class Looking:
 
     def survey(self) -> None:
         """Look over the table, left half then right, two frames each."""
+        if self.vision is None:
+            return
         for x, y in SURVEY:
             self._cue("looks at object", g.look_at(self._model, self._qpos, [x, y, CAP_TOP]))
             self.observe(2)
@@ -56,16 +70,31 @@ class Looking:
 
     def observe(self, frames: int = 1) -> None:
         """Take frames where Leo looks now (``FRAME_GAP`` apart)."""
+        if self.vision is None:
+            return
         for frame in range(frames):
             if frame:
                 self._body.wait(FRAME_GAP)
             self.vision.observe()
 
-    def follow_hand(self, meant: int, point: Callable[[int], None], tries: int) -> None:
-        """Look at the teacher's raised hand and read the pointing ray off a frame; while Leo
-        is not sure which of two buttons is meant, it shows its doubt and the teacher points
-        again (``point``), ``tries`` times in all, after which Leo takes the nearer one.
-        ``meant`` (the teacher's target) goes only into the record."""
+    def state_of(self, button: int) -> str:
+        """Look at a button (a frame) and say what state Leo believes it in ("unseen": none)."""
+        self.observe()
+        return self.perception.beliefs().get(object_id(button), {}).get("state", "unseen")
+
+    def arm_rests(self) -> None:
+        """The teacher's arm is down again: its last pointing no longer holds."""
+        if self.vision is not None:
+            self.vision.arm_rests()
+
+    def follow_hand(self, meant: int | None, point: Callable[[int], None], tries: int) -> None:
+        """When the teacher points (``meant`` not None), look at the raised hand and read the
+        pointing ray off a frame; while Leo is not sure which of two buttons is meant, it
+        shows its doubt and the teacher points again (``point``), ``tries`` times in all,
+        after which Leo takes the nearer one. ``meant`` (the teacher's target) goes only into
+        the record."""
+        if self.vision is None or meant is None:
+            return
         for attempt in range(tries):
             doubt = self._read(meant)
             if doubt is None:
@@ -77,6 +106,7 @@ class Looking:
 
     def _read(self, meant: int) -> Pointed | None:
         """One frame of the teacher's hand: the doubt it leaves, if any."""
+        assert self.vision is not None
         self._body.perform([g.look_at(self._model, self._qpos, WATCH)])
         reading = self.vision.read_pointing()
         found = reading.referent

@@ -23,6 +23,22 @@ class Who(StrEnum):
     SYSTEM = "system"
 
 
+CUES = (
+    "looks at object",
+    "subtle nod",
+    "perks ears",
+    "glances to teacher",
+    "perks ears, leans forward",
+    "nods",
+    "shakes head",
+    "performs",
+    "makes eye contact",
+    "breaks eye contact",
+    "hand to ear",
+)
+"""Leo's cue vocabulary in the transcript, one per kind of expression of Table I."""
+
+
 class Kind(StrEnum):
     """What kind of event it is."""
 
