@@ -87,6 +87,14 @@ def test_bad_arguments_exit_2_naming_the_argument(
     assert not list(tmp_path.glob("*.png"))
 
 
+def test_teach_with_vision_reports_what_leos_eyes_believed(tmp_path: Path) -> None:
+    report = tmp_path / "vision.json"
+    assert main(["teach", "just-do-it", "--perception", "vision", "--quiet",
+                 "--report", str(report)]) == 0
+    trials = json.loads(report.read_text())["trials"]
+    assert all(t["vision"]["wrong"] == [] and t["vision"]["frames"] >= 4 for t in trials)
+
+
 def test_a_bad_scenario_file_is_refused_before_anything_runs(
     tmp_path: Path, capsys: pytest.CaptureFixture
 ) -> None:
