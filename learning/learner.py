@@ -95,6 +95,19 @@ class TaskLearner:
         self._base_path: Path | None = None
         self._base: dict[str, Task | EvidenceTask] = {}
 
+    explains = True
+    explores = False
+
+    @property
+    def name(self) -> str:
+        """The learner's name in reports and the tasks file: its mode."""
+        return self.mode
+
+    @property
+    def asks(self) -> bool:
+        """Whether it may ask questions (the default learner does)."""
+        return self.mode == "default"
+
     @property
     def tasks(self) -> Mapping[str, Task]:
         """The learned tasks by name (read-only)."""
@@ -189,6 +202,15 @@ class TaskLearner:
         if name not in self._tasks:
             raise UnknownTaskError(name, self._tasks)
         return self._tasks[name]
+
+    def examples(self, name: str) -> int:
+        """How many examples taught or confirmed the task."""
+        return self.task(name).examples
+
+    def top(self, name: str, count: int) -> list[tuple[dict, float]]:
+        """The ``count`` likeliest hypotheses of a task (described) with their posteriors."""
+        ranked = sorted(self.task(name).posterior().items(), key=lambda item: -item[1])
+        return [(hypothesis.describe(), p) for hypothesis, p in ranked[:count]]
 
     def best(self, name: str) -> tuple[Hypothesis, float]:
         """The best hypothesis of a task and its confidence (posterior share)."""
@@ -350,19 +372,25 @@ class TaskLearner:
         """A learner knowing the tasks saved in ``path``, validated completely (``primitives``:
         the robot's action names, if the file must use only those), learned in the same
         ``mode``; a later ``save`` to the same file merges with what others saved meanwhile."""
+        learner = cls(max_attempts=max_attempts, mode=mode)
+        learner.restore(path, primitives)
+        return learner
+
+    def restore(self, path: Path | str, primitives: Collection[str] | None = None) -> None:
+        """Learn the tasks saved in ``path``, validated completely, learned by a learner of
+        this mode; a later ``save`` to the same file merges with what others saved meanwhile."""
         target = atomic.resolve(path)
         tasks = persistence.load_tasks(target, primitives)
-        kind = EvidenceTask if mode == "default" else Task
+        kind = EvidenceTask if self.mode == "default" else Task
         for task in tasks:
             if not isinstance(task, kind):
                 learned = "paper" if isinstance(task, Task) else "default"
                 raise TaskFileError(
                     target, f"task {task.name!r} was learned by the {learned} learner, "
-                    f"not the {mode} one (use the same --learner)"
+                    f"not the {self.mode} one (use the same --learner)"
                 )
-        learner = cls(tasks, max_attempts, mode)
-        learner._remember(target)
-        return learner
+        self._tasks.update((task.name, task) for task in tasks)
+        self._remember(target)
 
     def _remember(self, path: Path) -> None:
         """Keep a copy of the tasks as they are in the file at ``path`` now (the merge base)."""

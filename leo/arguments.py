@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 from dataclasses import dataclass
 
 from leo.vocabulary.buttons import (
@@ -120,6 +121,24 @@ class choice_of:  # noqa: N801
 PERCEPTION = choice_of(("state", "vision"))
 """leo.interaction.checks.PERCEPTIONS, spelled out so that parsing arguments imports no
 session."""
+
+LEARNER_SPEC = re.compile(r"[A-Za-z_][\w.]*:[A-Za-z_][\w.]*")
+"""``module:factory``: a user's learner (imported by :mod:`leo.learners` before anything runs)."""
+
+
+@dataclass(frozen=True)
+class learner_spec:  # noqa: N801
+    """A built-in learner's name or ``module:factory``."""
+
+    names: tuple[str, ...]
+
+    def __call__(self, text: str) -> str:
+        if text not in self.names and not LEARNER_SPEC.fullmatch(text):
+            raise argparse.ArgumentTypeError(f"{text!r} is not one of {self}")
+        return text
+
+    def __str__(self) -> str:
+        return f"{', '.join(self.names)} or module:factory"
 
 
 @dataclass(frozen=True)

@@ -21,12 +21,19 @@ from collections.abc import Callable
 from contextlib import ExitStack, suppress
 from pathlib import Path
 
-from learning import TaskLearner
 from learning.errors import TaskFileError
-from leo.arguments import MAX_SEED, PERCEPTION, PERCEPTION_HELP, buttons_list, int_in
+from leo.arguments import (
+    MAX_SEED,
+    PERCEPTION,
+    PERCEPTION_HELP,
+    buttons_list,
+    int_in,
+    learner_spec,
+)
 from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES
 from leo.interaction.live import LiveSession
+from leo.learners import BUILTIN, build
 from leo.paths import Output, plan_outputs
 from leo.sim.video import VideoRecorder
 from leo.vocabulary.buttons import ButtonSpec
@@ -37,6 +44,7 @@ VIDEO = ("front", (640, 480), 30)
 """Camera, size and frames per second of ``--video``."""
 BUTTONS = buttons_list()
 SEED = int_in(0, MAX_SEED)
+LEARNER = learner_spec(tuple(BUILTIN))
 _POINTING = re.compile(r"@(\S*)\s*(.*)", re.DOTALL)
 BANNER = "leo chat: you are the teacher. Type what you say; :help lists the commands."
 DEMO = ("red:OFF,green:OFF", (
@@ -149,7 +157,7 @@ class Chat:
             beliefs = self.live.beliefs(name, top=0)
             tentative = " (tentative)" if beliefs.confidence < 0.5 else ""
             self.write(printable(
-                f"{name}: {learner.task(name).examples} examples, confidence here "
+                f"{name}: {learner.examples(name)} examples, confidence here "
                 f"{beliefs.confidence:.2f}{tentative}; best, posterior share "
                 f"{beliefs.posterior_share:.2f}: {_hypothesis(beliefs.best)}"))
         return True
@@ -311,6 +319,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     chat.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
                       "merged back into it (locked, atomically) on :save, :quit and exit")
     chat.add_argument("--seed", type=SEED, default=0, help=f"seed, {SEED} (default: 0)")
+    chat.add_argument("--learner", type=LEARNER, default="default",
+                      help=f"the learner to teach, {LEARNER} (default: default)")
     chat.add_argument("--video", help="film the session offscreen into this .mp4")
     chat.add_argument("--perception", type=PERCEPTION, default="state",
                       help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
@@ -324,9 +334,9 @@ def run(args: argparse.Namespace) -> int:
     outputs = plan_outputs({"--tasks": args.tasks, "--video": args.video},
                            inputs={"--tasks": args.tasks}, suffixes={"--video": ".mp4"})
     tasks = outputs.get("--tasks")
-    learner = TaskLearner()
+    learner = build(args.learner, args.seed)
     if tasks is not None and tasks.target.exists():
-        learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
+        learner.restore(tasks.target, primitives=set(PRIMITIVES.values()))
     _take_signals()
     _line_editing()
     with ExitStack() as stack:

@@ -18,6 +18,7 @@ from leo.arguments import (
     choice_of,
     floats_in,
     int_in,
+    learner_spec,
     size_in,
 )
 from leo.errors import UsageError, exit_status
@@ -101,9 +102,9 @@ def _image_suffix(option: str, path: str) -> str:
 
 
 def _teach(args: argparse.Namespace) -> int:
-    from learning import TaskLearner
     from leo.interaction.agent import PRIMITIVES
     from leo.interaction.session import Session
+    from leo.learners import build
     from leo.paths import plan_outputs
     from leo.sim.video import VideoRecorder
 
@@ -115,10 +116,9 @@ def _teach(args: argparse.Namespace) -> int:
         suffixes={"--video": ".mp4"},
     )
     tasks = outputs.get("--tasks")
-    learner = TaskLearner(mode=args.learner)
+    learner = build(args.learner, args.seed if args.seed is not None else scenario.seed)
     if tasks is not None and tasks.target.exists():
-        learner = TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()),
-                                   mode=args.learner)
+        learner.restore(tasks.target, primitives=set(PRIMITIVES.values()))
     with ExitStack() as stack:
         video = None
         if "--video" in outputs:
@@ -288,8 +288,8 @@ RUNS = int_in(1, 1000)
 STRIP_WIDTH = int_in(16, 1280)
 TIMES = floats_in(0.0, 3600.0, 12)
 CAMERA = choice_of(CAMERAS)
-LEARNER = choice_of(("default", "paper"))
-"""learning.learner.MODES, spelled out so that parsing arguments imports no learner."""
+LEARNER = learner_spec(("default", "paper", "qlearning", "qlearning-seeded"))
+"""leo.learners.BUILTIN's names, spelled out so that parsing arguments imports no learner."""
 FRAME = size_in((16, 1920), (16, 1080))
 VIDEO_FRAME = size_in((16, 1920), (16, 1080), even=True)
 BUTTONS = buttons_list()
@@ -317,7 +317,8 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     teach.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
                        "merged back into it (locked, atomically) at the end")
     teach.add_argument("--learner", type=LEARNER, default="default",
-                       help=f"the default learner, or the paper's 2004 one: {LEARNER}")
+                       help=f"the learner: ours (default), the paper's 2004 one, Q-learning in "
+                       f"the loop, or your own: {LEARNER}")
     teach.add_argument("--perception", type=PERCEPTION, default="state",
                        help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
     teach.add_argument("--quiet", action="store_true",

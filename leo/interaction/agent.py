@@ -30,8 +30,9 @@ import numpy as np
 
 from control import gestures as g
 from control.errors import ControlError
-from learning import Action, TaskLearner
+from learning import Action
 from learning.errors import LearningError
+from learning.protocol import Learner
 from learning.question import CONTRADICTION_QUERY, Question, Reply
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
@@ -90,7 +91,7 @@ class Agent:
     """
 
     def __init__(
-        self, learner: TaskLearner, recognizer: Recognizer, log: Callable[[Event], None],
+        self, learner: Learner, recognizer: Recognizer, log: Callable[[Event], None],
         perception: str = "state",
     ) -> None:
         self.learner = learner
@@ -113,6 +114,8 @@ class Agent:
         self.looking: Looking | None = None  # what Leo does with its eyes (with state: nothing)
         self._pending: _Pending | None = None
         self._heard = ""
+        self._attempted: str | None = None
+        """The task Leo last attempted this trial (an exploring learner goes on with it)."""
 
     # -- the trial's world --------------------------------------------------------------
 
@@ -131,6 +134,7 @@ class Agent:
         self._pending = None
         if not g.is_upright(self._model, self._qpos):  # a trial starts from home
             self._body.perform([self._upright()])
+        self._attempted = None
 
     @property
     def question(self) -> Question | None:
@@ -138,9 +142,14 @@ class Agent:
         return self._pending.question if self._pending is not None else None
 
     def silence(self) -> None:
-        """The teacher does not answer: after a short wait Leo acts on its best guess."""
+        """The teacher does not answer: after a short wait Leo acts on its best guess. With no
+        question open, a learner that explores goes on with its attempt (the teacher's silence
+        is no reward yet)."""
         pending, self._pending = self._pending, None
         if pending is None:
+            if self.learner.explores and self.feedback_pending and self._attempted is not None:
+                self._relax()  # back from the lean that solicited feedback, then go on
+                self._do_task(self._attempted, ask=False)
             return
         self._body.wait(QUESTION_WAIT)
         self.learner.answer(pending.question, None)
@@ -283,7 +292,7 @@ class Agent:
         """Answer "Can you ...?" by doing it after a nod, or with a shake if Leo cannot."""
         inner = act.act
         if isinstance(inner, DoTask):
-            able = self.learner.knows(inner.task)
+            able = self.learner.knows(inner.task) or self.learner.explores
             reason = f"I don't know {inner.task} yet."
         else:
             able = self._resolve(inner.referent) is not None
@@ -322,7 +331,7 @@ class Agent:
             self._ask(task, question, then_execute=False)
 
     def _do_task(self, task: str, ask: bool = True) -> None:
-        if not self.learner.knows(task):
+        if not self.learner.knows(task) and not self.learner.explores:
             self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
             self.say(f"I don't know {task} yet.")
             return
@@ -333,6 +342,7 @@ class Agent:
                 self._ask(task, question, then_execute=True)
                 return
         execution = self.learner.execute(task, self.beliefs())
+        self._attempted = task
         if teaching is None:
             self.confidence = execution.confidence
         acted_on = HypothesisSummary.of(execution.hypothesis.describe())

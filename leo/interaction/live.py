@@ -22,6 +22,7 @@ import mujoco
 from control.dynamics import Dynamics
 from description import LEO_XML
 from learning import TaskLearner
+from learning.protocol import Learner
 from learning.question import MAX_QUESTIONS
 from leo.interaction.agent import Agent
 from leo.interaction.checks import (  # noqa: F401  (MAX_TEXT, LiveSessionError: kept here too)
@@ -132,7 +133,7 @@ class LiveSession:
     def __init__(
         self,
         *,
-        learner: TaskLearner | None = None,
+        learner: Learner | None = None,
         seed: int = 0,
         name: str = "live",
         description: str = "",
@@ -170,7 +171,7 @@ class LiveSession:
     # -- state ----------------------------------------------------------------------------
 
     @property
-    def learner(self) -> TaskLearner:
+    def learner(self) -> Learner:
         return self._learner
 
     @property
@@ -210,13 +211,11 @@ class LiveSession:
         name = task if task is not None else self._focus
         if name is None or not self._learner.knows(name):
             return Beliefs(name, None, None, [])
-        posterior = self._learner.task(name).posterior()
-        ranked = sorted(posterior.items(), key=lambda item: -item[1])[:top]
         return Beliefs(
             task=name,
             best=self._learner.summary(name)["best_hypothesis"],
             confidence=self._acting_confidence(name),
-            top=[(hypothesis.describe(), p) for hypothesis, p in ranked],
+            top=self._learner.top(name, top),
             posterior_share=self._learner.best(name)[1],
         )
 
@@ -338,7 +337,8 @@ class LiveSession:
 
     def pass_turn(self) -> Turn:
         """The teacher says nothing: a question Leo waits on goes unanswered, and after a short
-        wait Leo acts on its best guess (without a question, nothing happens)."""
+        wait Leo acts on its best guess; a learner that explores goes on with its attempt (else
+        nothing happens)."""
         self._require_trial("pass_turn")
         with self._turn() as start:
             self.agent.silence()
@@ -357,7 +357,7 @@ class LiveSession:
             name: {
                 "best_hypothesis": learner.summary(name)["best_hypothesis"],
                 "confidence": round(learner.best(name)[1], 4),
-                "examples": learner.task(name).examples,
+                "examples": learner.examples(name),
             }
             for name in learner.tasks
         }

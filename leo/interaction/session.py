@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from learning import TaskLearner
+from learning.protocol import Learner
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher
 from leo.scenarios.scenario import Scenario
@@ -36,7 +37,7 @@ class Session:
     seed: int | None = None
     video: VideoRecorder | None = None
     log: Callable[[str], None] = lambda line: None
-    learner: TaskLearner = field(default_factory=TaskLearner)
+    learner: Learner = field(default_factory=TaskLearner)
     perception: str = "state"
 
     def __post_init__(self) -> None:

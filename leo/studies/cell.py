@@ -9,7 +9,7 @@ import time
 import traceback
 
 from leo.interaction.live import LiveSession
-from leo.studies.conditions import LEARNERS, TEACHERS
+from leo.studies.conditions import TEACHERS, make_learner
 from leo.studies.study import Cell
 from leo.studies.teachers import Strategy, TrialRecord
 
@@ -45,7 +45,7 @@ def identity(cell: Cell) -> dict:
 def _run(cell: Cell, start: float) -> dict:
     scenario, truth = cell.lesson.load()
     condition = cell.condition
-    learner = LEARNERS[condition.learner].make(condition.questions)
+    learner = make_learner(condition.learner, condition.questions, cell.seed)
     live = LiveSession(learner=learner, seed=cell.seed, name=cell.lesson.label,
                        description=scenario.description, perception=condition.perception)
     strategy = TEACHERS[condition.teacher].make(
@@ -63,7 +63,7 @@ def _run(cell: Cell, start: float) -> dict:
         "turns_to_mastery": turns_to_mastery,
         "turns": strategy.turns,
         "trials": len(records),
-        "examples": learner.task(task).examples if task and learner.knows(task) else 0,
+        "examples": learner.examples(task) if task and learner.knows(task) else 0,
         "leading_presses": sum(r.leading_presses for r in records),
         "questions_asked": sum(r.questions for r in records),
         "answers": sum(r.answers for r in records),
@@ -94,7 +94,8 @@ def _trial_row(cell: Cell, record: TrialRecord) -> dict:
         "study": cell.study, "cell": cell.key, "trial": record.index, "task": record.task,
         "kind": record.kind, "buttons": record.buttons, "turns": record.turns,
         "unaided": None if record.unaided is None else int(record.unaided),
-        "leading_presses": record.leading_presses, "questions": record.questions,
+        "presses": record.presses, "leading_presses": record.leading_presses,
+        "questions": record.questions,
         "confidence": record.confidence, "examples": record.examples,
         "sim_time_s": record.sim_time_s,
     }

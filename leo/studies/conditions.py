@@ -1,7 +1,7 @@
-"""The conditions table: learner modes, teacher strategies and perceptions a study can name.
+"""The conditions table: the learners, teacher strategies and perceptions a study can name.
 
-A new learner mode or teacher strategy is one entry here: a name, a line of description, and
-how to make it.
+A learner is a built-in name of :mod:`leo.learners` or a user's ``module:factory``; a new
+teacher strategy is one entry here: a name, a line of description, and how to make it.
 """
 
 from __future__ import annotations
@@ -9,20 +9,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from learning import TaskLearner, World
+from learning import World
+from learning.protocol import Learner
+from learning.question import Question
+from leo import learners
 from leo.scenarios.generator import Truth
 from leo.scenarios.scenario import Scenario
-from leo.studies import teachers
-
-
-@dataclass(frozen=True)
-class LearnerMode:
-    """A learner a study can teach: ``make(questions)`` builds a fresh one."""
-
-    description: str
-    asks: bool
-    """Whether it can ask questions (``questions = true`` reads as false for one that cannot)."""
-    make: Callable[[bool], TaskLearner]
+from leo.studies import rewarding, teachers
 
 
 @dataclass(frozen=True)
@@ -35,21 +28,37 @@ class TeacherStrategy:
     make: Callable[..., teachers.Strategy]
 
 
-class SilentLearner(TaskLearner):
-    """The default learner with its questions turned off (it never asks)."""
+class Silent:
+    """A learner with its questions turned off (it never asks); everything else is its own."""
 
-    def question(self, name: str, world: World, asked: int = 0) -> None:
+    asks = False
+
+    def __init__(self, learner: Learner) -> None:
+        self._inner = learner
+
+    def __getattr__(self, name: str) -> object:
+        if name == "_inner":  # not set yet (a copy being made): no recursion
+            raise AttributeError(name)
+        return getattr(self._inner, name)
+
+    def question(self, name: str, world: World, asked: int = 0) -> Question | None:
         return None
 
 
-LEARNERS: dict[str, LearnerMode] = {
-    "default": LearnerMode(
-        "ours: the whole end state as evidence, the confidence of what it would do here, "
-        "questions", True, lambda questions: TaskLearner() if questions else SilentLearner()),
-    "paper": LearnerMode("the 2004 algorithm as written (section IV), no questions", False,
-                         lambda questions: TaskLearner(mode="paper")),
-}
-"""The learner modes by name."""
+LEARNERS = learners.BUILTIN
+"""The built-in learners by name (a study may also name ``module:factory``)."""
+
+
+def asks(spec: str) -> bool:
+    """Whether the learner ``spec`` names can ask questions (``questions = true`` reads as
+    false for one that cannot); raises :class:`~leo.learners.LearnerError` for a bad one."""
+    return learners.build(spec).asks
+
+
+def make_learner(spec: str, questions: bool, seed: int) -> Learner:
+    """A fresh learner for a cell, its questions turned off unless ``questions``."""
+    learner = learners.build(spec, seed)
+    return learner if questions or not learner.asks else Silent(learner)
 
 TEACHERS: dict[str, TeacherStrategy] = {
     "scripted": TeacherStrategy("the lesson's own script (and the automatic judge)", False,
@@ -66,6 +75,10 @@ TEACHERS: dict[str, TeacherStrategy] = {
     "noisy-answers": TeacherStrategy(
         "demonstrating, each answer to Leo's questions wrong with probability 0.25", True,
         lambda *args, **kwargs: teachers.Demonstrating(*args, answer_error=0.25, **kwargs)),
+    "rewarding": TeacherStrategy(
+        "Q-learning's teacher: a random table of the lesson's buttons, 'Do X', silence, "
+        "'Good!' at the goal; until the policy is optimal, then one test", True,
+        rewarding.Rewarding),
 }
 """The teacher strategies by name."""
 

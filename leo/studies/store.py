@@ -47,6 +47,7 @@ CREATE TABLE IF NOT EXISTS trials (
     buttons TEXT NOT NULL,             -- the layout, e.g. red:OFF,green:ON
     turns INTEGER NOT NULL,            -- teacher turns in this trial
     unaided INTEGER,                   -- 1/0: Leo's own attempt met the truth (NULL: none)
+    presses INTEGER,                   -- presses in the trial, Leo's own and led
     leading_presses INTEGER NOT NULL,
     questions INTEGER NOT NULL,
     confidence REAL,                   -- the confidence in the task after the trial
@@ -65,7 +66,8 @@ SESSION_COLUMNS: tuple[str, ...] = (
     "wall_time_s", "failure",
 )
 TRIAL_COLUMNS: tuple[str, ...] = (
-    "study", "cell", "trial", "task", "kind", "buttons", "turns", "unaided", "leading_presses",
+    "study", "cell", "trial", "task", "kind", "buttons", "turns", "unaided", "presses",
+    "leading_presses",
     "questions", "confidence", "examples", "sim_time_s",
 )
 

@@ -40,13 +40,14 @@ from typing import Any
 
 from learning.bounds import read_bounded
 from learning.errors import BoundsError
+from leo.learners import LearnerError, check_spec
 from leo.scenarios.errors import ScenarioError
 from leo.scenarios.format import builtin_names, load_scenario
 from leo.scenarios.generator import FAMILIES, Truth, generate
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import Scenario
 from leo.scenarios.toml import MAX_BYTES, TomlChecker, read_toml
-from leo.studies.conditions import LEARNERS, PERCEPTIONS, TEACHERS, truth_of
+from leo.studies.conditions import LEARNERS, PERCEPTIONS, TEACHERS, asks, truth_of
 
 _BUILTIN = resources.files("leo.studies").joinpath("builtin")
 """The folder of the built-in studies."""
@@ -271,7 +272,7 @@ class _StudyChecker(TomlChecker):
 
     def conditions(self, table: Any, path: FieldPath) -> tuple[Condition, ...]:
         self.keys(table, path, _CONDITION_KEYS, required=("learner", "teacher"))
-        learners = self.names(table, path, "learner", LEARNERS)
+        learners = self.learners(table, path)
         teachers = self.names(table, path, "teacher", TEACHERS)
         questions = [self.boolean(value, (*path, "questions", i))
                      for i, value in enumerate(self.items(table, path, "questions", [False]))]
@@ -279,10 +280,33 @@ class _StudyChecker(TomlChecker):
         speech = self.rates(table, path, "speech_failure_rate")
         seen = self.names(table, path, "perception", PERCEPTIONS) or ["state"]
         return tuple(dict.fromkeys(
-            Condition(learner, asks and LEARNERS[learner].asks, teacher, fault, misheard, eyes)
-            for learner, asks, teacher, fault, misheard, eyes in itertools.product(
+            Condition(learner, ask and learners[learner], teacher, fault, misheard, eyes)
+            for learner, ask, teacher, fault, misheard, eyes in itertools.product(
                 learners, questions, teachers, faults, speech, seen)
         ))
+
+    def learners(self, table: dict, path: FieldPath) -> dict[str, bool]:
+        """The learners named (built-ins or ``module:factory``), each made once to check it,
+        with whether it can ask."""
+        names = self.strings(table, path, "learner")
+        found: dict[str, bool] = {}
+        for i, name in enumerate(names):
+            where = (*path, "learner", i)
+            if name not in LEARNERS:
+                try:
+                    check_spec(name)
+                except LearnerError:
+                    self.fail(where, f"unknown learner {name!r} (known: "
+                              f"{', '.join(LEARNERS)}, or module:factory)")
+            if name in found:
+                self.fail((*path, "learner"), "a name is listed twice")
+            try:
+                found[name] = asks(name)
+            except LearnerError as error:
+                self.fail(where, error.reason)
+        if not found:
+            self.fail((*path, "learner"), "expected a list of one or more names")
+        return found
 
     def seeds(self, value: Any) -> tuple[int, ...]:
         if isinstance(value, int) and not isinstance(value, bool):

@@ -60,6 +60,8 @@ class TrialRecord:
     confidence: float | None
     examples: int | None
     sim_time_s: float
+    presses: int = 0
+    """Presses in the trial: Leo's own and those the teacher asked for."""
 
 
 def pointed(events: Iterable[Event]) -> list[int]:
@@ -304,8 +306,9 @@ class Strategy(ABC):
             turns=observer.turns, unaided=observer.unaided, leading_presses=observer.presses,
             questions=observer.questions, answers=observer.answers,
             confidence=entry["posterior_share"],  # in the task after the trial
-            examples=live.learner.task(entry["task"]).examples if knows else None,
+            examples=live.learner.examples(entry["task"]) if knows else None,
             sim_time_s=round(live.time, 3),
+            presses=sum(action["action"] == "press" for action in entry["leo_actions"]),
         )
         self.records.append(record)
         return record

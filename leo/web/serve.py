@@ -19,7 +19,7 @@ import socket
 import sys
 import time
 
-from leo.arguments import PERCEPTION, PERCEPTION_HELP, int_in
+from leo.arguments import PERCEPTION, PERCEPTION_HELP, int_in, learner_spec
 from leo.errors import UsageError
 from leo.paths import plan_outputs
 
@@ -28,6 +28,8 @@ STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 """The signals that stop the server, saving what the open tabs learned."""
 POLL = 0.2
 """Seconds between the main thread's looks at whether a stop signal came."""
+LEARNER = learner_spec(("default", "paper", "qlearning", "qlearning-seeded"))
+"""leo.learners.BUILTIN's names, spelled out so that parsing arguments imports no learner."""
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
@@ -41,28 +43,31 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                        "exists and merges what it learns back into it (locked, atomically)")
     serve.add_argument("--perception", type=PERCEPTION, default="state",
                        help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
+    serve.add_argument("--learner", type=LEARNER, default="default",
+                       help=f"the learner every session teaches, {LEARNER} (default: default)")
     serve.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Check the arguments, then serve until Ctrl-C, SIGTERM or SIGHUP."""
-    from learning import TaskLearner
     from leo.interaction.agent import PRIMITIVES
+    from leo.learners import build
     from leo.web.server import STOP_WAIT, LeoServer
 
     check_port(args.host, args.port)
+    learner = build(args.learner)
     tasks = None
     if args.tasks is not None:
         tasks = plan_outputs({"--tasks": args.tasks}, inputs={"--tasks": args.tasks})["--tasks"]
         if tasks.target.exists():
-            TaskLearner.load(tasks.target, primitives=set(PRIMITIVES.values()))
+            learner.restore(tasks.target, primitives=set(PRIMITIVES.values()))
     if not is_loopback(args.host):
         print(f"\n  WARNING: leo serve listens on {args.host}, not only on this machine: anyone "
               "who can reach it\n  can teach Leo here and save into the task file. "
               "Use --host 127.0.0.1 to keep it local.\n", file=sys.stderr)
     with StopSignals() as stop:
         server = LeoServer(args.host, args.port, tasks.target if tasks is not None else None,
-                           perception=args.perception)
+                           perception=args.perception, learner=args.learner)
         print(f"leo serve: http://{args.host}:{server.port}/ (Ctrl-C stops)", flush=True)
         stop.wait()
         print(f"leo serve: stopping (saving what the open tabs learned, at most {STOP_WAIT:g} s)",

@@ -39,6 +39,8 @@ class LeoServer:
         tasks: The task file every session starts from and saves into, if any.
         max_sessions: Sessions at once; later tabs wait.
         perception: How Leo perceives in every session (``state`` or ``vision``).
+        learner: The learner every session teaches (``leo.learners``: a name or
+            ``module:factory``).
     """
 
     def __init__(
@@ -48,9 +50,11 @@ class LeoServer:
         tasks: Path | None = None,
         max_sessions: int = MAX_SESSIONS,
         perception: str = "state",
+        learner: str = "default",
     ) -> None:
         self.tasks = tasks
         self.perception = perception
+        self.learner = learner
         self.max_sessions = max_sessions
         self.tabs: dict[int, Tab] = {}
         self.waiting: dict[int, tuple[viser.ClientHandle, viser.GuiHtmlHandle]] = {}
@@ -140,7 +144,7 @@ class LeoServer:
         self._started += 1
         try:
             self.tabs[client.client_id] = Tab(client, self._started, self.tasks, self._crashed,
-                                            self.perception)
+                                            self.perception, self.learner)
         except (LeoError, LearningError) as error:  # the task file, broken meanwhile, say
             client.gui.add_html(f"<b>This session could not start:</b> {html.escape(str(error))}")
         except Exception:  # a crash while starting one session must not stop the server

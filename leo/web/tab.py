@@ -13,6 +13,7 @@ Closing a tab stops its physics at the next step.
 """
 
 import argparse
+import copy
 import json
 import re
 import tempfile
@@ -27,13 +28,13 @@ import mujoco
 import numpy as np
 import viser
 
-from learning import TaskLearner
 from learning.errors import LearningError
-from learning.persistence import save_tasks
+from learning.protocol import Learner
 from leo.arguments import buttons_list
 from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES
 from leo.interaction.live import MAX_TEXT, LiveSession
+from leo.learners import build
 from leo.vocabulary.transcript import printable
 from leo.web.panel import DEFAULT_BUTTONS, Handlers, Panel
 from leo.web.scene import SceneView
@@ -67,6 +68,7 @@ class Tab:
         tasks: The task file to start from and save to, if the server has one.
         on_crash: Called (from the worker) when the session crashed, to free its slot.
         perception: How Leo perceives (``state`` or ``vision``).
+        learner: The learner to teach (``leo.learners``: a name or ``module:factory``).
     """
 
     def __init__(
@@ -76,6 +78,7 @@ class Tab:
         tasks: Path | None = None,
         on_crash: Callable[["Tab"], None] = lambda tab: None,
         perception: str = "state",
+        learner: str = "default",
     ) -> None:
         self.client = client
         self.number = number
@@ -95,10 +98,10 @@ class Tab:
             download_tasks=self.download_tasks,
             save_tasks=self.save_tasks if tasks is not None else None))
         client.scene.on_click()(lambda event: self.click(event.ray_origin, event.ray_direction))
-        learner = TaskLearner()
+        taught = build(learner, number)
         if tasks is not None and tasks.exists():
-            learner = TaskLearner.load(tasks, primitives=set(PRIMITIVES.values()))
-        self.session = LiveSession(learner=learner, name="leo serve", on_step=self._on_step,
+            taught.restore(tasks, primitives=set(PRIMITIVES.values()))
+        self.session = LiveSession(learner=taught, name="leo serve", on_step=self._on_step,
                                    pace=PACE, perception=perception)
         self.new_trial(DEFAULT_BUTTONS)
 
@@ -294,9 +297,10 @@ def _checked_ray(origin: object, direction: object) -> tuple[np.ndarray, np.ndar
     return ray
 
 
-def _tasks_file(learner: TaskLearner) -> bytes:
-    """The learner's tasks as a task file's bytes, written by the one task-file writer."""
+def _tasks_file(learner: Learner) -> bytes:
+    """The learner's tasks as a task file's bytes, saved by a copy of it (so the learner's own
+    record of what its task file holds is left alone)."""
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "tasks.json"
-        save_tasks(list(learner.tasks.values()), path)
+        copy.deepcopy(learner).save(path)
         return path.read_bytes()
