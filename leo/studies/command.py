@@ -1,4 +1,5 @@
-"""`leo study STUDY|NAME [--workers N] [--ray ADDRESS|local] [--db FILE] [--plots DIR]`.
+"""`leo study STUDY|NAME [--workers N] [--ray ADDRESS|local] [--db FILE] [--plots DIR]`, and
+`leo study benchmark --learner NAME|module:factory [--families F,...] [--json FILE]`.
 
 Every argument is checked before any cell runs (exit 2 with the argument and the reason); then
 the cells not yet in the database run, the summary table is printed and the plots written.
@@ -7,9 +8,11 @@ the cells not yet in the database run, the summary table is printed and the plot
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from pathlib import Path
 
-from leo.arguments import int_in
+from leo.arguments import int_in, learner_spec
+from leo.errors import UsageError
 from leo.paths import check_output, plan_outputs
 from leo.studies.plots import PLOTS, summary_table
 from leo.studies.runner import check_ray, default_workers, run_study
@@ -19,14 +22,19 @@ from leo.studies.study import builtin_studies, load_study
 DEFAULT_DB = Path("out/studies")
 """Where a study's database goes by default: ``out/studies/<study name>.sqlite``."""
 WORKERS = int_in(1, 1024)
+BENCHMARK = "benchmark"
+"""The study name that runs the lesson benchmark (:mod:`leo.studies.benchmark`)."""
+LEARNER = learner_spec(("default", "paper", "qlearning", "qlearning-seeded"))
+"""leo.learners.BUILTIN's names, spelled out so that parsing arguments imports no learner."""
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register `leo study`."""
     parser = subparsers.add_parser(
         "study", help="many lessons, teachers, conditions and seeds; results in SQLite")
-    parser.add_argument("study", help=f"a study file (TOML) or a built-in: "
-                        f"{', '.join(builtin_studies())}")
+    parser.add_argument("study", help=f"a study file (TOML), a built-in: "
+                        f"{', '.join(builtin_studies())}; or {BENCHMARK} (the lesson "
+                        "benchmark, with --learner)")
     parser.add_argument("--workers", type=WORKERS, default=None,
                         help=f"worker processes, or Ray CPUs for --ray local, {WORKERS} "
                         "(default: the number of cores)")
@@ -36,11 +44,21 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                         "a re-run skips the cells it holds")
     parser.add_argument("--plots", help="write the plots (PNG) into this folder")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--learner", type=LEARNER,
+                        help=f"{BENCHMARK} only: the learner to benchmark, {LEARNER}")
+    parser.add_argument("--families", help=f"{BENCHMARK} only: the lesson families, comma "
+                        "separated (default: all)")
+    parser.add_argument("--json", help=f"{BENCHMARK} only: write the rows here")
     parser.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Check every argument, run the study, print its summary and write its plots."""
+    if args.study == BENCHMARK:
+        return run_benchmark_command(args)
+    for option in ("learner", "families", "json"):
+        if getattr(args, option) is not None:
+            raise UsageError(f"--{option}: only with `leo study {BENCHMARK}`")
     study = load_study(args.study)
     workers = args.workers or default_workers()
     if args.ray is not None:
@@ -66,4 +84,31 @@ def run(args: argparse.Namespace) -> int:
         with output.staged() as temporary:
             PLOTS[output.target.name](sessions, trials, temporary)
         print(f"wrote {output}")
+    return 0
+
+
+def run_benchmark_command(args: argparse.Namespace) -> int:
+    """`leo study benchmark`: the learner on the versioned lessons, beside the reference rows."""
+    from leo.learners import resolve
+    from leo.studies import benchmark
+
+    if args.learner is None:
+        raise UsageError(f"--learner: `leo study {BENCHMARK}` needs the learner to benchmark")
+    if args.plots is not None or args.ray is not None:
+        raise UsageError(f"--{'plots' if args.plots else 'ray'}: not with `leo study {BENCHMARK}`")
+    resolve(args.learner)  # the learner's own error, before the lessons are checked
+    families = args.families.split(",") if args.families is not None else None
+    study = benchmark.benchmark_study(args.learner, families)
+    db = check_output("--db", Path(args.db), ".sqlite") if args.db else None
+    out = plan_outputs({"--json": args.json}, suffixes={"--json": ".json"}) if args.json else {}
+    print(f"lesson benchmark v{benchmark.VERSION}: {len(study.cells)} lessons for "
+          f"{args.learner}")
+    rows = benchmark.run_benchmark(args.learner, families, workers=args.workers or 1,
+                                   db=db.target if db else None,
+                                   progress=not args.no_progress)
+    print(benchmark.format_rows(rows, families))
+    if out:
+        out["--json"].write_json({"version": benchmark.VERSION, "learner": args.learner,
+                                  "rows": [dataclasses.asdict(row) for row in rows]})
+        print(f"wrote {out['--json']}")
     return 0

@@ -191,7 +191,7 @@ def load_study(name_or_path: str | PathLike[str]) -> Study:
         raise StudyError(str(name_or_path), f"no such file or built-in study "
                          f"(built-ins: {', '.join(builtin_studies())})")
     text = resource.read_text(encoding="utf-8")
-    return parse_study(text, f"leo/studies/builtin/{resource.name}", Path("."))
+    return parse_study(text, f"leo/studies/builtin/{resource.name}", Path(str(_BUILTIN)))
 
 
 def builtin_studies() -> list[str]:
