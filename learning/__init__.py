@@ -13,13 +13,17 @@ Actions
     ``Action(name, target=None)``: a primitive action request or record ("press", "point",
     "look"), ``target`` an object id of the current world.
 
-The learner, ``TaskLearner(tasks=(), max_attempts=3)``
+The learners (``learning.protocol.Learner``: the one interface every front end calls)
+    ``DefaultLearner(tasks=(), max_attempts=3)``, ``PaperLearner(...)`` (section IV as written),
+    ``learning.qlearner.QLearner(seed)`` (Q-learning in the loop); ``TaskLearner(mode=...)``
+    makes one of the first two by name. Capability flags ``asks``, ``explains``, ``explores``.
     ``begin(name, world)``                 "Let's learn X" (for a known X: a new example of it;
                                            inside another lesson: a sub-task of it)
     ``record_action(action, before, after)`` an action the teacher led the robot through
     ``record_subtask(name)``               a known task done as a step ("Do buttons-on")
     ``end(world, name=None) -> dict``      "X is done": example -> hypotheses; X's summary
-    ``knows(name) -> bool``, ``task(name) -> Task``, ``tasks`` (read-only mapping)
+    ``knows(name) -> bool``, ``task(name) -> Task``, ``tasks`` (read-only mapping),
+    ``examples(name) -> int``, ``top(name, count) -> [(hypothesis dict, posterior)]``
     ``best(name) -> (Hypothesis, confidence)``; confidence < .5 means act tentatively
     ``summary(name) -> dict``              {"task", "best_hypothesis": {"executable", "kind",
                                            "goal", "expectation", "coverage", "subtasks", ...},
@@ -29,7 +33,8 @@ The learner, ``TaskLearner(tasks=(), max_attempts=3)``
     ``not_quite(world=None)``              "Not quite": record_action the rest, then good()
     ``end_refinement(world=None) -> dict`` close a refinement explicitly
     ``teaching``, ``refining``, ``awaiting_feedback``: where the dialog stands
-    ``save(path)``, ``TaskLearner.load(path)``: JSON, versioned, atomic; TaskFileError if bad
+    ``save(path)``, ``restore(path)``, ``DefaultLearner.load(path)``: JSON, versioned, atomic;
+                                           TaskFileError if bad
 
 Execution (focus stack)
     ``Execution.next(world) -> Action | None``: the next primitive for the world as it is now;
@@ -57,7 +62,8 @@ from learning.executable import AbstractAction, PrimitiveStep, SubtaskStep
 from learning.execution import MAX_ATTEMPTS, Execution, GiveUp
 from learning.goal import Goal, GoalBelief, GoalKind
 from learning.hypothesis import Hypothesis
-from learning.learner import TaskLearner
+from learning.learner import DefaultLearner, PaperLearner, TaskLearner, TutelageLearner
+from learning.protocol import Attempt, Explanation, Learner
 from learning.task import Task
 from learning.world import World, label
 
@@ -65,21 +71,27 @@ __all__ = [
     "MAX_ATTEMPTS",
     "AbstractAction",
     "Action",
+    "Attempt",
+    "DefaultLearner",
     "Execution",
     "ExecutionError",
+    "Explanation",
     "GiveUp",
     "Goal",
     "GoalBelief",
     "GoalKind",
     "Hypothesis",
+    "Learner",
     "LearningError",
     "NotConvergedError",
+    "PaperLearner",
     "PrimitiveStep",
     "SubtaskStep",
     "Task",
     "TaskFileError",
     "TaskLearner",
     "TeachingError",
+    "TutelageLearner",
     "UnknownTaskError",
     "World",
     "label",

@@ -14,6 +14,7 @@ from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
+from typing import ClassVar
 
 from learning import atomic, persistence
 from learning.action import Action
@@ -56,57 +57,36 @@ class _Lesson:
     attempt_end: World | None = None
 
 
-MODES = ("default", "paper")
-"""``paper``: the 2004 algorithm as written; ``default``: the learner of issue 9 beside it."""
-
-
-class TaskLearner:
-    """Learns tasks from a teacher's dialog and executes them on request.
-
-    ``mode="paper"`` is section IV as written: coverage of the changed objects, the posterior
-    share as confidence, no questions. The default mode takes the whole end state of an example
-    as evidence, falls back to the literal hypothesis, acts on the behaviour with the most
-    posterior mass in the current world (that mass is its confidence), never lets a hypothesis
-    that selects nothing here pass as done, notices contradictions, and asks questions
-    (:meth:`question`, :meth:`answer`).
+class TutelageLearner:
+    """Learns tasks from a teacher's dialog and executes them on request: the dialog (lessons,
+    refinement, feedback), the reports and the tasks file, shared by the paper's learner and
+    the default one, which differ in how an example is learned (:meth:`_learn`, :meth:`_steps`),
+    what is chosen in a world (:meth:`choose`), how it is executed (:meth:`execute`) and
+    whether it asks (:meth:`question`, :meth:`answer`). Both follow
+    :class:`~learning.protocol.Learner`.
     """
 
+    name: ClassVar[str]
+    """The learner's name in reports, study rows and the tasks file."""
+    task_type: ClassVar[type[Task] | type[EvidenceTask]]
+    """The kind of task it learns (and refuses to load the other kind)."""
+    asks: ClassVar[bool]
+    explains = True
+    explores = False
+
     def __init__(
-        self,
-        tasks: Iterable[Task | EvidenceTask] = (),
-        max_attempts: int = MAX_ATTEMPTS,
-        mode: str = "default",
+        self, tasks: Iterable[Task | EvidenceTask] = (), max_attempts: int = MAX_ATTEMPTS
     ) -> None:
-        if mode not in MODES:
-            raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
-        self.mode = mode
         self._tasks: dict[str, Task | EvidenceTask] = {task.name: task for task in tasks}
-        kind = EvidenceTask if mode == "default" else Task
         for task in self._tasks.values():
-            if not isinstance(task, kind):
-                raise TeachingError(
-                    f"task {task.name!r} was learned by the "
-                    f"{'paper' if isinstance(task, Task) else 'default'} learner; "
-                    f"this one is mode={mode!r}"
-                )
+            if not isinstance(task, self.task_type):
+                raise TeachingError(f"task {task.name!r} was learned by the {_learned(task)} "
+                                    f"learner; this one is the {self.name} learner")
         self._lessons: list[_Lesson] = []
         self._attempt: Execution | None = None
         self.max_attempts = max_attempts
         self._base_path: Path | None = None
         self._base: dict[str, Task | EvidenceTask] = {}
-
-    explains = True
-    explores = False
-
-    @property
-    def name(self) -> str:
-        """The learner's name in reports and the tasks file: its mode."""
-        return self.mode
-
-    @property
-    def asks(self) -> bool:
-        """Whether it may ask questions (the default learner does)."""
-        return self.mode == "default"
 
     @property
     def tasks(self) -> Mapping[str, Task]:
@@ -176,12 +156,10 @@ class TaskLearner:
             raise TeachingError(f"{name!r} is done, but the task being taught is {lesson.name!r}")
         self._lessons.pop()
         end = snapshot(world)
-        steps, undone = lesson.steps, []
-        if lesson.refinement and self.mode == "default":
-            steps, undone = _corrected(lesson, end)
+        steps, undone = self._steps(lesson, end)
         summary = self._learn(lesson.name, Example(lesson.start, end, tuple(steps)))
         task = self._tasks[lesson.name]
-        if undone and isinstance(task, EvidenceTask):
+        if undone:
             for action, target in undone:
                 task.add_answer(_undone(action, target, lesson.start))
             summary = self.summary(lesson.name)
@@ -217,14 +195,8 @@ class TaskLearner:
         return self.task(name).best()
 
     def choose(self, name: str, world: World) -> tuple[Hypothesis, float]:
-        """The hypothesis to execute in ``world`` and the confidence Leo acts on: the paper's
-        best and its posterior share, or (default) the likeliest member of the behaviour with
-        the most posterior mass here and that mass."""
-        task = self.task(name)
-        if isinstance(task, Task):
-            return task.best()
-        choice = task.choice(world)
-        return choice.hypothesis, choice.confidence
+        """The hypothesis to execute in ``world`` and the confidence Leo acts on."""
+        raise NotImplementedError
 
     def summary(self, name: str) -> dict:
         """A task for reports, with its sub-tasks' best hypotheses nested under
@@ -255,54 +227,18 @@ class TaskLearner:
     # -- execution and feedback -----------------------------------------------------------
 
     def execute(self, name: str, world: World) -> Execution:
-        """"Do X": an execution of X's best hypothesis, starting in ``world``."""
-        hypothesis, confidence = self.choose(name, world)
-        if self.mode == "paper":
-            self._attempt = Execution(
-                name, hypothesis, confidence, world, lambda sub: self.best(sub)[0],
-                self.max_attempts,
-            )
-            return self._attempt
-
-        def subtask(sub: str) -> Hypothesis:
-            return self.choose(sub, execution.world)[0]
-
-        execution = Execution(
-            name, hypothesis, confidence, world, subtask, self.max_attempts, strict=True
-        )
-        self._attempt = execution
-        return execution
-
-    # -- questions (default mode) ---------------------------------------------------------
+        """"Do X": an execution of X's chosen hypothesis, starting in ``world``."""
+        raise NotImplementedError
 
     def question(
         self, name: str, world: World, asked: Sequence[Question] = ()
     ) -> Question | None:
-        """The question to ask about task ``name`` before acting in ``world`` (``asked``: the
-        questions asked in this trial already, answered or not), or None: when the hypotheses
-        that carry real mass agree here, in paper mode, past the cap, or when the question
-        was answered before (in any trial) or asked in this one."""
-        if self.mode == "paper" or not self.knows(name):
-            return None
-        return propose(self._tasks[name], world, [q.key for q in asked])
+        """The question to ask about task ``name`` before acting in ``world``, or None."""
+        return None
 
     def answer(self, question: Question, reply: Reply | None) -> dict:
-        """The teacher's reply to a question (None: no answer came), taken as evidence and
-        kept with the task, with the question (it is never asked again); returns the task's
-        summary. "Only the red ones" is evidence about the colour, whatever the question."""
-        task = self.task(question.task)
-        if not isinstance(task, EvidenceTask):
-            raise TeachingError("the paper learner asks no questions")
-        if reply is None:
-            return self.summary(question.task)
-        if question.kind == CONTRADICTION_QUERY and reply.only is None:
-            if reply.agree is not None:
-                task.forget(resolve_contradiction(task, latest_holds=reply.agree))
-        else:
-            for item in evidence(question, reply):
-                task.add_answer(item)
-        task.note_asked(question.key)
-        return self.summary(question.task)
+        """The teacher's reply to a question (None: no answer came); returns the summary."""
+        raise TeachingError(f"the {self.name} learner asks no questions")
 
     def good(self, world: World | None = None) -> dict | None:
         """"Good!": close a refinement, or turn the attempt into a new example.
@@ -355,9 +291,9 @@ class TaskLearner:
         """
         target = atomic.resolve(path)
         base = self._base if target == self._base_path else {}
-        merged, result = persistence.save_tasks(self._tasks.values(), target, base)
-        kind = EvidenceTask if self.mode == "default" else Task
-        self._tasks = {task.name: task for task in merged if isinstance(task, kind)}
+        merged, result = persistence.save_tasks(self._tasks.values(), target, base,
+                                                learner=self.name)
+        self._tasks = {task.name: task for task in merged if isinstance(task, self.task_type)}
         self._remember(target)
         return result
 
@@ -367,27 +303,23 @@ class TaskLearner:
         path: Path | str,
         max_attempts: int = MAX_ATTEMPTS,
         primitives: Collection[str] | None = None,
-        mode: str = "default",
-    ) -> TaskLearner:
-        """A learner knowing the tasks saved in ``path``, validated completely (``primitives``:
-        the robot's action names, if the file must use only those), learned in the same
-        ``mode``; a later ``save`` to the same file merges with what others saved meanwhile."""
-        learner = cls(max_attempts=max_attempts, mode=mode)
+    ) -> TutelageLearner:
+        """A learner knowing the tasks saved in ``path`` (see :meth:`restore`)."""
+        learner = cls(max_attempts=max_attempts)
         learner.restore(path, primitives)
         return learner
 
     def restore(self, path: Path | str, primitives: Collection[str] | None = None) -> None:
-        """Learn the tasks saved in ``path``, validated completely, learned by a learner of
-        this mode; a later ``save`` to the same file merges with what others saved meanwhile."""
+        """Learn the tasks saved in ``path``, validated completely (``primitives``: the
+        robot's action names, if the file must use only those), learned by a learner of this
+        class; a later ``save`` to the same file merges with what others saved meanwhile."""
         target = atomic.resolve(path)
         tasks = persistence.load_tasks(target, primitives)
-        kind = EvidenceTask if self.mode == "default" else Task
         for task in tasks:
-            if not isinstance(task, kind):
-                learned = "paper" if isinstance(task, Task) else "default"
+            if not isinstance(task, self.task_type):
                 raise TaskFileError(
-                    target, f"task {task.name!r} was learned by the {learned} learner, "
-                    f"not the {self.mode} one (use the same --learner)"
+                    target, f"task {task.name!r} was learned by the {_learned(task)} learner, "
+                    f"not the {self.name} one (use the same --learner)"
                 )
         self._tasks.update((task.name, task) for task in tasks)
         self._remember(target)
@@ -405,11 +337,137 @@ class TaskLearner:
         return self._lessons[-1]
 
     def _learn(self, name: str, example: Example) -> dict:
-        if self.mode == "paper":
-            self._tasks.setdefault(name, Task(name)).add_example(expand(example))
-        else:
-            self._tasks.setdefault(name, EvidenceTask(name)).add_example(example)
+        """Learn an example of task ``name``; returns its summary."""
+        raise NotImplementedError
+
+    def _steps(self, lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
+        """The steps of a closed lesson's example, and the (action, object id) pairs the
+        teacher undid in a refinement (evidence against doing them again there)."""
+        return lesson.steps, []
+
+
+class PaperLearner(TutelageLearner):
+    """Section IV as written: coverage of the changed objects, the posterior share as the
+    confidence, no questions."""
+
+    name = "paper"
+    task_type = Task
+    asks = False
+
+    def choose(self, name: str, world: World) -> tuple[Hypothesis, float]:
+        """The best hypothesis and its posterior share, whatever the world."""
+        return self.task(name).best()
+
+    def execute(self, name: str, world: World) -> Execution:
+        """"Do X": the best hypothesis, its sub-tasks' best hypotheses."""
+        hypothesis, confidence = self.choose(name, world)
+        self._attempt = Execution(
+            name, hypothesis, confidence, world, lambda sub: self.best(sub)[0],
+            self.max_attempts,
+        )
+        return self._attempt
+
+    def _learn(self, name: str, example: Example) -> dict:
+        self._tasks.setdefault(name, Task(name)).add_example(expand(example))
         return self.summary(name)
+
+
+class DefaultLearner(TutelageLearner):
+    """The default learner: takes the whole end state of an example as evidence, falls back to
+    the literal hypothesis, acts on the behaviour with the most posterior mass in the current
+    world (that mass is its confidence), never lets a hypothesis that selects nothing here pass
+    as done, notices contradictions, asks questions (:meth:`question`, :meth:`answer`), and
+    takes what the teacher undid in a refinement as evidence."""
+
+    name = "default"
+    task_type = EvidenceTask
+    asks = True
+
+    def choose(self, name: str, world: World) -> tuple[Hypothesis, float]:
+        """The likeliest member of the behaviour with the most posterior mass here, and that
+        mass."""
+        choice = self.task(name).choice(world)
+        return choice.hypothesis, choice.confidence
+
+    def execute(self, name: str, world: World) -> Execution:
+        """"Do X": a strict execution (a hypothesis that selects nothing here is not done),
+        each sub-task chosen in the world as it is when it starts."""
+        hypothesis, confidence = self.choose(name, world)
+
+        def subtask(sub: str) -> Hypothesis:
+            return self.choose(sub, execution.world)[0]
+
+        execution = Execution(
+            name, hypothesis, confidence, world, subtask, self.max_attempts, strict=True
+        )
+        self._attempt = execution
+        return execution
+
+    def question(
+        self, name: str, world: World, asked: Sequence[Question] = ()
+    ) -> Question | None:
+        """The question to ask about task ``name`` before acting in ``world`` (``asked``: the
+        questions asked in this trial already, answered or not), or None: when the hypotheses
+        that carry real mass agree here, past the cap, or when the question
+        was answered before (in any trial) or asked in this one."""
+        if not self.knows(name):
+            return None
+        return propose(self._tasks[name], world, [q.key for q in asked])
+
+    def answer(self, question: Question, reply: Reply | None) -> dict:
+        """The teacher's reply to a question (None: no answer came), taken as evidence and
+        kept with the task, with the question (it is never asked again); returns the task's
+        summary. "Only the red ones" is evidence about the colour, whatever the question."""
+        task = self.task(question.task)
+        if reply is None:
+            return self.summary(question.task)
+        if question.kind == CONTRADICTION_QUERY and reply.only is None:
+            if reply.agree is not None:
+                task.forget(resolve_contradiction(task, latest_holds=reply.agree))
+        else:
+            for item in evidence(question, reply):
+                task.add_answer(item)
+        task.note_asked(question.key)
+        return self.summary(question.task)
+
+    def _learn(self, name: str, example: Example) -> dict:
+        self._tasks.setdefault(name, EvidenceTask(name)).add_example(example)
+        return self.summary(name)
+
+    def _steps(self, lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
+        return _corrected(lesson, end) if lesson.refinement else (lesson.steps, [])
+
+
+LEARNERS: dict[str, type[TutelageLearner]] = {"default": DefaultLearner, "paper": PaperLearner}
+"""The two tutelage learners by name."""
+MODES = tuple(LEARNERS)
+
+
+class TaskLearner:
+    """The tutelage learners by name, as scripts written before the two classes call them:
+    ``TaskLearner()`` is a :class:`DefaultLearner`, ``TaskLearner(mode="paper")`` a
+    :class:`PaperLearner`, and ``TaskLearner.load(path, mode=...)`` loads into one."""
+
+    def __new__(cls, tasks: Iterable[Task | EvidenceTask] = (),
+                max_attempts: int = MAX_ATTEMPTS, mode: str = "default") -> TutelageLearner:
+        return _learner_class(mode)(tasks, max_attempts)
+
+    @staticmethod
+    def load(path: Path | str, max_attempts: int = MAX_ATTEMPTS,
+             primitives: Collection[str] | None = None,
+             mode: str = "default") -> TutelageLearner:
+        return _learner_class(mode).load(path, max_attempts, primitives)
+
+
+def _learner_class(mode: str) -> type[TutelageLearner]:
+    if mode not in LEARNERS:
+        raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+    return LEARNERS[mode]
+
+
+def _learned(task: Task | EvidenceTask) -> str:
+    """The name of the learner that learned a task."""
+    return "paper" if isinstance(task, Task) else "default"
 
 
 def _corrected(lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:

@@ -1,11 +1,13 @@
 """Saving learned tasks to JSON and loading them back, safely when several writers share a file.
 
-The file holds a format name and version, then every task. A paper task (``TaskLearner(mode=
-"paper")``) has its example count and its hypotheses (executables, goal, coverage) in the order
-they were first seen, which the choice relies on to break ties. A default-learner task (version
-2, ``"learner": "default"``) has its examples (start and end worlds, steps), the teacher's
-answers to its questions and the questions it asked: the default learner sums its hypotheses
-from these, so they are what it keeps.
+The file holds a format name and version, the name of the learner that last wrote it
+(``"learner": "default"`` or ``"paper"``; files written before the learners became two classes
+have none), then every task. A paper task (:class:`~learning.learner.PaperLearner`) has its
+example count and its hypotheses (executables, goal, coverage) in the order they were first
+seen, which the choice relies on to break ties. A default-learner task (version 2,
+``"learner": "default"``) has its examples (start and end worlds, steps), the teacher's answers
+to its questions and the questions it asked: the default learner sums its hypotheses from
+these, so they are what it keeps.
 
 Loading validates the whole file before anything is built from it: JSON (no NaN or infinity),
 the format and version, a JSON Schema (types, required and unknown keys, ranges), then what a
@@ -52,6 +54,8 @@ MAX_COUNT = 10**9
 """The largest example count or coverage a file may hold."""
 MAX_NAME = 200
 """The most characters of a task's (or a primitive's, a feature's) name."""
+LEARNER_NAMES = ("default", "paper")
+"""The learners that write task files (``$.learner``)."""
 LOCK_TIMEOUT = 60.0
 """How long a save waits for another writer's lock before giving up (s)."""
 
@@ -145,6 +149,7 @@ SCHEMA = {
     "properties": {
         "format": {"const": FORMAT},
         "version": {"enum": list(READS)},
+        "learner": {"enum": list(LEARNER_NAMES)},
         "tasks": {
             "type": "array",
             "items": {
@@ -218,6 +223,7 @@ def save_tasks(
     path: Path | str,
     base: Mapping[str, Task | EvidenceTask] | None = None,
     primitives: Collection[str] | None = None,
+    learner: str | None = None,
 ) -> tuple[list[Task | EvidenceTask], SaveResult]:
     """Merge ``tasks`` into the file at ``path`` under its lock and write it atomically.
 
@@ -229,6 +235,7 @@ def save_tasks(
             did). For a task in the file, what this writer added since ``base`` is added to the
             file's counts; a task the file lacks is written as this writer has it.
         primitives: Passed to :func:`validate` when re-reading the file.
+        learner: The writer's name, recorded as ``$.learner`` (the learner that last wrote it).
 
     Returns:
         The merged tasks (what the file now holds) and a :class:`SaveResult`.
@@ -246,7 +253,7 @@ def save_tasks(
         with filelock.FileLock(lock, timeout=LOCK_TIMEOUT, poll_interval=0.01):
             saved = load_tasks(target, primitives) if target.exists() else []
             merged, result = _merge(list(tasks), saved, base, target)
-            document = _document(merged)
+            document = _document(merged, learner)
             problem = validate(document, primitives)
             if problem is not None:  # what the next load would refuse is not written
                 raise TaskFileError(target, f"not saved, the next run could not load it: "
@@ -275,7 +282,7 @@ def _merge(
         mine = ours.pop(task.name)
         if type(task) is not type(mine):
             raise TaskFileError(
-                target, f"task {task.name!r} in the file was learned by another learner mode")
+                target, f"task {task.name!r} in the file was learned by another learner")
         before = base.get(task.name, type(task)(task.name))
         if not _same(task, before):
             changed_there.append(task.name)
@@ -307,9 +314,10 @@ def _same(a: Task | EvidenceTask, b: Task | EvidenceTask) -> bool:
     return a.examples == b.examples and dict(a.coverage) == dict(b.coverage)
 
 
-def _document(tasks: Iterable[Task | EvidenceTask]) -> dict:
+def _document(tasks: Iterable[Task | EvidenceTask], learner: str | None) -> dict:
     out = [_evidence_out(t) if isinstance(t, EvidenceTask) else _task_out(t) for t in tasks]
-    return {"format": FORMAT, "version": VERSION, "tasks": out}
+    written = {"learner": learner} if learner is not None else {}
+    return {"format": FORMAT, "version": VERSION, **written, "tasks": out}
 
 
 def _features_out(features: Features) -> dict:
@@ -444,6 +452,10 @@ def validate(document: Any, primitives: Collection[str] | None = None) -> str | 
             return (f"{where}.name: duplicate task name {task['name']!r} "
                     f"(also $.tasks[{names[task['name']]}])")
         names[task["name"]] = t
+    writer = document.get("learner")
+    if writer is not None and document["tasks"] and _learner(document["tasks"][0]) != writer:
+        return (f"$.learner: written by the {writer} learner, but its tasks are "
+                f"{_learner(document['tasks'][0])}-learner tasks")
     for t, task in enumerate(document["tasks"]):
         check = _check_evidence if "learner" in task else _check_task
         problem = check(task, f"$.tasks[{t}]", names, primitives)

@@ -41,15 +41,15 @@ class LearnerKind:
 
 
 def _default(seed: int) -> Learner:
-    from learning import TaskLearner
+    from learning import DefaultLearner
 
-    return TaskLearner()
+    return DefaultLearner()
 
 
 def _paper(seed: int) -> Learner:
-    from learning import TaskLearner
+    from learning import PaperLearner
 
-    return TaskLearner(mode="paper")
+    return PaperLearner()
 
 
 def _qlearning(seed: int) -> Learner:

@@ -21,7 +21,7 @@ import mujoco
 
 from control.dynamics import Dynamics
 from description import LEO_XML
-from learning import TaskLearner
+from learning import DefaultLearner
 from learning.protocol import Learner
 from learning.question import MAX_QUESTIONS
 from leo.interaction.agent import Agent
@@ -146,7 +146,7 @@ class LiveSession:
     ) -> None:
         check_session(pace, seed)
         check_perception(perception)
-        self._learner = learner if learner is not None else TaskLearner()
+        self._learner = learner if learner is not None else DefaultLearner()
         self.seed = seed
         self.name = name
         self.video = video

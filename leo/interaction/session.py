@@ -10,7 +10,7 @@ report (wall time aside).
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from learning import TaskLearner
+from learning import DefaultLearner
 from learning.protocol import Learner
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher
@@ -37,7 +37,7 @@ class Session:
     seed: int | None = None
     video: VideoRecorder | None = None
     log: Callable[[str], None] = lambda line: None
-    learner: Learner = field(default_factory=TaskLearner)
+    learner: Learner = field(default_factory=DefaultLearner)
     perception: str = "state"
 
     def __post_init__(self) -> None:

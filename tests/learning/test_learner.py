@@ -1,7 +1,16 @@
 import pytest
 
-from learning import Action, GoalKind, TaskLearner, TeachingError, UnknownTaskError, label
-from learning.learner import MAX_NESTING
+from learning import (
+    Action,
+    GoalKind,
+    TaskFileError,
+    TaskLearner,
+    TeachingError,
+    UnknownTaskError,
+    label,
+)
+from learning.learner import MAX_NESTING, DefaultLearner, PaperLearner, TutelageLearner
+from learning.question import Question
 
 
 def goal_of(learner, name):
@@ -260,3 +269,23 @@ def test_nesting_is_bounded_and_deep_chains_summarise_without_recursion(buttons,
     while nested and nested[0]["subtasks"]:
         nested, depth = nested[0]["subtasks"], depth + 1
     assert depth == MAX_NESTING and nested[0]["truncated"] is True
+
+
+def test_the_two_learners_are_two_classes_behind_one_dialog(buttons, teach, tmp_path) -> None:
+    paper, ours = TaskLearner(mode="paper"), TaskLearner()
+    assert (type(paper), type(ours)) == (PaperLearner, DefaultLearner)
+    assert isinstance(paper, TutelageLearner) and isinstance(ours, TutelageLearner)
+    assert (paper.name, paper.asks, ours.name, ours.asks) == ("paper", False, "default", True)
+    world = buttons("red:OFF", "green:ON", prefix="a_")
+    for leo in (paper, ours):
+        learn_buttons_on(leo, buttons, teach)
+    assert paper.question("buttons-on", world) is None
+    with pytest.raises(TeachingError, match="the paper learner asks no questions"):
+        paper.answer(Question("buttons-on", "label", "Should I press it?", ("k",)), None)
+    # the tasks file says which learner wrote it; a file of another learner's tasks is refused
+    ours.save(tmp_path / "ours.json")
+    assert '"learner": "default"' in (tmp_path / "ours.json").read_text()
+    with pytest.raises(TaskFileError, match="learned by the default learner, not the paper one"):
+        PaperLearner.load(tmp_path / "ours.json")
+    with pytest.raises(ValueError, match="mode must be one of default, paper, got 'q'"):
+        TaskLearner(mode="q")

@@ -47,11 +47,11 @@ def test_round_trip_loads_back_equal(learned, tmp_path, buttons, run):
     taught = learned
     path = tmp_path / "tasks.json"
     taught.save(path)
-    loaded = TaskLearner.load(path, mode=taught.mode)
+    loaded = TaskLearner.load(path, mode=taught.name)
     assert dict(loaded.tasks) == dict(taught.tasks)
     for name in taught.tasks:
         assert loaded.best(name) == taught.best(name)
-        if taught.mode == "paper":
+        if taught.name == "paper":
             assert list(loaded.task(name).coverage) == list(taught.task(name).coverage)
     world = buttons("red:OFF", "green:OFF", "blue:OFF")
     _, actions = run(loaded.execute("on-then-off", world), world)
@@ -64,7 +64,7 @@ def test_loaded_tasks_keep_learning(learned, tmp_path, buttons, teach):
     taught = learned
     path = tmp_path / "tasks.json"
     taught.save(path)
-    loaded = TaskLearner.load(path, mode=taught.mode)
+    loaded = TaskLearner.load(path, mode=taught.name)
     for leo in (taught, loaded):
         teach(leo, "buttons-on", buttons("blue:OFF", "red:OFF"), ["button0", "button1"])
     assert dict(loaded.tasks) == dict(taught.tasks)

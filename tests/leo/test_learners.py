@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from learning import TaskLearner
+from learning import DefaultLearner, PaperLearner
 from learning.qlearner import QLearner
 from leo.cli import main
 from leo.learners import BUILTIN, LearnerError, build, resolve
@@ -40,8 +40,8 @@ def module(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> str:
 
 def test_the_built_ins_make_their_learners() -> None:
     assert sorted(BUILTIN) == ["default", "paper", "qlearning", "qlearning-seeded"]
-    assert isinstance(build("default"), TaskLearner) and build("default").name == "default"
-    assert build("paper").name == "paper"
+    assert isinstance(build("default"), DefaultLearner) and build("default").name == "default"
+    assert isinstance(build("paper"), PaperLearner)
     assert isinstance(build("qlearning-seeded", 3), QLearner) and build("qlearning-seeded").seeded
 
 
