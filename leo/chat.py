@@ -169,6 +169,11 @@ class Chat:
             raise ChatError(":why: no task in focus yet; name one, e.g. ':why buttons-on'")
         if beliefs.best is None:
             raise ChatError(f":why: Leo knows no task {beliefs.task!r} yet")
+        if not self.live.learner.explains:
+            self.write(printable(
+                f"why {beliefs.task}: this learner ({self.live.learner.name}) holds no "
+                f"hypotheses to show; it would act on {_hypothesis(beliefs.best)}"))
+            return True
         self.write(printable(f"why {beliefs.task}: the top hypotheses and their posterior"))
         for hypothesis, posterior in beliefs.top:
             bar = "#" * round(posterior * 20)

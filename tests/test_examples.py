@@ -69,7 +69,7 @@ def test_every_example_script_runs(
     if script.name == "my_learner.py":  # Fig. 2's third trial: all three, one press each
         assert "trial 3: pressed ['red', 'green', 'blue'], goal achieved: True" in out
         assert out.strip().splitlines()[-1].split()[:5] == [
-            "examples.my_learner:make", "all-on", "2", "100%", "4.0"]
+            "examples.my_learner:make", "all-on", "2", "2/2", "4.0"]
     if script.name == "learner_on_a_kitchen_table.py":
         assert "cups: {'a': 'clean', 'b': 'clean', 'c': 'clean'}" in out and "lamp: on" in out
     assert out.strip()

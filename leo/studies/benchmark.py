@@ -65,14 +65,14 @@ class BenchmarkRow:
         return self.mastered / self.judged if self.judged else None
 
     def __str__(self) -> str:
-        rate = "-" if self.mastery is None else f"{self.mastery:.0%}"
+        rate = f"{self.mastered}/{self.judged}" if self.judged else "-"
         turns = "-" if self.turns_to_mastery is None else f"{self.turns_to_mastery:.1f}"
         failed = f"  ({self.failed} failed)" if self.failed else ""
         return (f"{self.learner:<28} {self.family:<12} {self.lessons:>7} {rate:>8} "
                 f"{turns:>16} {self.questions:>9.2f}{failed}")
 
 
-HEADER = (f"{'learner':<28} {'family':<12} {'lessons':>7} {'mastery':>8} "
+HEADER = (f"{'learner':<28} {'family':<12} {'lessons':>7} {'mastered':>8} "
           f"{'turns to mastery':>16} {'questions':>9}")
 
 

@@ -126,4 +126,7 @@ def hypothesis_bars(beliefs: Beliefs) -> str:
             f'<div class="leo-bar" data-posterior="{posterior:.4f}">'
             f'<span style="width:{100 * posterior:.1f}%"></span>'
             f"<label>{posterior:.2f} {html.escape(shown)}</label></div>")
+    if not beliefs.top and beliefs.best is not None:  # a learner with no hypotheses to show
+        shown = f"[{beliefs.best.get('executable')}] {describe_goal(beliefs.best)}"
+        rows.append(f"<div>acts on {html.escape(shown)}</div>")
     return "".join(rows)

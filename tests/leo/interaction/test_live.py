@@ -208,3 +208,30 @@ def test_beliefs_give_the_confidence_leo_then_acts_on_beside_the_posterior_share
     assert entry["confidence"] == pytest.approx(beliefs.confidence, abs=1e-4)
     assert entry["posterior_share"] == pytest.approx(beliefs.posterior_share, abs=1e-4)
     assert [b["state"] for b in live.buttons()] == ["ON", "ON", "ON"]
+
+
+def test_a_learner_that_explores_presses_on_through_the_teachers_silence() -> None:
+    """The Q-learner: "Do X" of a task never taught is one press, each silent turn another,
+    "Good!" the reward; it shows no hypotheses, and the web panel says what it acts on."""
+    from learning.qlearner import QLearner
+    from leo.web.panel import hypothesis_bars
+
+    learner = QLearner(0)
+    live = LiveSession(seed=0, learner=learner)
+    live.new_trial([ButtonSpec("red", "OFF"), ButtonSpec("green", "ON")], task="buttons-on")
+    live.say("Do buttons-on")
+    presses = [e for e in live.events if e.kind == "action"]
+    assert len(presses) == 1 and live.feedback_pending
+    live.pass_turn()
+    assert len([e for e in live.events if e.kind == "action"]) == 2
+    assert learner.presses == 2
+    beliefs = live.beliefs()
+    assert beliefs.top == [] and beliefs.best["executable"] == "greedy Q-policy"
+    assert "acts on [greedy Q-policy]" in hypothesis_bars(beliefs)
+    for _ in range(20):
+        if live.buttons() == [{"color": "red", "state": "ON"}, {"color": "green", "state": "ON"}]:
+            break
+        live.pass_turn()
+    live.say("Good!")
+    assert learner.examples("buttons-on") == 1
+    assert learner.best("buttons-on")[0].goal == 0b11
