@@ -13,8 +13,8 @@ from __future__ import annotations
 
 from learning.qlearner import QLearner
 from leo.interaction.live import LiveSession
-from leo.scenarios.format import ButtonSpec
 from leo.studies.teachers import Strategy, TrialRecord
+from leo.vocabulary.buttons import ButtonSpec
 
 MAX_EPISODES = 60
 """Episodes at most (Table II's slowest three-button run took 35)."""

@@ -127,6 +127,7 @@ def hypothesis_bars(beliefs: Beliefs) -> str:
             f'<span style="width:{100 * posterior:.1f}%"></span>'
             f"<label>{posterior:.2f} {html.escape(shown)}</label></div>")
     if not beliefs.top and beliefs.best is not None:  # a learner with no hypotheses to show
-        shown = f"[{beliefs.best.get('executable')}] {describe_goal(beliefs.best)}"
+        summary = HypothesisSummary.of(beliefs.best)
+        shown = f"[{summary.executable}] {summary.goal_words()}"
         rows.append(f"<div>acts on {html.escape(shown)}</div>")
     return "".join(rows)

@@ -15,7 +15,7 @@ FLOORS = (
     ("leo.interaction",),
     ("leo.studies", "leo.web", "leo.chat", "leo.bench", "leo.perception.measure",
      "leo.perception.bench"),
-    ("leo.cli", "leo.docs"),
+    ("leo.cli", "leo.docs", "leo.testing"),
 )
 """The floors of leo/, lowest first: a module imports only from its floor and those below."""
 MAX_LINES = 510
