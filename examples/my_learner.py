@@ -180,6 +180,9 @@ class VersionSpaceLearner:
         return [(goal.describe(), 1 / len(space)) for goal in space[:count]]
 
     def summary(self, name: str) -> dict:
+        if not self.knows(name):  # no goal of this shape explains every example
+            return {"task": name, "best_hypothesis": None, "confidence": 0.0, "tentative": True,
+                    "examples": self.examples(name), "hypotheses": 0}
         goal, share = self.best(name)
         return {"task": name, "best_hypothesis": {**goal.describe(), "subtasks": []},
                 "confidence": share, "tentative": share < 0.5,

@@ -113,8 +113,8 @@ def plot(rows: Sequence[dict], out: Path) -> Path:
                 mean, low, high = row[measure]
                 xs.append(g + (i - (len(learners) - 1) / 2) * width)
                 means.append(mean)
-                errors[0].append(mean - low)
-                errors[1].append(high - mean)
+                errors[0].append(max(mean - low, 0.0))  # a mean equal to the smallest: 0
+                errors[1].append(max(high - mean, 0.0))
             axis.bar(xs, means, width, yerr=errors, capsize=3, label=learner)
         axis.set_xticks(range(len(groups)), [f"{b} buttons" for b in groups])
         axis.set_ylabel(label)
