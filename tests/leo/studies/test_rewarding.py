@@ -44,5 +44,5 @@ def test_q_learning_presses_in_physics_until_its_policy_is_optimal() -> None:
 
 
 def test_only_a_q_learner_and_a_goal_of_every_button_are_taught() -> None:
-    with pytest.raises(RewardingError, match="teaches a Q-learner, not TaskLearner"):
+    with pytest.raises(RewardingError, match="teaches a Q-learner, not DefaultLearner"):
         strategy(2).teach(LiveSession(learner=TaskLearner(), seed=0))
