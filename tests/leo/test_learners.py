@@ -87,3 +87,19 @@ def test_a_malformed_spec_is_an_argument_error(capsys: pytest.CaptureFixture) ->
     assert main(["teach", "--learner", "not a:spec"]) == 2
     assert "argument --learner: 'not a:spec' is not one of default, paper, qlearning, " \
         "qlearning-seeded or module:factory" in capsys.readouterr().err
+
+
+def test_a_study_file_names_a_users_learner_and_refuses_a_bad_one(module: str) -> None:
+    from leo.studies.study import StudyError, parse_study
+
+    text = ('name = "mine"\nseeds = [0]\n[lessons]\nbuiltin = ["just-do-it"]\n'
+            '[conditions]\nlearner = ["{}"]\nquestions = [true]\nteacher = ["scripted"]\n')
+    study = parse_study(text.format("user_learners:seeded"))
+    assert [c.name for c in study.conditions] == ["user_learners:seeded/scripted/f0/s0"]
+    with pytest.raises(StudyError) as error:
+        parse_study(text.format("user_learners:broken"))
+    assert "conditions.learner[0]: the factory raised RuntimeError: no weights here" in str(
+        error.value)
+    with pytest.raises(StudyError, match=r"unknown learner 'nosuch' \(known: default, paper, "
+                       r"qlearning, qlearning-seeded, or module:factory\)"):
+        parse_study(text.format("nosuch"))
