@@ -13,7 +13,7 @@ generated = { all-on = 2 }      # generated lessons per family (leo.scenarios.ge
 generator_seed = 0              # lesson i of a family is generated from seed generator_seed + i
 
 [conditions]                    # each a list; the conditions are their product
-learner = ["default", "paper"]  # learner modes (leo.studies.conditions.LEARNERS)
+learner = ["default", "paper"]  # built-in learners (leo.learners) or "module:factory"
 questions = [true, false]       # whether Leo may ask (a learner that never asks: false)
 teacher = ["demonstrating"]     # teacher strategies (leo.studies.conditions.TEACHERS)
 fault_rate = [0.0, 0.2]         # probability that a press fails to light
