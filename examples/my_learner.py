@@ -20,7 +20,7 @@ import itertools
 import json
 import os
 import tempfile
-from collections.abc import Collection
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -213,7 +213,7 @@ class VersionSpaceLearner:
         self._lesson = (name, attempt.start, [attempt.hypothesis.action] * len(attempt.steps))
         self._refining = True
 
-    def question(self, name: str, world: dict, asked: int = 0) -> Question | None:
+    def question(self, name: str, world: dict, asked: Sequence[Question] = ()) -> Question | None:
         return None
 
     def answer(self, question: Question, reply: Reply | None) -> dict:

@@ -165,8 +165,9 @@ class Learner(Protocol):
         """"Do X": an attempt at X, starting in ``world``."""
         ...
 
-    def question(self, name: str, world: World, asked: int = 0) -> Question | None:
-        """The question to ask before acting (``asked`` this trial already), or None."""
+    def question(self, name: str, world: World, asked: Sequence[Question] = ()) -> Question | None:
+        """The question to ask before acting (``asked``: the questions asked in this trial
+        already, answered or not), or None."""
         ...
 
     def answer(self, question: Question, reply: Reply | None) -> dict:

@@ -19,7 +19,7 @@ trained afresh on the abstract model, as in the paper, whose presses are not cou
 from __future__ import annotations
 
 import json
-from collections.abc import Collection, Mapping
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
@@ -309,7 +309,7 @@ class QLearner:
         ids = buttons_of(world) if world is not None else []
         self._lesson = _Lesson(pending.task, ids, [], refinement=True)
 
-    def question(self, name: str, world: World, asked: int = 0) -> Question | None:
+    def question(self, name: str, world: World, asked: Sequence[Question] = ()) -> Question | None:
         return None
 
     def answer(self, question: Question, reply: Reply | None) -> dict:

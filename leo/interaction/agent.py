@@ -30,9 +30,8 @@ import numpy as np
 
 from control import gestures as g
 from control.errors import ControlError
-from learning import Action
+from learning import Action, Learner
 from learning.errors import LearningError
-from learning.protocol import Learner
 from learning.question import CONTRADICTION_QUERY, Question, Reply
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
@@ -114,8 +113,7 @@ class Agent:
         self.looking: Looking | None = None  # what Leo does with its eyes (with state: nothing)
         self._pending: _Pending | None = None
         self._heard = ""
-        self._attempted: str | None = None
-        """The task Leo last attempted this trial (an exploring learner goes on with it)."""
+        self._attempted: str | None = None  # the task last attempted (explorers go on with it)
 
     # -- the trial's world --------------------------------------------------------------
 
@@ -134,7 +132,6 @@ class Agent:
         self._pending = None
         if not g.is_upright(self._model, self._qpos):  # a trial starts from home
             self._body.perform([self._upright()])
-        self._attempted = None
 
     @property
     def question(self) -> Question | None:
@@ -142,13 +139,11 @@ class Agent:
         return self._pending.question if self._pending is not None else None
 
     def silence(self) -> None:
-        """The teacher does not answer: after a short wait Leo acts on its best guess. With no
-        question open, a learner that explores goes on with its attempt (the teacher's silence
-        is no reward yet)."""
+        """The teacher says nothing: Leo acts on its best guess, or (if it explores) goes on."""
         pending, self._pending = self._pending, None
         if pending is None:
             if self.learner.explores and self.feedback_pending and self._attempted is not None:
-                self._relax()  # back from the lean that solicited feedback, then go on
+                self._relax()  # back from the lean that solicited feedback: no reward yet
                 self._do_task(self._attempted, ask=False)
             return
         self._body.wait(QUESTION_WAIT)

@@ -6,7 +6,7 @@ teacher strategy is one entry here: a name, a line of description, and how to ma
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from learning import World
@@ -41,7 +41,7 @@ class Silent:
             raise AttributeError(name)
         return getattr(self._inner, name)
 
-    def question(self, name: str, world: World, asked: int = 0) -> Question | None:
+    def question(self, name: str, world: World, asked: Sequence[Question] = ()) -> Question | None:
         return None
 
 
