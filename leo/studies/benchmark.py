@@ -21,7 +21,6 @@ from importlib import resources
 from pathlib import Path
 
 from leo.errors import UsageError
-from leo.scenarios.format import builtin_names
 from leo.scenarios.generator import FAMILIES
 from leo.studies.runner import run_study
 from leo.studies.store import Store
@@ -29,6 +28,10 @@ from leo.studies.study import Study, parse_study
 
 VERSION = 1
 """The version of the lesson set; bump it (and re-measure :data:`REFERENCE`) when it changes."""
+BUILTINS = ("ask-first", "button-on-subtask", "can-you", "contradiction", "fig2-buttons-on",
+            "just-do-it", "labelling", "narrow-goal", "new-layout", "on-then-off",
+            "parse-failure", "refinement", "two-colours")
+"""Version 1's built-in scenarios, by name: built-ins added later are not in it."""
 GENERATED_PER_FAMILY = 2
 """Generated lessons per family (generator seeds 0 and 1)."""
 TURN_BUDGET = 40
@@ -79,7 +82,7 @@ HEADER = (f"{'learner':<28} {'family':<12} {'lessons':>7} {'mastered':>8} "
 def study_text(learner: str, families: Sequence[str] = FAMILY_NAMES) -> str:
     """The benchmark as a study file, for one learner and some families."""
     generated = ", ".join(f"{f} = {GENERATED_PER_FAMILY}" for f in families if f in FAMILIES)
-    builtins = ", ".join(f'"{name}"' for name in builtin_names()) \
+    builtins = ", ".join(f'"{name}"' for name in BUILTINS) \
         if BUILTIN_FAMILY in families else ""
     tables = []
     if builtins:

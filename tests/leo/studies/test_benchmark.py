@@ -3,9 +3,9 @@
 import pytest
 
 from leo.cli import main
-from leo.scenarios.format import builtin_names
 from leo.scenarios.generator import FAMILIES
 from leo.studies.benchmark import (
+    BUILTINS,
     FAMILY_NAMES,
     GENERATED_PER_FAMILY,
     REFERENCE_LEARNERS,
@@ -24,7 +24,8 @@ def test_version_1_is_every_built_in_and_two_lessons_of_each_family() -> None:
     study = benchmark_study("default")
     assert study.name == "benchmark-v1-default"
     labels = sorted(cell.lesson.label for cell in study.cells)
-    assert labels == sorted([*builtin_names(),
+    assert len(BUILTINS) == 13
+    assert labels == sorted([*BUILTINS,
                              *(f"{f}-{i}" for f in FAMILIES for i in range(GENERATED_PER_FAMILY))])
     teachers = {cell.lesson.kind: cell.condition.teacher for cell in study.cells}
     assert teachers == {"builtin": "scripted", "generated": "demonstrating"}
