@@ -127,8 +127,7 @@ class Agent:
         self.not_understood = []
         self.feedback_pending = False
         self.confidence = None
-        self.questions = []
-        self._asked = []
+        self.questions, self._asked = [], []
         self._pending = None
         if not g.is_upright(self._model, self._qpos):  # a trial starts from home
             self._body.perform([self._upright()])
