@@ -53,21 +53,31 @@ PERK_EARS = {"ear_pitch_l": 0.6, "ear_pitch_r": 0.6, "ear_yaw_l": 0.2, "ear_yaw_
 forward)."""
 DROOP_EARS = {"ear_pitch_l": -0.7, "ear_pitch_r": -0.7, "ear_yaw_l": -0.2, "ear_yaw_r": -0.2}
 """Ears drooping: tips down and back."""
+
+
+def _mouth_curve(angle: float) -> dict[str, float]:
+    """The side lips turned about the mouth corners' raise axes by `angle` (rad; positive up),
+    so that with the corners raised as far the mouth is one curved line."""
+    return {"lip_upper_l": angle, "lip_upper_r": angle, "lip_lower_l": -angle,
+            "lip_lower_r": -angle}
+
+
 EXPRESSIONS: dict[str, dict[str, float]] = {
     "neutral": {j: 0.0 for g in ("brows", "mouth") for j in JOINT_GROUPS[g]}
     | {"lid_upper_l": 0.0, "lid_upper_r": 0.0, "lid_lower_l": 0.0, "lid_lower_r": 0.0}
     | {"ear_pitch_l": 0.1, "ear_pitch_r": 0.1, "ear_yaw_l": 0.0, "ear_yaw_r": 0.0},
     "happy": {
-        "corner_raise_l": 0.32, "corner_raise_r": 0.32, "corner_pull_l": 0.2, "corner_pull_r": 0.2,
+        **_mouth_curve(0.3), "corner_raise_l": 0.32, "corner_raise_r": 0.32,
+        "corner_pull_l": 0.05, "corner_pull_r": 0.05,
         "brow_inner_l": 0.15, "brow_inner_r": 0.15, "brow_outer_l": 0.15, "brow_outer_r": 0.15,
         "lid_lower_l": 0.3, "lid_lower_r": 0.3, "ear_pitch_l": 0.45, "ear_pitch_r": 0.45,
-        "ear_yaw_l": 0.15, "ear_yaw_r": 0.15, "jaw": 0.12, "snout": 0.12, "lip_upper_c": 0.1,
+        "ear_yaw_l": 0.15, "ear_yaw_r": 0.15, "jaw": 0.03, "snout": 0.12,
     },
     "sad": {
-        "corner_raise_l": -0.32, "corner_raise_r": -0.32, "brow_inner_l": 0.4,
-        "brow_inner_r": 0.4, "brow_outer_l": -0.3, "brow_outer_r": -0.3, "lid_upper_l": 0.4,
-        "lid_upper_r": 0.4, "ear_pitch_l": -0.6, "ear_pitch_r": -0.6, "ear_yaw_l": -0.25,
-        "ear_yaw_r": -0.25, "lip_lower_c": 0.2, "lip_lower_l": 0.15, "lip_lower_r": 0.15,
+        **_mouth_curve(-0.3), "corner_raise_l": -0.32, "corner_raise_r": -0.32,
+        "brow_inner_l": 0.4, "brow_inner_r": 0.4, "brow_outer_l": -0.3, "brow_outer_r": -0.3,
+        "lid_upper_l": 0.4, "lid_upper_r": 0.4, "ear_pitch_l": -0.6, "ear_pitch_r": -0.6,
+        "ear_yaw_l": -0.25, "ear_yaw_r": -0.25, "lip_lower_c": 0.1,
     },
     "surprise": {
         "brow_inner_l": 0.45, "brow_inner_r": 0.45, "brow_outer_l": 0.45, "brow_outer_r": 0.45,
@@ -78,13 +88,15 @@ EXPRESSIONS: dict[str, dict[str, float]] = {
     "uncertain": {
         "brow_inner_l": 0.35, "brow_inner_r": 0.1, "brow_outer_l": -0.2, "brow_outer_r": 0.2,
         "corner_raise_l": -0.2, "corner_raise_r": 0.12, "corner_pull_l": -0.15,
+        "lip_upper_l": -0.2, "lip_lower_l": 0.2, "lip_upper_r": 0.12, "lip_lower_r": -0.12,
         "ear_pitch_l": 0.3, "ear_pitch_r": -0.4, "ear_yaw_l": 0.2, "ear_yaw_r": -0.2,
         "lid_upper_l": 0.25, "lid_upper_r": 0.1,
     },
     "attentive": {
-        "brow_inner_l": 0.35, "brow_inner_r": 0.35, "brow_outer_l": 0.35, "brow_outer_r": 0.35,
-        "lid_upper_l": -0.2, "lid_upper_r": -0.2, "ear_pitch_l": 0.7, "ear_pitch_r": 0.7,
-        "ear_yaw_l": 0.3, "ear_yaw_r": 0.3, "jaw": 0.0,
+        "brow_inner_l": 0.45, "brow_inner_r": 0.45, "brow_outer_l": -0.05, "brow_outer_r": -0.05,
+        "lid_upper_l": -0.25, "lid_upper_r": -0.25, "lid_lower_l": -0.1, "lid_lower_r": -0.1,
+        "ear_pitch_l": 0.3, "ear_pitch_r": 0.3, "ear_yaw_l": 0.55, "ear_yaw_r": 0.55,
+        "jaw": 0.06, "lip_upper_c": 0.08,
     },
 }
 """Facial expressions: target values of brows, lids, ears and mouth (unnamed joints hold).

@@ -949,26 +949,26 @@
   </joint>
   <link name="lip_upper_l_link">
     <inertial>
-      <origin xyz="0.025 0.001 -0.021" rpy="1.67046497929 0.538227148812 0.591636129845" />
+      <origin xyz="0.025 0.015 0.002" rpy="1.67046497929 0.538227148812 0.591636129845" />
       <mass value="0.000561283553135" />
       <inertia ixx="4.38035219102e-08" ixy="0" ixz="0" iyy="4.38035219102e-08" iyz="0" izz="5.45111109474e-09" />
     </inertial>
     <visual name="lip_upper_l">
-      <origin xyz="0.025 0.001 -0.021" rpy="1.67046497929 0.538227148812 0.591636129845" />
+      <origin xyz="0.025 0.015 0.002" rpy="1.67046497929 0.538227148812 0.591636129845" />
       <geometry>
         <cylinder radius="0.0045" length="0.0234093998214" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_l">
-      <origin xyz="0.019 0.011 -0.02" rpy="1.67046497929 0.538227148812 0.591636129845" />
+      <origin xyz="0.019 0.025 0.003" rpy="1.67046497929 0.538227148812 0.591636129845" />
       <geometry>
         <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_l">
-      <origin xyz="0.031 -0.009 -0.022" rpy="1.67046497929 0.538227148812 0.591636129845" />
+      <origin xyz="0.031 0.005 0.001" rpy="1.67046497929 0.538227148812 0.591636129845" />
       <geometry>
         <sphere radius="0.0045" />
       </geometry>
@@ -976,10 +976,10 @@
     </visual>
   </link>
   <joint name="lip_upper_l" type="revolute">
-    <origin xyz="0.07 0.02 0.035" rpy="0 0 0" />
+    <origin xyz="0.07 0.006 0.012" rpy="0 0 0" />
     <parent link="head_pitch_link" />
     <child link="lip_upper_l_link" />
-    <axis xyz="0 -1 0" />
+    <axis xyz="1 0 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0.003" />
   </joint>
@@ -1027,26 +1027,26 @@
   </joint>
   <link name="lip_upper_r_link">
     <inertial>
-      <origin xyz="0.025 -0.001 -0.021" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
+      <origin xyz="0.025 -0.015 0.002" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
       <mass value="0.000561283553135" />
       <inertia ixx="4.38035219102e-08" ixy="0" ixz="0" iyy="4.38035219102e-08" iyz="0" izz="5.45111109474e-09" />
     </inertial>
     <visual name="lip_upper_r">
-      <origin xyz="0.025 -0.001 -0.021" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
+      <origin xyz="0.025 -0.015 0.002" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
       <geometry>
         <cylinder radius="0.0045" length="0.0234093998214" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_r">
-      <origin xyz="0.019 -0.011 -0.02" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
+      <origin xyz="0.019 -0.025 0.003" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
       <geometry>
         <sphere radius="0.0045" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_upper_r">
-      <origin xyz="0.031 0.009 -0.022" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
+      <origin xyz="0.031 -0.005 0.001" rpy="-1.67046497929 0.538227148812 -0.591636129845" />
       <geometry>
         <sphere radius="0.0045" />
       </geometry>
@@ -1054,10 +1054,10 @@
     </visual>
   </link>
   <joint name="lip_upper_r" type="revolute">
-    <origin xyz="0.07 -0.02 0.035" rpy="0 0 0" />
+    <origin xyz="0.07 -0.006 0.012" rpy="0 0 0" />
     <parent link="head_pitch_link" />
     <child link="lip_upper_r_link" />
-    <axis xyz="0 -1 0" />
+    <axis xyz="-1 0 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0.003" />
   </joint>
@@ -1206,26 +1206,26 @@
   </joint>
   <link name="lip_lower_l_link">
     <inertial>
-      <origin xyz="0.025 0.001 0.0085" rpy="1.62075472252 0.539868879746 0.56611501975" />
+      <origin xyz="0.014 0.015 -0.0015" rpy="1.62075472252 0.539868879746 0.56611501975" />
       <mass value="0.000432462622942" />
       <inertia ixx="3.16854336616e-08" ixy="0" ixz="0" iyy="3.16854336616e-08" iyz="0" izz="3.33102134844e-09" />
     </inertial>
     <visual name="lip_lower_l">
-      <origin xyz="0.025 0.001 0.0085" rpy="1.62075472252 0.539868879746 0.56611501975" />
+      <origin xyz="0.014 0.015 -0.0015" rpy="1.62075472252 0.539868879746 0.56611501975" />
       <geometry>
         <cylinder radius="0.004" length="0.0233452350599" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_l">
-      <origin xyz="0.019 0.011 0.009" rpy="1.62075472252 0.539868879746 0.56611501975" />
+      <origin xyz="0.008 0.025 -0.001" rpy="1.62075472252 0.539868879746 0.56611501975" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_l">
-      <origin xyz="0.031 -0.009 0.008" rpy="1.62075472252 0.539868879746 0.56611501975" />
+      <origin xyz="0.02 0.005 -0.002" rpy="1.62075472252 0.539868879746 0.56611501975" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
@@ -1233,10 +1233,10 @@
     </visual>
   </link>
   <joint name="lip_lower_l" type="revolute">
-    <origin xyz="0.04 0.02 -0.01" rpy="0 0 0" />
+    <origin xyz="0.051 0.006 0" rpy="0 0 0" />
     <parent link="jaw_link" />
     <child link="lip_lower_l_link" />
-    <axis xyz="0 1 0" />
+    <axis xyz="-1 0 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0.003" />
   </joint>
@@ -1284,26 +1284,26 @@
   </joint>
   <link name="lip_lower_r_link">
     <inertial>
-      <origin xyz="0.025 -0.001 0.0085" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
+      <origin xyz="0.014 -0.015 -0.0015" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
       <mass value="0.000432462622942" />
       <inertia ixx="3.16854336616e-08" ixy="0" ixz="0" iyy="3.16854336616e-08" iyz="0" izz="3.33102134844e-09" />
     </inertial>
     <visual name="lip_lower_r">
-      <origin xyz="0.025 -0.001 0.0085" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
+      <origin xyz="0.014 -0.015 -0.0015" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
       <geometry>
         <cylinder radius="0.004" length="0.0233452350599" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_r">
-      <origin xyz="0.019 -0.011 0.009" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
+      <origin xyz="0.008 -0.025 -0.001" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
       <material name="lip" />
     </visual>
     <visual name="lip_lower_r">
-      <origin xyz="0.031 0.009 0.008" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
+      <origin xyz="0.02 -0.005 -0.002" rpy="-1.62075472252 0.539868879746 -0.56611501975" />
       <geometry>
         <sphere radius="0.004" />
       </geometry>
@@ -1311,10 +1311,10 @@
     </visual>
   </link>
   <joint name="lip_lower_r" type="revolute">
-    <origin xyz="0.04 -0.02 -0.01" rpy="0 0 0" />
+    <origin xyz="0.051 -0.006 0" rpy="0 0 0" />
     <parent link="jaw_link" />
     <child link="lip_lower_r_link" />
-    <axis xyz="0 1 0" />
+    <axis xyz="1 0 0" />
     <limit lower="-0.3" upper="0.3" effort="0.3" velocity="5" />
     <dynamics damping="0.002" friction="0.003" />
   </joint>

@@ -244,10 +244,13 @@
                       <geom class="visual" name="nose" size="0.012 0.017 0.01" pos="0.052 0 0.006" material="nose"/>
                       <site name="nose_tip" pos="0.064 0 0.006"/>
                     </body>
-                    <!-- Upper lips along the muzzle's lower rim, hinged well behind it so that a
-                         lip moves several millimetres; positive lifts. -->
+                    <!-- Upper lips along the muzzle's lower rim. The centre one is hinged well
+                         behind it so that it moves several millimetres (positive lifts); a side
+                         one turns about its mouth corner's raise axis (positive raises its
+                         outer end), so that with equal angles side lip and corner move as one
+                         piece and the mouth stays one line, curved up (a smile) or down. -->
                     <body name="lip_upper_l_link" pos="0.07 0.02 0.035">
-                      <joint name="lip_upper_l" class="mouth" axis="0 -1 0"/>
+                      <joint name="lip_upper_l" class="mouth" axis="1 0 0" pos="0 -0.014 -0.023"/>
                       <geom class="visual" name="lip_upper_l" type="capsule" size="0.0045" fromto="0.031 -0.009 -0.022 0.019 0.011 -0.02" material="lip"/>
                     </body>
                     <body name="lip_upper_c_link" pos="0.075 0 0.035">
@@ -256,7 +259,7 @@
                       <site name="lip_upper_mid" pos="0.034 0 -0.022"/>
                     </body>
                     <body name="lip_upper_r_link" pos="0.07 -0.02 0.035">
-                      <joint name="lip_upper_r" class="mouth" axis="0 -1 0"/>
+                      <joint name="lip_upper_r" class="mouth" axis="-1 0 0" pos="0 0.014 -0.023"/>
                       <geom class="visual" name="lip_upper_r" type="capsule" size="0.0045" fromto="0.031 0.009 -0.022 0.019 -0.011 -0.02" material="lip"/>
                     </body>
                     <!-- Mouth corners: raise (positive: up, a smile) about a hinge 3 cm inboard,
@@ -279,14 +282,15 @@
                         <site name="mouth_corner_r" pos="0 0 0"/>
                       </body>
                     </body>
-                    <!-- Jaw (positive opens) with the lower lips, hinged like the upper ones;
-                         positive lowers (a pout). -->
+                    <!-- Jaw (positive opens) with the lower lips, hinged like the upper ones
+                         (the side ones about the corners' raise axes while the jaw is shut);
+                         positive lowers (a pout; a side lip's outer end). -->
                     <body name="jaw_link" pos="0.035 0 0.012">
                       <joint name="jaw" class="mouth" axis="0 1 0" range="-0.05 0.45"/>
                       <geom class="visual" name="jaw" size="0.042 0.034 0.013" pos="0.04 0 -0.012" material="cream"/>
                       <geom class="visual" name="tongue" size="0.025 0.02 0.005" pos="0.045 0 -0.002" material="lip"/>
                       <body name="lip_lower_l_link" pos="0.04 0.02 -0.01">
-                        <joint name="lip_lower_l" class="mouth" axis="0 1 0"/>
+                        <joint name="lip_lower_l" class="mouth" axis="-1 0 0" pos="0.011 -0.014 0.01"/>
                         <geom class="visual" name="lip_lower_l" type="capsule" size="0.004" fromto="0.031 -0.009 0.008 0.019 0.011 0.009" material="lip"/>
                       </body>
                       <body name="lip_lower_c_link" pos="0.045 0 -0.01">
@@ -295,7 +299,7 @@
                         <site name="lip_lower_mid" pos="0.034 0 0.006"/>
                       </body>
                       <body name="lip_lower_r_link" pos="0.04 -0.02 -0.01">
-                        <joint name="lip_lower_r" class="mouth" axis="0 1 0"/>
+                        <joint name="lip_lower_r" class="mouth" axis="1 0 0" pos="0.011 0.014 0.01"/>
                         <geom class="visual" name="lip_lower_r" type="capsule" size="0.004" fromto="0.031 0.009 0.008 0.019 -0.011 0.009" material="lip"/>
                       </body>
                     </body>

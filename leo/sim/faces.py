@@ -27,6 +27,12 @@ LANDMARKS = (
 """The face's landmark sites."""
 HEAD = "head_pitch_link"
 """The body whose frame (x forward, y Leo's left, z up) landmark motions are given in."""
+MOUTH = (
+    ("corner_l", "lip_upper_l"), ("lip_upper_l", "lip_upper_c"), ("lip_upper_c", "lip_upper_r"),
+    ("lip_upper_r", "corner_r"), ("corner_l", "lip_lower_l"), ("lip_lower_l", "lip_lower_c"),
+    ("lip_lower_c", "lip_lower_r"), ("lip_lower_r", "corner_r"),
+)
+"""Neighbouring lip capsules, once round the mouth: corner, upper lips, corner, lower lips."""
 CUES = {"perk ears": g.perk_ears, "droop ears": g.droop_ears, "blink": g.blink}
 """Facial cues of Table I beside the expressions; a cue is shown at its first keyframe (a blink
 with the lids closed)."""
@@ -72,6 +78,49 @@ def project(
     focal = 0.5 * height / np.tan(np.radians(model.cam_fovy[cam]) / 2.0)
     return np.array([width / 2 + focal * local[0] / -local[2],
                      height / 2 - focal * local[1] / -local[2]])
+
+
+def lip_gaps(
+    model: mujoco.MjModel, data: mujoco.MjData, camera: str = "face"
+) -> dict[tuple[str, str], float]:
+    """How far apart neighbouring lip capsules (`MOUTH`) look from a camera (mm; negative where
+    they overlap): the gap between their outlines in the image, scaled to the depth of the pair
+    (kinematics and cameras must be current)."""
+    cam = model.camera(camera).id
+    rot, origin = data.cam_xmat[cam].reshape(3, 3), data.cam_xpos[cam]
+
+    def outline(name: str) -> tuple[np.ndarray, np.ndarray, float, float]:
+        geom = data.geom(name)
+        radius, half = model.geom(name).size[:2]
+        axis = geom.xmat.reshape(3, 3)[:, 2] * half
+        ends = [rot.T @ (geom.xpos + s * axis - origin) for s in (-1.0, 1.0)]
+        return ends[0], ends[1], float(radius), float(-(ends[0][2] + ends[1][2]) / 2)
+
+    gaps = {}
+    for a, b in MOUTH:
+        (a0, a1, ra, da), (b0, b1, rb, db) = outline(a), outline(b)
+        depth = (da + db) / 2
+        flat = [p[:2] * depth / -p[2] for p in (a0, a1, b0, b1)]
+        scale_a, scale_b = depth / da, depth / db
+        distance = _segment_distance(*flat)
+        gaps[(a, b)] = (distance - ra * scale_a - rb * scale_b) * 1000.0
+    return gaps
+
+
+def _segment_distance(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.ndarray) -> float:
+    """The least distance between two segments in the plane (0 where they cross)."""
+    def side(p, q, r):
+        return np.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]))
+
+    if side(a0, a1, b0) * side(a0, a1, b1) < 0 and side(b0, b1, a0) * side(b0, b1, a1) < 0:
+        return 0.0
+    return min(_point_segment(a0, b0, b1), _point_segment(a1, b0, b1),
+               _point_segment(b0, a0, a1), _point_segment(b1, a0, a1))
+
+
+def _point_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+    along = np.clip(np.dot(p - a, b - a) / max(np.dot(b - a, b - a), 1e-12), 0.0, 1.0)
+    return float(np.linalg.norm(p - (a + along * (b - a))))
 
 
 def landmark_motion(

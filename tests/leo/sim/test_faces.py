@@ -35,8 +35,8 @@ CHECKS: dict[str, list[tuple[tuple[str, ...], str, float, float, float]]] = {
                  (LIDS_UP, "z", 2.0, 3.0, 1.0)],
     "uncertain": [(BROWS[:1], "z", 5.0, 8.0, 1.5), (EARS[:1], "z", 25.0, 30.0, 6.0),
                   (EARS[1:], "z", -60.0, 70.0, 14.0)],
-    "attentive": [(BROWS, "z", 5.0, 8.0, 1.4), (EARS, "z", 80.0, 100.0, 15.0),
-                  (EARS, "x", 30.0, 100.0, 15.0)],
+    "attentive": [(BROWS[:2], "z", 7.0, 10.0, 3.0), (EARS, "x", 70.0, 45.0, 15.0),
+                  (LIDS_UP, "z", 2.0, 3.0, 1.0)],
     "perk ears": [(EARS, "z", 60.0, 80.0, 13.0), (EARS, "x", 20.0, 80.0, 13.0)],
     "droop ears": [(EARS, "z", -100.0, 120.0, 22.0), (EARS, "x", -20.0, 120.0, 22.0)],
     "blink": [(LIDS_UP, "z", -15.0, 20.0, 4.0), (LIDS_DOWN, "z", 3.0, 5.0, 1.0)],
@@ -95,6 +95,57 @@ def test_landmarks_move_the_right_way_and_show(posed: dict, face: str) -> None:
             window = np.s_[max(row - 7, 0):row + 8, max(col - 7, 0):col + 8]
             change = np.abs(frame1[window] - frame0[window]).mean()
             assert change >= IMAGE_CHANGE, f"{face}: the image at {mark} changed by {change:.1f}"
+
+
+OPEN_MOUTHS = {"surprise": {("corner_l", "lip_lower_l"), ("lip_lower_r", "corner_r")}}
+"""Neighbouring lips a face parts on purpose (the jaw dropped)."""
+LIPS_MEET = 1.0
+"""The most two neighbouring lips may lie apart in the face camera (mm)."""
+
+
+@pytest.mark.parametrize("face", [*sorted(CHECKS), "neutral"])
+def test_the_mouth_is_one_line(posed: dict, face: str) -> None:
+    """Neighbouring lip capsules overlap or meet within 1 mm in the face camera."""
+    model, data = posed["model"], mujoco.MjData(posed["model"])
+    data.qpos[:] = posed["shots"][face][0]
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_camlight(model, data)
+    gaps = f.lip_gaps(model, data)
+    assert len(gaps) == len(f.MOUTH)
+    for pair, gap in gaps.items():
+        if pair not in OPEN_MOUTHS.get(face, set()):
+            assert gap <= LIPS_MEET, f"{face}: {pair} {gap:.1f} mm apart"
+
+
+def test_the_smile_curves_up_and_the_frown_down(posed: dict) -> None:
+    """Happy: the corners at least 8 mm above the upper lip's middle in the head's frame (in
+    neutral they are level within 3 mm); sad: at least 5 mm below it."""
+    model, data = posed["model"], mujoco.MjData(posed["model"])
+    rise = {}
+    for face in ("neutral", "happy", "sad"):
+        data.qpos[:] = posed["shots"][face][0]
+        mujoco.mj_kinematics(model, data)
+        mid = f.in_head_frame(data, data.site("lip_upper_mid").xpos)[2]
+        rise[face] = min(f.in_head_frame(data, data.site(c).xpos)[2] - mid for c in CORNERS) * 1e3
+    assert abs(rise["neutral"]) <= 3.0 and rise["happy"] >= 8.0 and rise["sad"] <= -5.0, rise
+
+
+def test_attentive_raises_the_inner_brows_and_is_not_perked_ears(posed: dict) -> None:
+    """Attentive: each inner brow tip at least 8 mm above its outer tip (a raised inner brow, not
+    a frowning V), and it differs from "perk ears" in the face camera by at least 12 px at the
+    inner brows and 40 px at the ear tips."""
+    model, shots = posed["model"], posed["shots"]
+    data = mujoco.MjData(model)
+    data.qpos[:] = shots["attentive"][0]
+    mujoco.mj_kinematics(model, data)
+    for side in ("l", "r"):
+        inner, outer = (f.in_head_frame(data, data.site(f"brow_{part}_tip_{side}").xpos)[2]
+                        for part in ("inner", "outer"))
+        assert (inner - outer) * 1e3 >= 8.0, f"brow {side}: inner {1e3 * (inner - outer):.1f} mm"
+    apart = f.landmark_motion(model, shots["perk ears"][0], shots["attentive"][0])
+    for mark, least in (("brow_inner_tip_l", 12.0), ("brow_inner_tip_r", 12.0),
+                        ("ear_tip_l", 40.0), ("ear_tip_r", 40.0)):
+        assert apart[mark]["face"] >= least, f"{mark}: {apart[mark]['face']:.1f} px"
 
 
 def test_blink_closes_the_lids(posed: dict) -> None:
