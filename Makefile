@@ -34,6 +34,7 @@ docs: $(STAMP)
 	$(PY) -m leo.docs
 	$(VENV)/bin/leo teach --quiet --no-goal-check --video out/fig2.mp4
 	$(VENV)/bin/leo strip out/fig2.mp4 --out docs/fig2-strip.png --times 3.5,19,25.5,36,49.5,56 --width 300
+	$(VENV)/bin/leo strip out/fig2.mp4 --out docs/fig2-frame.png --times 25.5 --width 640
 	$(VENV)/bin/leo faces --out docs/faces.png
 
 clean:

@@ -92,11 +92,13 @@
       <site name="teacher_fingertip" pos="0.58 0 0" size="0.005" group="4"/>
     </body>
 
-    <!-- front: Leo, the buttons and the teacher's head and arm in one frame, from above the
-         table's side (the video's). close: Leo's face and hands at the buttons. -->
+    <!-- front (the video's): Leo's head, hands and the buttons, from beside the teacher's
+         right shoulder at a little above the table, close enough that at 640x480 Leo's head is
+         about 100 px tall and a button over 20 px across; the teacher's pointing arm reaches in
+         from the right. close: Leo's face and hands at the buttons. -->
     <camera name="close" pos="0.9 -0.62 1.2" xyaxes="0.7071 0.7071 0 -0.2453 0.2453 0.9379"
       fovy="50"/>
-    <camera name="front" pos="0.95 -1.15 2.0" xyaxes="0.9252 0.3796 0 -0.2397 0.5843 0.7754"
-      fovy="50"/>
+    <camera name="front" pos="0.98 -0.45 1.1" xyaxes="0.5161 0.8565 0 -0.2183 0.1315 0.9670"
+      fovy="40"/>
   </worldbody>
 </mujoco>

@@ -308,7 +308,7 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     teach.add_argument("--video", help="render the session offscreen to this .mp4")
     teach.add_argument("--camera", type=CAMERA, default="front",
                        help=f"the video's camera, one of {CAMERA} (default: front, which shows "
-                       "Leo, the buttons and the teacher)")
+                       "Leo's face, the buttons and the teacher's pointing arm)")
     teach.add_argument("--size", type=VIDEO_FRAME, default="640x480",
                        help=f"video WIDTHxHEIGHT, {VIDEO_FRAME} (default: 640x480)")
     teach.add_argument("--fps", type=FPS, default=30,

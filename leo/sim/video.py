@@ -103,7 +103,8 @@ def load_font(size: int) -> Font:
 
 class Typesetter:
     """Makes text fit a font and a width: unknown glyphs become ``MISSING``, long text is cut
-    with an ellipsis. Every loop ends: each pass halves what is left to try."""
+    with an ellipsis (the top band's hypothesis at a word boundary). Every loop ends: each pass
+    halves what is left to try."""
 
     def __init__(self, font: Font) -> None:
         self.font = font
@@ -132,6 +133,27 @@ class Typesetter:
             else:
                 high = middle - 1
         return text[:low] + "…" if low else ""
+
+    def fit_words(self, text: str, room: float) -> str:
+        """Like :meth:`fit`, but cut after a whole word ("press until red …"), the longest
+        such prefix found by bisection; a first word too long on its own is cut inside."""
+        whole = len(text) <= room
+        text = self.printable(text[: max(int(room) + 1, 0)])
+        if whole and self.font.getlength(text) <= room:
+            return text
+        words = text.split()[:-1] if not whole else text.split()  # the last may be cut short
+        low, high = 0, len(words) - whole  # words[:low] + " …" fits; words[:high + 1] does not
+        while low < high:
+            middle = (low + high + 1) // 2
+            if self.font.getlength(self._words(words[:middle])) <= room:
+                low = middle
+            else:
+                high = middle - 1
+        return self._words(words[:low]) if low else self.fit(text, room)
+
+    @staticmethod
+    def _words(words: list[str]) -> str:
+        return " ".join(words).rstrip(",;:") + " …"
 
     def _has(self, char: str) -> bool:
         if char not in self._known:
@@ -309,7 +331,7 @@ class VideoRecorder:
             x1 = width - bar_w - 8
             clock = self._text.font.getlength(self._clock_text(999.99))
             room = x1 - 16 - clock - 16
-            draw.text((x1 - 8, 4), self._text.fit(c.hypothesis, room), font=self._text.font,
+            draw.text((x1 - 8, 4), self._text.fit_words(c.hypothesis, room), font=self._text.font,
                       fill="white", anchor="ra")
             self._confidence_bar(draw, x1, bar_w, c.confidence)
         return image

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from leo.interaction.teacher import TeacherBody
 from leo.scenarios.format import ButtonSpec
 from leo.sim.render import FrameRenderer, RenderError, check_camera, parse_size
 from leo.sim.world import World
@@ -50,16 +51,27 @@ def test_a_lit_button_reads_at_640x480_from_the_video_camera() -> None:
     assert frames[1][changed].mean() > frames[0][changed].mean() + 60  # brighter when ON
 
 
-def test_the_room_camera_shows_leo_the_buttons_and_the_teacher() -> None:
+def test_the_room_camera_shows_leo_the_buttons_and_the_teachers_pointing() -> None:
+    """`front` frames Leo's face and the buttons; the teacher's head is beside the camera (Leo's
+    eye contact looks within 35 degrees of it) and the pointing hand reaches in."""
     world = World((ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF"), ButtonSpec("blue", "ON")))
     model, data = world.model, world.data
     cam = model.camera("front").id
     rot = data.cam_xmat[cam].reshape(3, 3)
     half_y = np.tan(np.radians(model.cam_fovy[cam]) / 2)
-    points = [data.site("head_gaze").xpos, data.site("teacher_face").xpos,
-              data.site("teacher_fingertip").xpos,
-              *(data.site(f"button{i}_cap_top").xpos for i in range(3))]
-    for point in points:
+
+    def in_view(point: np.ndarray) -> bool:
         x, y, z = rot.T @ (point - data.cam_xpos[cam])
-        assert z < 0  # in front of the camera
-        assert abs(y / -z) < 0.85 * half_y and abs(x / -z) < 0.9 * half_y * 4 / 3
+        return z < 0 and abs(y / -z) < 0.9 * half_y and abs(x / -z) < 0.95 * half_y * 4 / 3
+
+    gaze = data.site("head_gaze").xpos
+    assert in_view(gaze)
+    assert all(in_view(data.site(f"button{i}_cap_top").xpos) for i in range(3))
+    to_teacher = data.site("teacher_face").xpos - gaze
+    to_camera = data.cam_xpos[cam] - gaze
+    cosine = to_teacher @ to_camera / np.linalg.norm(to_teacher) / np.linalg.norm(to_camera)
+    assert np.degrees(np.arccos(cosine)) < 35.0
+    teacher = TeacherBody(world)
+    for button in range(3):
+        teacher.point_at(button)
+        assert in_view(data.site("teacher_fingertip").xpos), button

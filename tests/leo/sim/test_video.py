@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 from PIL import Image, ImageDraw, ImageFont
 
+from description.scene import COLORS, build_scene
 from leo.interaction.agent import Event
 from leo.interaction.session import Session
 from leo.scenarios.format import parse_scenario
+from leo.sim.faces import project
 from leo.sim.video import (
     MISSING,
     Captions,
@@ -161,6 +163,93 @@ def test_a_megabyte_of_text_is_fitted_in_a_few_measures() -> None:
     fitted = Typesetter(font).fit("a lesson's description " * 50_000, 620)
     assert fitted.endswith("…") and 600 < font.font.getlength(fitted) <= 620
     assert font.measures <= 12
+
+
+def test_the_top_band_cuts_the_hypothesis_after_a_word() -> None:
+    text = Typesetter(load_font(16))
+    hypothesis = "buttons-on: press until red left ON button"
+    for room in (120, 200, 260):
+        fitted = text.fit_words(hypothesis, room)
+        assert text.font.getlength(fitted) <= room and fitted.endswith(" …"), fitted
+        kept = fitted[:-2]
+        assert hypothesis.startswith(kept) and hypothesis[len(kept)] in " :", fitted
+    assert text.fit_words(hypothesis, 1000) == hypothesis
+    assert text.fit_words("buttons-on-and-then-off-again", 60).endswith("…")  # one long word
+    font = Measured(load_font(14))
+    long = "a lesson's description " * 50_000
+    fitted = Typesetter(font).fit_words(long, 620)
+    assert fitted.endswith(" …") and long[len(fitted) - 2] == " "  # whole words, cut after one
+    assert 560 < font.font.getlength(fitted) <= 620
+    assert font.measures <= 30
+
+
+VIEW = (640, 480)
+"""The video's default size."""
+HEAD_PX, BUTTON_PX = 60.0, 20.0
+"""Least height of Leo's head (ears left out) and width of a button's cap in the default view
+at 640x480 (px)."""
+
+
+def _surface(model: mujoco.MjModel, data: mujoco.MjData, geom: int) -> np.ndarray:
+    """Points on a geom's surface in the world: a sphere, capsule or ellipsoid sampled in 400
+    directions, a cylinder along its two rims."""
+    size, kind = model.geom_size[geom], model.geom_type[geom]
+    if kind == mujoco.mjtGeom.mjGEOM_CYLINDER:
+        angle = np.linspace(0, 2 * np.pi, 72, endpoint=False)
+        rim = np.stack([size[0] * np.cos(angle), size[0] * np.sin(angle), np.ones_like(angle)], 1)
+        local = np.concatenate([rim * [1, 1, size[1]], rim * [1, 1, -size[1]]])
+    else:
+        k = np.arange(400) + 0.5
+        z = 1 - 2 * k / 400
+        phi = np.pi * (1 + 5**0.5) * k
+        unit = np.stack([np.sqrt(1 - z**2) * np.cos(phi), np.sqrt(1 - z**2) * np.sin(phi), z], 1)
+        if kind == mujoco.mjtGeom.mjGEOM_ELLIPSOID:
+            local = unit * size
+        elif kind == mujoco.mjtGeom.mjGEOM_CAPSULE:
+            local = unit * size[0] + np.sign(unit[:, 2:]) * [0, 0, size[1]]
+        else:
+            local = unit * size[0]
+    return data.geom_xpos[geom] + local @ data.geom_xmat[geom].reshape(3, 3).T
+
+
+def _extent(model, data, geoms) -> np.ndarray:
+    """The pixel bounding box (col0, row0, col1, row1) of some geoms in the front camera."""
+    points = np.concatenate([_surface(model, data, g) for g in geoms])
+    pixels = np.array([project(model, data, "front", p, VIEW) for p in points])
+    return np.r_[pixels.min(axis=0), pixels.max(axis=0)]
+
+
+@pytest.mark.parametrize("count", [2, 3, 4, 5])
+def test_the_default_view_shows_leos_head_and_every_button_large(
+    count: int, tmp_path: Path
+) -> None:
+    """At 640x480 Leo's head is at least 60 px tall and every button's cap at least 20 px across,
+    all of them between the caption bands (the model's points projected into the frame)."""
+    model = build_scene(list(COLORS)[:count])
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
+    mujoco.mj_forward(model, data)
+    head = [g for g in range(model.ngeom) if model.geom_group[g] == 2
+            and _below(model, model.geom_bodyid[g], "head_pitch_link")
+            and not _below(model, model.geom_bodyid[g], "ear_yaw_l_link")
+            and not _below(model, model.geom_bodyid[g], "ear_yaw_r_link")]
+    video = VideoRecorder(tmp_path / "bands.mp4", "front", VIEW, 30, progress=False)
+    top, bottom = video._line + 5, VIEW[1] - video._bottom_h
+    video.close()
+    col0, row0, col1, row1 = _extent(model, data, head)
+    assert row1 - row0 >= HEAD_PX and row0 >= top and 0 <= col0 < col1 <= VIEW[0]
+    for slot in range(count):
+        col0, row0, col1, row1 = _extent(model, data, [model.geom(f"button{slot}_cap").id])
+        assert col1 - col0 >= BUTTON_PX, f"button {slot}: {col1 - col0:.1f} px across"
+        assert col0 >= 0 and col1 <= VIEW[0] and row1 <= bottom, f"button {slot} at {row1:.0f}"
+
+
+def _below(model: mujoco.MjModel, body: int, ancestor: str) -> bool:
+    """Whether a body is `ancestor` or inside its subtree."""
+    root = model.body(ancestor).id
+    while body > 0 and body != root:
+        body = model.body_parentid[body]
+    return body == root
 
 
 def test_characters_the_font_lacks_are_shown_as_a_substitute() -> None:
