@@ -95,6 +95,7 @@ def _trial_row(cell: Cell, record: TrialRecord) -> dict:
         "kind": record.kind, "buttons": record.buttons, "turns": record.turns,
         "unaided": None if record.unaided is None else int(record.unaided),
         "leading_presses": record.leading_presses, "questions": record.questions,
-        "confidence": record.confidence, "examples": record.examples,
+        "confidence": record.confidence, "posterior_share": record.posterior_share,
+        "examples": record.examples,
         "sim_time_s": record.sim_time_s,
     }

@@ -1,8 +1,9 @@
 """`leo plot REPORT.json --out FILE.png [--task X]`: one session's learning, as a picture.
 
-Left, the confidence in each trial's task after the trial, its best hypothesis's posterior share
-(below 0.5 Leo acts tentatively); right, the posterior of the most probable hypotheses of one
-task after each trial (the transparency of the paper: what Leo believes, and how sure it is).
+Left, per task, the confidence Leo acted on in each trial where it did the task (below 0.5 it
+acts tentatively) and, dashed and labelled so, the best hypothesis's posterior share after each
+trial; right, the posterior of the most probable hypotheses of one task after each trial (the
+transparency of the paper: what Leo believes, and how sure it is).
 """
 
 from __future__ import annotations
@@ -122,36 +123,39 @@ def _no_constant(name: str) -> float:
 
 def plot_report(report: dict, task: str, out: Path) -> Path:
     """Draw the report's confidence per trial and ``task``'s top hypotheses per trial."""
-    trials = report["trials"]
-    figure, (left, right) = plt.subplots(1, 2, figsize=(13, 5),
-                                         gridspec_kw={"width_ratios": [1, 1.6]})
-    after = [_after(t) for t in trials]
-    tasks = sorted({t["task"] for t, a in zip(trials, after, strict=True)
-                    if t["task"] and a is not None})
-    for number, name in enumerate(tasks):
-        points = [(t["index"], a) for t, a in zip(trials, after, strict=True)
-                  if t["task"] == name and a is not None]
-        xs, ys = zip(*points, strict=True)
-        left.plot(xs, ys, marker="o", label=name, color=f"C{number % 10}")
-    left.axhline(0.5, color="grey", linestyle="--", linewidth=1)
-    left.set(xlabel="trial", ylabel="confidence after the trial", ylim=(0, 1.02),
-             title="Confidence per trial (below 0.5: tentative)")
-    left.set_xticks([t["index"] for t in trials])
-    if tasks:
-        left.legend(fontsize=8)
-    _posterior_map(right, [t for t in trials if t["task"] == task], task)
-    figure.suptitle(f"{report.get('scenario', '')} (seed {report.get('seed', '?')})")
-    figure.tight_layout()
+    figure = report_figure(report, task)
     figure.savefig(out, dpi=110, format="png")
     plt.close(figure)
     return out
 
 
-def _after(trial: dict) -> float | None:
-    """The confidence in the trial's task after it: its best hypothesis's posterior share
-    (``confidence`` is what Leo acted on during the trial, none in a lesson; reports from
-    before the learner work have only ``confidence``)."""
-    return trial.get("posterior_share", trial["confidence"])
+def report_figure(report: dict, task: str) -> plt.Figure:
+    """The figure of :func:`plot_report`."""
+    trials = report["trials"]
+    figure, (left, right) = plt.subplots(1, 2, figsize=(13, 5),
+                                         gridspec_kw={"width_ratios": [1, 1.6]})
+    tasks = sorted({t["task"] for t in trials if t["task"]})
+    for number, name in enumerate(tasks):
+        color = f"C{number % 10}"
+        for key, style, label in (("confidence", "-", "confidence acted on"),
+                                  ("posterior_share", "--", "posterior share")):
+            points = [(t["index"], t[key]) for t in trials
+                      if t["task"] == name and t.get(key) is not None]
+            if points:
+                xs, ys = zip(*points, strict=True)
+                left.plot(xs, ys, marker="o" if style == "-" else ".", linestyle=style,
+                          color=color, label=f"{name}: {label}")
+    left.axhline(0.5, color="grey", linestyle=":", linewidth=1)
+    left.set(xlabel="trial", ylabel="confidence", ylim=(0, 1.02))
+    left.set_title("Confidence Leo acted on (below 0.5: tentative)\n"
+                   "dashed: the best hypothesis's posterior share after the trial", fontsize=10)
+    left.set_xticks([t["index"] for t in trials])
+    if left.get_legend_handles_labels()[0]:
+        left.legend(fontsize=8)
+    _posterior_map(right, [t for t in trials if t["task"] == task], task)
+    figure.suptitle(f"{report.get('scenario', '')} (seed {report.get('seed', '?')})")
+    figure.tight_layout()
+    return figure
 
 
 def _posterior_map(axes: plt.Axes, trials: list[dict], task: str) -> None:

@@ -16,11 +16,16 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from matplotlib.ticker import MaxNLocator
 
 Z95 = 1.96
 """The normal quantile of a two-sided 95 % interval."""
-DODGE = 0.004
-"""How far apart (in rate) the lines of one rate are drawn, so that equal ones stay visible."""
+DODGE = 0.01
+"""How far apart the lines of one rate are drawn, as a share of the rate's plotted span, so that
+equal ones stay visible."""
+RATE_MARGIN = 0.05
+"""The least margin (in rate) either side of a rate's levels on its axis: one level is a point
+in a readable axis, not a jitter."""
 
 
 def mean_interval(values: Sequence[float]) -> tuple[float, float, float] | None:
@@ -62,6 +67,28 @@ def _conditions(sessions: Iterable[dict]) -> list[list[dict]]:
 def _learner(row: dict) -> str:
     """The condition without its fault rates: learner[+q]/teacher."""
     return f"{row['learner']}{'+q' if row['questions'] else ''}/{row['teacher']}"
+
+
+def condition_labels(sessions: Sequence[dict]) -> dict[str, str]:
+    """A readable label per condition name ("default+q/scripted/f0/s0" ->
+    "default learner, asks / scripted teacher"), the rates named only where the study varies
+    them ("press faults 10 %")."""
+    varied = [key for key in RATE_NAMES if len({row[key] for row in sessions}) > 1]
+    labels = {}
+    for row in sessions:
+        parts = [f"{row['learner']} learner{', asks' if row['questions'] else ''} / "
+                 f"{row['teacher']} teacher"]
+        parts += [f"{RATE_NAMES[key]} {100 * row[key]:g} %" for key in varied]
+        labels[row["condition"]] = "\n".join(parts)
+    return labels
+
+
+def _readable(label: str) -> str:
+    """A series label "default+q/demonstrating" as "default learner, asks / demonstrating
+    teacher"."""
+    learner, teacher = label.split("/", 1)
+    asks = learner.endswith("+q")
+    return f"{learner.removesuffix('+q')} learner{', asks' if asks else ''} / {teacher} teacher"
 
 
 def _judged(rows: Iterable[dict]) -> list[dict]:
@@ -129,8 +156,14 @@ def _mean(mean: tuple[float, float, float] | None) -> str:
 
 def turns_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
     """Teacher turns to mastery per condition (mean, 95 % interval), mastery rate on top."""
+    return _save(turns_figure(sessions), out)
+
+
+def turns_figure(sessions: Sequence[dict]) -> plt.Figure:
+    """The figure of :func:`turns_plot`."""
     groups = _conditions(sessions)
-    figure, axes = plt.subplots(figsize=(max(6.0, 1.2 * len(groups) + 2), 4.5))
+    labels = condition_labels(sessions)
+    figure, axes = plt.subplots(figsize=(max(6.0, 2.0 * len(groups) + 2), 4.8))
     for x, rows in enumerate(groups):
         judged = _judged(rows)
         mastered = [row["turns_to_mastery"] for row in judged if row["mastered"]]
@@ -140,16 +173,21 @@ def turns_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> P
         mean, low, high = turns
         axes.bar(x, mean, color=f"C{x % 10}", alpha=0.8)
         axes.errorbar(x, mean, yerr=[[mean - low], [high - mean]], color="black", capsize=5)
-        axes.annotate(f"{100 * len(mastered) / len(judged):.0f} % mastered\nn={len(judged)}",
-                      (x, high), textcoords="offset points", xytext=(0, 6), ha="center",
-                      fontsize=8)
-    axes.set_xticks(range(len(groups)), [rows[0]["condition"] for rows in groups], rotation=20,
-                    ha="right",
+        axes.annotate(_counts(len(rows), len(judged), len(mastered)), (x, high),
+                      textcoords="offset points", xytext=(0, 6), ha="center", fontsize=8)
+    axes.set_xticks(range(len(groups)), [labels[rows[0]["condition"]] for rows in groups],
                     fontsize=8)
     axes.set_ylabel("teacher turns to mastery")
     axes.set_title("Teacher turns to mastery (mean, 95 % interval; mastered sessions)")
     axes.margins(y=0.25)
-    return _save(figure, out)
+    return figure
+
+
+def _counts(cells: int, judged: int, mastered: int) -> str:
+    """A bar's note: the mastery rate and n, the condition's cells (and how many of them had a
+    ground truth to be judged by, where not all)."""
+    note = f"{100 * mastered / judged:.0f} % mastered\nn={cells}"
+    return note if judged == cells else f"{note} ({judged} judged)"
 
 
 FAULT_AXES = (("fault_rate", "speech_failure_rate"), ("speech_failure_rate", "fault_rate"))
@@ -193,19 +231,29 @@ def fault_series(sessions: Sequence[dict]) -> list[FaultSeries]:
 def mastery_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
     """The mastery rate and the turns to mastery against the fault rate and against the speech
     failure rate (:func:`fault_series`), with their 95 % intervals."""
+    return _save(mastery_figure(sessions), out)
+
+
+def mastery_figure(sessions: Sequence[dict]) -> plt.Figure:
+    """The figure of :func:`mastery_plot`; a rate with one level shows it as one tick."""
     figure, panels = plt.subplots(2, 2, figsize=(11, 8), sharex="col", sharey="row")
     series = fault_series(sessions)
     for column, (axis, other) in enumerate(FAULT_AXES):
         lines = [line for line in series if line.axis == axis]
+        levels = sorted({point[0] for line in lines for point in line.points}) or [0.0]
+        low, high = levels[0] - RATE_MARGIN, levels[-1] + RATE_MARGIN
         for number, line in enumerate(lines):
-            shift = DODGE * (number - (len(lines) - 1) / 2)
+            shift = DODGE * (high - low) * (number - (len(lines) - 1) / 2)
             for row in (0, 1):  # the mastery rates, then the turns
                 points = [(point[0] + shift, *point[1 + row]) for point in line.points
                           if point[1 + row] is not None]
                 if points:
-                    _interval_line(panels[row][column], points, line.label, f"C{number % 10}")
+                    _interval_line(panels[row][column], points, _readable(line.label),
+                                   f"C{number % 10}")
         held = lines[0].held if lines else 0.0
         panels[1][column].set_xlabel(f"{RATE_NAMES[axis]} ({RATE_NAMES[other]} {held:g})")
+        panels[1][column].set_xlim(low, high)
+        panels[1][column].set_xticks(levels, [f"{level:g}" for level in levels])
         panels[0][column].legend(fontsize=8)
         for axes in panels[:, column]:
             axes.grid(alpha=0.3)
@@ -213,7 +261,7 @@ def mastery_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) ->
     panels[0][0].set_ylabel("mastery rate (Wilson 95 %)")
     panels[1][0].set_ylabel("teacher turns to mastery (95 %)")
     figure.suptitle("Mastery and teacher turns to mastery against faults")
-    return _save(figure, out)
+    return figure
 
 
 def _interval_line(axes: plt.Axes, points: list[tuple[float, float, float, float]],
@@ -228,28 +276,49 @@ def _interval_line(axes: plt.Axes, points: list[tuple[float, float, float, float
 
 
 def confidence_plot(sessions: Sequence[dict], trials: Sequence[dict], out: Path) -> Path:
-    """The learner's confidence in the task after each trial, mean per condition with its
-    95 % interval: the learning curves."""
+    """The learning curves: per condition and trial, the mean confidence Leo acted on when it
+    did the task (solid, with its 95 % interval) and the best hypothesis's posterior share after
+    the trial (dashed, labelled so)."""
+    return _save(confidence_figure(sessions, trials), out)
+
+
+def confidence_figure(sessions: Sequence[dict], trials: Sequence[dict]) -> plt.Figure:
+    """The figure of :func:`confidence_plot`."""
     condition = {(row["study"], row["cell"]): row["condition"] for row in sessions}
-    rows = [{**trial, "condition": condition[trial["study"], trial["cell"]]}
-            for trial in trials if trial["confidence"] is not None]
-    figure, axes = plt.subplots(figsize=(8, 4.5))
+    labels = condition_labels(sessions)
+    rows = [{**trial, "condition": condition[trial["study"], trial["cell"]]} for trial in trials]
+    figure, axes = plt.subplots(figsize=(9, 5))
     for number, ((name,), group) in enumerate(_by(rows, "condition").items()):
-        points = []
-        for (index,), at in _by(group, "trial").items():
-            points.append((index, *mean_interval([row["confidence"] for row in at])))
-        points.sort()
-        xs, means, lows, highs = zip(*points, strict=True)
-        axes.plot(xs, means, marker="o", label=name, color=f"C{number % 10}")
-        axes.fill_between(xs, lows, highs, alpha=0.15, color=f"C{number % 10}")
-    axes.axhline(0.5, color="grey", linestyle="--", linewidth=1)
+        color, label = f"C{number % 10}", labels[name].replace("\n", ", ")
+        acted = _curve(group, "confidence")
+        if acted:
+            xs, means, lows, highs = zip(*acted, strict=True)
+            axes.plot(xs, means, marker="o", label=f"{label}: confidence acted on", color=color)
+            axes.fill_between(xs, lows, highs, alpha=0.15, color=color)
+        share = _curve(group, "posterior_share")
+        if share:
+            xs, means = zip(*((point[0], point[1]) for point in share), strict=True)
+            axes.plot(xs, means, linestyle="--", marker=".", color=color, alpha=0.7,
+                      label=f"{label}: posterior share")
+    axes.axhline(0.5, color="grey", linestyle=":", linewidth=1)
     axes.set_xlabel("trial")
-    axes.set_ylabel("confidence in the task")
+    axes.xaxis.set_major_locator(MaxNLocator(integer=True))
+    axes.set_ylabel("confidence")
     axes.set_ylim(0, 1.02)
-    axes.set_title("Confidence per trial (mean, 95 % interval); below 0.5 Leo is tentative")
-    axes.legend(fontsize=8)
+    axes.set_title("Confidence Leo acted on per trial (mean, 95 %; below 0.5 it is tentative)\n"
+                   "dashed: the best hypothesis's posterior share after the trial", fontsize=10)
+    if axes.lines[1:]:
+        axes.legend(fontsize=7)
     axes.grid(alpha=0.3)
-    return _save(figure, out)
+    return figure
+
+
+def _curve(rows: Sequence[dict], key: str) -> list[tuple[int, float, float, float]]:
+    """(trial, mean, low, high) of a trial column over the rows that have it, by trial."""
+    found = []
+    for (index,), at in _by([row for row in rows if row.get(key) is not None], "trial").items():
+        found.append((index, *mean_interval([row[key] for row in at])))
+    return sorted(found)
 
 
 def _save(figure: plt.Figure, out: Path) -> Path:

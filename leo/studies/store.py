@@ -49,7 +49,8 @@ CREATE TABLE IF NOT EXISTS trials (
     unaided INTEGER,                   -- 1/0: Leo's own attempt met the truth (NULL: none)
     leading_presses INTEGER NOT NULL,
     questions INTEGER NOT NULL,
-    confidence REAL,                   -- the confidence in the task after the trial
+    confidence REAL,                   -- the confidence Leo acted on in a request (NULL: none)
+    posterior_share REAL,              -- the best hypothesis's posterior share after the trial
     examples INTEGER,                  -- examples of the task after the trial
     sim_time_s REAL NOT NULL,          -- sim time at the end of the trial
     PRIMARY KEY (study, cell, trial),
@@ -66,8 +67,11 @@ SESSION_COLUMNS: tuple[str, ...] = (
 )
 TRIAL_COLUMNS: tuple[str, ...] = (
     "study", "cell", "trial", "task", "kind", "buttons", "turns", "unaided", "leading_presses",
-    "questions", "confidence", "examples", "sim_time_s",
+    "questions", "confidence", "posterior_share", "examples", "sim_time_s",
 )
+
+ADDED: dict[tuple[str, str], str] = {("trials", "posterior_share"): "REAL"}
+"""Columns added to the schema since its first version (table, column) -> type."""
 
 
 class StoreError(UsageError):
@@ -85,9 +89,18 @@ class Store:
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=NORMAL")
             self._db.executescript(SCHEMA)
+            self._add_missing_columns()
         except (OSError, sqlite3.Error) as error:
             raise StoreError(f"--db {self.path}: cannot use it as a results database "
                              f"({error})") from None
+
+    def _add_missing_columns(self) -> None:
+        """A database written before a column of ``ADDED`` existed gets it (NULL in its old
+        rows), so a study stored then still resumes."""
+        for (table, column), kind in ADDED.items():
+            have = {row[1] for row in self._db.execute(f"PRAGMA table_info({table})")}
+            if column not in have:
+                self._db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
 
     def close(self) -> None:
         self._db.close()

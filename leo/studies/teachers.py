@@ -58,6 +58,9 @@ class TrialRecord:
     questions: int
     answers: int
     confidence: float | None
+    """The confidence Leo acted on when it did the task in this trial (None: it did not)."""
+    posterior_share: float | None
+    """The best hypothesis's posterior share after the trial (None: task unknown)."""
     examples: int | None
     sim_time_s: float
 
@@ -303,7 +306,7 @@ class Strategy(ABC):
             buttons=",".join(f"{b['color']}:{b['state']}" for b in entry["buttons_before"]),
             turns=observer.turns, unaided=observer.unaided, leading_presses=observer.presses,
             questions=observer.questions, answers=observer.answers,
-            confidence=entry["posterior_share"],  # in the task after the trial
+            confidence=entry["confidence"], posterior_share=entry["posterior_share"],
             examples=live.learner.task(entry["task"]).examples if knows else None,
             sim_time_s=round(live.time, 3),
         )

@@ -3,11 +3,13 @@
 import copy
 import json
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from PIL import Image
 
 from leo.cli import main
+from leo.studies.plot_command import report_figure
 
 
 def test_a_report_is_plotted(tmp_path, capsys) -> None:
@@ -102,3 +104,18 @@ def test_a_task_without_hypotheses_is_plotted_and_a_report_without_tasks_refused
     source.write_text(json.dumps({"trials": [{**trial, "task": None}]}))
     assert main(["plot", str(source), "--out", str(tmp_path / "p.png")]) == 2
     assert capsys.readouterr().err.endswith(f"{source}: no trial names a task; nothing to plot\n")
+
+
+def test_the_left_panel_is_the_confidence_acted_on_and_the_share_labelled_so() -> None:
+    trials = [{"index": i, "task": "t", "confidence": c, "posterior_share": s,
+               "top_hypotheses": []}
+              for i, c, s in ((1, None, 0.2), (2, 0.9, 0.5), (3, 1.0, 0.52))]
+    figure = report_figure({"scenario": "x", "seed": 0, "trials": trials}, "t")
+    left = figure.axes[0]
+    lines = {line.get_label(): line for line in left.lines if line.get_label()[0] != "_"}
+    acted, share = lines["t: confidence acted on"], lines["t: posterior share"]
+    assert list(acted.get_xdata()) == [2, 3] and list(acted.get_ydata()) == [0.9, 1.0]
+    assert list(share.get_ydata()) == [0.2, 0.5, 0.52] and share.get_linestyle() == "--"
+    assert list(left.get_xticks()) == [1, 2, 3]
+    assert "acted on" in left.get_title() and "posterior share" in left.get_title()
+    plt.close(figure)

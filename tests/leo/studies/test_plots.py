@@ -1,7 +1,16 @@
 """The mastery-vs-faults lines hold what the rows say: each rate with the other at its lowest,
 only the learners and teachers the study varies along it, rates and turns with intervals."""
 
-from leo.studies.plots import fault_series, mastery_plot
+import matplotlib.pyplot as plt
+
+from leo.studies.plots import (
+    condition_labels,
+    confidence_figure,
+    fault_series,
+    mastery_figure,
+    mastery_plot,
+    turns_figure,
+)
 
 
 def session(learner: str, teacher: str, fault: float, speech: float, mastered: int,
@@ -52,3 +61,60 @@ def test_rates_mastered_every_time_plot_with_their_intervals(tmp_path) -> None:
             for learner in ("default", "paper") for fault in (0.0, 0.4) for _ in range(300)]
     out = mastery_plot(rows, [], tmp_path / "mastery.png")
     assert out.stat().st_size > 10_000
+
+
+def named(row: dict, condition: str, cell: str) -> dict:
+    return {**row, "study": "s", "cell": cell, "condition": condition}
+
+
+def test_one_fault_level_is_one_readable_tick() -> None:
+    """A study at a single fault rate: its axis has that one tick, 0.1 wide, not a jitter."""
+    rows = [session(learner, "demonstrating", 0.0, 0.0, 1, 4) for learner in ("default", "paper")]
+    figure = mastery_figure(rows)
+    bottom = figure.axes[2]  # the turns against the fault rate
+    assert [t.get_text() for t in bottom.get_xticklabels()] == ["0"]
+    low, high = bottom.get_xlim()
+    assert high - low >= 0.1 - 1e-9 and low < 0 < high
+    plt.close(figure)
+
+
+def test_the_turns_plot_says_n_cells_and_readable_conditions() -> None:
+    """A condition of two cells, one of them without a ground truth: n=2, 1 judged; labels name
+    the learner and teacher, the rates only where they vary."""
+    rows = [named(session("default", "scripted", 0.0, 0.0, 1, 3), "default+q/scripted/f0/s0", "a"),
+            named({**session("default", "scripted", 0.0, 0.0, 1, 3), "mastered": None},
+                  "default+q/scripted/f0/s0", "b"),
+            named(session("paper", "scripted", 0.0, 0.0, 0, None), "paper/scripted/f0/s0", "c"),
+            named(session("paper", "scripted", 0.0, 0.0, 1, 5), "paper/scripted/f0/s0", "d")]
+    figure = turns_figure(rows)
+    notes = [text.get_text() for text in figure.axes[0].texts]
+    assert notes == ["100 % mastered\nn=2 (1 judged)", "50 % mastered\nn=2"]
+    assert [t.get_text() for t in figure.axes[0].get_xticklabels()] == [
+        "default learner, asks / scripted teacher", "paper learner / scripted teacher"]
+    plt.close(figure)
+    varied = [named(session("paper", "scripted", rate, 0.0, 1, 4), f"paper/scripted/f{rate:g}/s0",
+                    str(rate)) for rate in (0.0, 0.1)]
+    assert condition_labels(varied)["paper/scripted/f0.1/s0"] == (
+        "paper learner / scripted teacher\npress fault rate 10 %")
+
+
+def test_the_confidence_curves_are_what_leo_acted_on_at_whole_trials() -> None:
+    """Solid: the confidence acted on (only request trials have one); dashed: the posterior
+    share, labelled so; trial ticks are whole numbers."""
+    rows = [named(session("default", "scripted", 0.0, 0.0, 1, 3), "default+q/scripted/f0/s0", c)
+            for c in ("a", "b")]
+    trials = [{"study": "s", "cell": c, "trial": t, "confidence": conf, "posterior_share": share}
+              for c in ("a", "b")
+              for t, conf, share in ((1, None, 0.3), (2, 1.0, 0.4), (3, 0.8, 0.5))]
+    figure = confidence_figure(rows, trials)
+    axes = figure.axes[0]
+    solid, dashed = (line for line in axes.lines if line.get_label()[0] != "_")
+    assert "confidence acted on" in solid.get_label() and list(solid.get_xdata()) == [2, 3]
+    assert list(solid.get_ydata()) == [1.0, 0.8] and solid.get_linestyle() == "-"
+    assert "posterior share" in dashed.get_label() and dashed.get_linestyle() == "--"
+    assert list(dashed.get_xdata()) == [1, 2, 3]
+    figure.canvas.draw()
+    ticks = [t for t in axes.get_xticks() if axes.get_xlim()[0] <= t <= axes.get_xlim()[1]]
+    assert ticks and all(float(t).is_integer() for t in ticks)
+    assert "posterior share" in axes.get_title() and "acted on" in axes.get_title()
+    plt.close(figure)

@@ -60,3 +60,21 @@ def test_a_file_that_is_not_a_database_is_refused(tmp_path) -> None:
     with pytest.raises(StoreError, match=f"--db {path}: cannot use it as a results database"):
         Store(path)
     assert path.read_text() == "not a database, " * 100
+
+
+def test_a_database_from_before_posterior_share_gets_the_column(tmp_path) -> None:
+    path = tmp_path / "old.sqlite"
+    old = SCHEMA.replace("    posterior_share REAL,", "").replace(
+        "-- the best hypothesis's posterior share after the trial\n", "")
+    assert "posterior_share" not in old
+    with sqlite3.connect(path) as db:
+        db.executescript(old)
+        db.execute("INSERT INTO trials (study, cell, trial, kind, buttons, turns, "
+                   "leading_presses, questions, sim_time_s) VALUES "
+                   "('s', 'a', 1, 'request', 'red:OFF', 1, 0, 0, 1.0)")
+    db.close()
+    store = Store(path)
+    store.write(session("b"), [trial("b", 1) | {"posterior_share": 0.25}])
+    rows = {row["cell"]: row for row in store.trials("s")}
+    store.close()
+    assert rows["a"]["posterior_share"] is None and rows["b"]["posterior_share"] == 0.25
