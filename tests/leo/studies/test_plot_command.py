@@ -2,6 +2,7 @@
 
 import copy
 import json
+from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -107,8 +108,10 @@ def test_a_task_without_hypotheses_is_plotted_and_a_report_without_tasks_refused
 
 
 def test_the_left_panel_is_the_confidence_acted_on_and_the_share_labelled_so() -> None:
+    top = json.loads(Path(__file__).parents[2].joinpath("leo", "data", "fig2-paper-report.json")
+                     .read_text())["tasks"]["buttons-on"]["best_hypothesis"]
     trials = [{"index": i, "task": "t", "confidence": c, "posterior_share": s,
-               "top_hypotheses": []}
+               "top_hypotheses": [{"hypothesis": top, "posterior": s}]}
               for i, c, s in ((1, None, 0.2), (2, 0.9, 0.5), (3, 1.0, 0.52))]
     figure = report_figure({"scenario": "x", "seed": 0, "trials": trials}, "t")
     left = figure.axes[0]
