@@ -202,7 +202,8 @@ class SaveResult:
     kept: tuple[str, ...] = ()
 
     def __str__(self) -> str:
-        notes = [f"{len(self.tasks)} tasks"]
+        count = len(self.tasks)
+        notes = [f"{count} task{'' if count == 1 else 's'}"]
         if self.merged:
             notes.append(f"merged with another session's examples: {', '.join(self.merged)}")
         if self.kept:
@@ -463,8 +464,9 @@ def _check_task(
     for h, hypothesis in enumerate(task["hypotheses"]):
         at = f"{where}.hypotheses[{h}]"
         if hypothesis["coverage"] > task["examples"]:
+            count = task["examples"]
             return (f"{at}.coverage: {hypothesis['coverage']} exceeds the task's "
-                    f"{task['examples']} examples")
+                    f"{count} example{'' if count == 1 else 's'}")
         problem = _check_goal(hypothesis["goal"], f"{at}.goal")
         executables = hypothesis["executables"]
         for e, executable in enumerate(executables):

@@ -137,7 +137,8 @@ class buttons_list:  # noqa: N801
                 raise argparse.ArgumentTypeError(f"item {i} {item!r}: {error}") from None
         if len(buttons) not in BUTTON_COUNTS:
             raise argparse.ArgumentTypeError(
-                f"{text!r}: {len(buttons)} buttons, a scene holds {self}")
+                f"{text!r}: {len(buttons)} button{'' if len(buttons) == 1 else 's'}, "
+                f"a scene holds {self}")
         return tuple(buttons)
 
     def __str__(self) -> str:

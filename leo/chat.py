@@ -1,11 +1,14 @@
 """`leo chat`: teach Leo from a terminal, one line per teacher turn, through the live session.
 
 The person types what the teacher says; ``@2 Press this`` says it while pointing at button 2
-(slots count from 0, Leo's left first, as in the transcript). Lines starting with ``:`` are
-commands (``:help`` lists them). The transcript is printed as Leo acts, sim time paced to the
-wall clock (``--fast``: as fast as it runs). With ``--tasks`` the learned tasks are loaded at the
-start and merged back into the file (locked, atomically) on ``:save``, ``:quit``, end of input,
-Ctrl-C, SIGTERM and SIGHUP (a closed terminal), so nothing learned is lost.
+(slots count from 0, Leo's left first, as in the transcript), shown as "Press this → button 2
+(blue)". Lines starting with ``:`` are commands (``:help`` lists them). The transcript is
+printed as Leo acts, sim time paced to the wall clock (``--fast``: as fast as it runs); Leo's
+internal details (how a cue was performed, a motion it could not make) only with
+``--verbose``. With ``--tasks`` the learned
+tasks are loaded at the start and merged back into the file (locked, atomically) on ``:save``,
+``:quit``, end of input, Ctrl-C, SIGTERM and SIGHUP (a closed terminal), so nothing learned is
+lost.
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ from leo.interaction.live import LiveSession
 from leo.paths import Output, plan_outputs
 from leo.sim.video import VideoRecorder
 from leo.vocabulary.buttons import ButtonSpec
-from leo.vocabulary.transcript import HypothesisSummary, printable
+from leo.vocabulary.transcript import Event, HypothesisSummary, Kind, Who, printable
 
 PROMPT = "teacher> "
 VIDEO = ("front", (640, 480), 30)
@@ -85,17 +88,22 @@ class Chat:
     """One terminal teaching session: each line the person types is one turn of the session.
 
     Args:
-        live: The live session (its ``log`` prints the transcript).
+        live: The live session (its ``log`` should be :meth:`show`).
         tasks: The ``--tasks`` file to save into, if any.
         write: Prints one line of output.
+        verbose: Show Leo's internal details too (events of kind ``detail``).
     """
 
     def __init__(
-        self, live: LiveSession, tasks: Output | None, write: Callable[[str], None]
+        self, live: LiveSession, tasks: Output | None, write: Callable[[str], None],
+        verbose: bool = False,
     ) -> None:
         self.live = live
         self.tasks = tasks
         self.write = write
+        self.verbose = verbose
+        self._pointing: str | None = None
+        """" → button 1 (green)" while the teacher says a line pointing at a button."""
         self._commands: dict[str, Callable[[str], bool]] = {
             "buttons": self.buttons, "tasks": self.known, "why": self.why,
             "save": self.save, "help": self.help, "quit": self.quit,
@@ -121,10 +129,30 @@ class Chat:
                     raise ChatError(f":{name}: no such command (:help lists them)")
                 return self._commands[name](rest.strip())
             point, text = parse_line(line)
-            self.live.say(text, point)
+            self._pointing = self._pointed(point)
+            try:
+                self.live.say(text, point)
+            finally:
+                self._pointing = None
         except LeoError as error:  # the live session's refusals included: nothing happened
             self.write(f"error: {printable(str(error))}")
         return True
+
+    def show(self, event: Event) -> None:
+        """Print one transcript event: the teacher's words with the button pointed at, Leo's
+        internal details only when verbose."""
+        if event.kind is Kind.DETAIL and not self.verbose:
+            return
+        line = printable(str(event))
+        if event.who is Who.TEACHER and event.kind is Kind.SPEECH and self._pointing:
+            line += self._pointing
+        self.write(line)
+
+    def _pointed(self, point: int | None) -> str | None:
+        buttons = self.live.buttons() if self.live.in_trial else []
+        if point is None or not 0 <= point < len(buttons):
+            return None  # the live session refuses a slot that is not there
+        return f" → button {point} ({buttons[point]['color']})"
 
     def buttons(self, text: str) -> bool:
         """``:buttons LIST`` starts a trial with these buttons; without one shows them."""
@@ -148,8 +176,9 @@ class Chat:
         for name in learner.tasks:
             beliefs = self.live.beliefs(name, top=0)
             tentative = " (tentative)" if beliefs.confidence < 0.5 else ""
+            examples = learner.task(name).examples
             self.write(printable(
-                f"{name}: {learner.task(name).examples} examples, confidence here "
+                f"{name}: {examples} example{'' if examples == 1 else 's'}, confidence here "
                 f"{beliefs.confidence:.2f}{tentative}; best, posterior share "
                 f"{beliefs.posterior_share:.2f}: {_hypothesis(beliefs.best)}"))
         return True
@@ -226,7 +255,7 @@ def demo_transcript() -> str:
 
     with tempfile.TemporaryDirectory() as folder:
         tasks = Output("--tasks", Path("tasks.json"), Path(folder) / "tasks.json")
-        chat = Chat(LiveSession(log=lambda event: out.append(str(event))), tasks, out.append)
+        chat = Chat(LiveSession(log=lambda event: chat.show(event)), tasks, out.append)
         chat.start(BUTTONS(DEMO[0]))
         chat.loop(read)
         chat.finish()
@@ -316,6 +345,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                       help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
     chat.add_argument("--fast", action="store_true",
                       help="do not pace the simulation to the wall clock")
+    chat.add_argument("--verbose", action="store_true",
+                      help="show Leo's internal details too (how a cue was performed, a "
+                      "motion it could not make)")
     chat.set_defaults(run=run)
 
 
@@ -337,9 +369,9 @@ def run(args: argparse.Namespace) -> int:
             stack.callback(video.close)
         live = LiveSession(learner=learner, seed=args.seed, name="leo chat",
                            description="taught live at a terminal", video=video,
-                           pace=None if args.fast else 1.0, log=lambda e: _print(printable(str(e))),
+                           pace=None if args.fast else 1.0, log=lambda e: chat.show(e),
                            perception=args.perception)
-        chat = Chat(live, tasks, _print)
+        chat = Chat(live, tasks, _print, verbose=args.verbose)
         chat.start(args.buttons)
         chat.loop(input)
         code = chat.finish()

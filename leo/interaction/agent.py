@@ -173,7 +173,7 @@ class Agent:
                 self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
                 self.say(f"I can't: {error}")
             except ControlError as error:  # a cue Leo cannot move into: the session goes on
-                self.note(f"could not move as the answer asked: {error}")
+                self.detail(f"could not move as the answer asked: {error}")
             break
         else:
             self.not_understood.append(utterance.text)
@@ -191,6 +191,11 @@ class Agent:
         """Leo's aside in the transcript (what it perceives or decides)."""
         self._log(Event(self._body.time, Who.LEO, Kind.NOTE, text, hypothesis=hypothesis))
 
+    def detail(self, text: str) -> None:
+        """An internal note on how Leo moved (another way to a cue, a motion it could not
+        make): the transcript keeps it, a person's front end shows it only when asked."""
+        self._log(Event(self._body.time, Who.LEO, Kind.DETAIL, text))
+
     def cue(self, name: str, *gestures: g.Gesture) -> None:
         """Log a Table I cue at the current sim time and perform its gestures."""
         assert name in CUES, name
@@ -199,7 +204,7 @@ class Agent:
             try:
                 self._body.perform(gestures)
             except ControlError as error:  # shown in the transcript; never ends the session
-                self.note(f"could not perform {name!r}: {error}")
+                self.detail(f"could not perform {name!r}: {error}")
 
     def _teacher_speaks(self, utterance: Utterance) -> None:
         self._log(Event(self._body.time, Who.TEACHER, Kind.SPEECH, utterance.text,
@@ -462,9 +467,9 @@ class Agent:
             except ControlError:
                 continue
             if number:
-                self.note(f"hand to ear {how}")
+                self.detail(f"hand to ear {how}")
             return
-        self.note("could not perform 'hand to ear' in any way")
+        self.detail("could not perform 'hand to ear' in any way")
 
     def _relax(self) -> None:
         self._body.perform([self._upright()])

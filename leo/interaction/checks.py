@@ -64,7 +64,8 @@ def checked_buttons(buttons: object) -> tuple[ButtonSpec, ...]:
         raise LiveSessionError("buttons", f"must be a list of ButtonSpec, got {buttons!r}")
     if len(buttons) not in BUTTON_COUNTS:
         raise LiveSessionError(
-            "buttons", f"{len(buttons)} buttons; a scene holds {MIN_BUTTONS} to {MAX_BUTTONS}"
+            "buttons", f"{len(buttons)} button{'' if len(buttons) == 1 else 's'}; a scene holds "
+            f"{MIN_BUTTONS} to {MAX_BUTTONS}"
         )
     for i, button in enumerate(buttons):
         if not isinstance(button, ButtonSpec):

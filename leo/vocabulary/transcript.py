@@ -47,6 +47,9 @@ class Kind(StrEnum):
     SPEECH = "speech"
     NOTE = "note"
     """Leo's aside: what it perceives or decides, not said aloud."""
+    DETAIL = "detail"
+    """How Leo moved (another way to a cue, a motion it could not make): for whoever debugs it;
+    a person's front end shows it only when asked."""
     QUESTION = "question"
     ACTION = "action"
     """A primitive Leo performs on a button (``action``, ``button``)."""

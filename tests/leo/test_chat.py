@@ -16,6 +16,7 @@ import pytest
 from leo import docs
 from leo.chat import PROMPT, Chat, ChatError, demo_transcript, parse_line, shown_demo
 from leo.cli import main
+from leo.interaction.agent import Event
 from leo.interaction.live import LiveSession
 from leo.paths import plan_outputs
 from leo.scenarios.format import ButtonSpec
@@ -164,7 +165,7 @@ def test_refused_lines_say_why_and_change_nothing() -> None:
     assert written == [
         "error: point: 7 is not a button here (0 to 1)",
         "error: text: 501 characters; at most 500",
-        "error: :buttons 'red:OFF': 1 buttons, a scene holds 2 to 5 of blue, green, orange, "
+        "error: :buttons 'red:OFF': 1 button, a scene holds 2 to 5 of blue, green, orange, "
         "purple, red, white, yellow",
         "error: :buttons item 0 'red:LIT': unknown state 'LIT' (known: ON, OFF)",
         "error: :frobnicate: no such command (:help lists them)",
@@ -202,7 +203,7 @@ def test_the_docs_session_is_what_leo_chat_prints() -> None:
     assert shown_demo(docs.LIVE_SESSION.read_text(encoding="utf-8")) == transcript, (
         "docs/live-session.md's leo chat session is stale: run `make docs`")
     assert "press button 1 (blue)" in transcript  # Leo did it on the new table
-    assert transcript.endswith("learned tasks: tasks.json (1 tasks)\n")
+    assert transcript.endswith("learned tasks: tasks.json (1 task)\n")
 
 
 def test_a_task_files_names_reach_the_terminal_escaped_line_breaks_too(tmp_path) -> None:
@@ -227,3 +228,25 @@ def test_a_task_files_names_reach_the_terminal_escaped_line_breaks_too(tmp_path)
         chat.handle(line)
     assert len(written) >= 3 and written[0].startswith("red-on\\n   0.00 s  leo      I obey\\x1b")
     assert not any("\n" in line or "\x1b" in line for line in written)
+
+
+@pytest.mark.parametrize("verbose", [False, True])
+def test_pointing_is_shown_details_only_when_verbose_and_counts_agree(verbose: bool) -> None:
+    """"@1 Press this" prints "Press this → button 1 (green)"; Leo's details (how a cue was
+    done) only with verbose, its notes always; one example is singular (and one task: the
+    docs session ends "(1 task)")."""
+    written: list[str] = []
+    chat = Chat(LiveSession(log=lambda event: chat.show(event)), None, written.append,
+                verbose=verbose)
+    chat.start((ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF")))
+    for line in ("Let's learn green-on", "@1 Press this", "green-on is done", ":tasks"):
+        chat.handle(line)
+    said = [line for line in written if " teacher " in line]
+    assert said[1].endswith("teacher  Press this → button 1 (green)"), said
+    assert not any("→" in line for line in said[:1] + said[2:])
+    assert any(line.endswith("button 1 is ON") for line in written)  # a note: always
+    assert any(line.startswith("green-on: 1 example, confidence here") for line in written)
+    written.clear()
+    chat.show(Event(1.0, "leo", "detail", "hand to ear with the left hand, not leaning"))
+    assert written == (["   1.00 s  leo      hand to ear with the left hand, not leaning"]
+                       if verbose else [])

@@ -60,7 +60,7 @@ def test_snapshot_writes_a_frame_of_the_asked_size(tmp_path: Path) -> None:
 @pytest.mark.parametrize(("args", "reason"), [
     (["snapshot", "--out", "x.png", "--camera", "top"],
      "argument --camera: 'top' is not one of front, close, leo_eye"),
-    (["snapshot", "--out", "x.png", "--buttons", "red"], "1 buttons, a scene holds 2 to 5"),
+    (["snapshot", "--out", "x.png", "--buttons", "red"], "1 button, a scene holds 2 to 5"),
     (["snapshot", "--out", "x.png", "--buttons", "red,mauve"], "unknown colour 'mauve'"),
     (["snapshot", "--out", "x.png", "--buttons", "red:DIM,blue"], "unknown state 'DIM'"),
     (["snapshot", "--out", "x.png", "--buttons", ",".join(["red"] * 6)], "6 buttons"),

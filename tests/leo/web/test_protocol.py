@@ -38,7 +38,7 @@ def test_long_text_unknown_buttons_and_bad_clicks_change_nothing(server, connect
         (lambda: peer.type_and_click("red:OFF,mauve:ON", "Buttons", "New trial"),
          "unknown colour 'mauve'"),
         (lambda: peer.type_and_click("red:OFF", "Buttons", "New trial"),
-         "1 buttons, a scene holds 2 to 5"),
+         "1 button, a scene holds 2 to 5"),
         (lambda: click(peer, (0.95, -0.7, 1.25), (0.0, 0.0, 1.0)), "the click hit no button"),
         (lambda: click(peer, (np.nan, 0.0, 1.0), (0.0, 0.0, -1.0)),
          "a click must be a ray of two finite 3-vectors"),
