@@ -21,6 +21,7 @@ from leo.vocabulary.dialog import (  # noqa: F401
     RecognitionError,
     Recognizer,
     Referent,
+    Refrain,
     Request,
     UtteranceError,
     parse,

@@ -6,6 +6,10 @@ recogniser in front of it that fails at a seeded rate with :class:`RecognitionEr
 derive from :class:`UtteranceError`, the one thing the agent catches to give the hand-to-ear cue
 and let the teacher repeat.
 
+Everyday phrasings ("turn on the blue button", "show me buttons-on", "nice!") are first
+rewritten into the grammar's canonical words by :mod:`leo.vocabulary.phrasing`; a negation
+("don't press the red button") is a :class:`Refrain`, never an action.
+
 Task names are single words of letters, digits and hyphens (``buttons-on``) and are normalised to
 lower case; labels (``button A``) are normalised to upper case. A referent that says "this" or
 "that" is deictic: perception resolves it from the teacher's pointing ray, not from the words.
@@ -19,6 +23,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from leo.errors import LeoError
+from leo.vocabulary import phrasing
 from leo.vocabulary.buttons import COLORS
 from leo.vocabulary.features import LOCATIONS, SPOKEN_FEATURES, feature_word
 
@@ -46,7 +51,8 @@ _GOOD = frozenset(
 _NOT_QUITE_TAILS = frozenset({(), ("right",), ("yet",), ("it",)})
 _GRAMMAR_WORDS = _DEICTIC | _NOUNS | set(COLORS) | set(_LOCATION_WORDS) | {"task", "is", "it", "on"}
 _RESERVED_TASKS = _GRAMMAR_WORDS | _ARTICLES
-_RESERVED_LABELS = _GRAMMAR_WORDS | {"the"}  # "a" is a fine label: "press button A"
+_RESERVED_LABELS = _GRAMMAR_WORDS | {"the"} | phrasing.NOT_LABELS  # "a" is fine: "button A"
+_BUTTON_WORDS = frozenset(COLORS) | frozenset(_LOCATION_WORDS)
 
 
 class UtteranceError(LeoError):
@@ -164,6 +170,14 @@ class Answer:
     only: tuple[str, str] | None = None
 
 
+@dataclass(frozen=True)
+class Refrain:
+    """ "Don't press the red button": a negation, never an action; Leo acknowledges it.
+    ``words`` are the words negated, in canonical form where the grammar knows them."""
+
+    words: str
+
+
 Request = Press | LookAt | PointAt | DoTask
 """What "Can you ...?" may ask about."""
 
@@ -177,7 +191,7 @@ class CanYou:
 
 DialogAct = (
     BeginTask | EndTask | DoTask | CanYou | NotQuite | Good | Press | LookAt | PointAt | Label
-    | Answer
+    | Answer | Refrain
 )
 """Every dialog act :func:`parse` can return."""
 
@@ -227,6 +241,8 @@ def phrase(act: DialogAct) -> str:
             return f"This is button {name}"
         case Answer(agree, feature, matters, only):
             return _answer_words(agree, feature, matters, only)
+        case Refrain(words):
+            return f"Don't {words}"
     raise TypeError(f"not a dialog act: {act!r}")
 
 
@@ -268,7 +284,11 @@ def _words(text: str) -> list[str]:
 
 
 def _act(words: list[str]) -> DialogAct:
-    """The act of a non-empty list of words."""
+    """The act of a non-empty list of words: a negation, else the act of its canonical words."""
+    negated = phrasing.negated(words)
+    if negated is not None:
+        return Refrain(_refrained(negated))
+    words = phrasing.canonical(words, _BUTTON_WORDS)
     head, rest = words[0], words[1:]
     if words[:2] == ["lets", "learn"] or words[:3] == ["let", "us", "learn"]:
         return BeginTask(_task(words[3:] if head == "let" else words[2:]))
@@ -295,6 +315,18 @@ def _act(words: list[str]) -> DialogAct:
     if head in _DEICTIC:
         return _label(rest)
     raise _GrammarError(f"no phrase starts with {head!r}")
+
+
+def _refrained(words: list[str]) -> str:
+    """The canonical words of what is not to be done, or the words as said."""
+    try:
+        act = _act(words)
+    except _GrammarError:
+        return " ".join(words)
+    if isinstance(act, Refrain):
+        return act.words
+    shown = phrase(act)
+    return shown[0].lower() + shown[1:]
 
 
 def _task(words: list[str]) -> str:
