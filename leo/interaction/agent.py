@@ -56,6 +56,7 @@ from leo.vocabulary.dialog import (
     Press,
     Recognizer,
     Referent,
+    Refrain,
     UtteranceError,
 )
 from leo.vocabulary.transcript import CUES, Event, HypothesisSummary, Kind, Who
@@ -168,7 +169,7 @@ class Agent:
                 continue
             self._heard = utterance.text
             try:
-                self._answer(act)
+                self._respond(act)
             except LearningError as error:
                 self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
                 self.say(f"I can't: {error}")
@@ -226,6 +227,17 @@ class Agent:
             self._body.wait(remaining)
 
     # -- answering ----------------------------------------------------------------------
+
+    def _respond(self, act: DialogAct) -> None:
+        """Answer an act; a negation ("don't press the red button") is never an action: it
+        answers a question Leo waits on with "no", else Leo nods that it will not."""
+        if not isinstance(act, Refrain):
+            self._answer(act)
+        elif self._pending is not None:
+            self._answer(Answer(agree=False))
+        else:
+            self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+            self.say(f"All right, I won't {act.words}.")
 
     def _answer(self, act: DialogAct) -> None:
         if not isinstance(act, Good | NotQuite | Answer) and not g.is_upright(self._model,

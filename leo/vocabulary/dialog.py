@@ -23,9 +23,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from leo.errors import LeoError
-from leo.vocabulary import phrasing
 from leo.vocabulary.buttons import COLORS
 from leo.vocabulary.features import LOCATIONS, SPOKEN_FEATURES, feature_word
+from leo.vocabulary.phrasing import NOT_LABELS, canonical, negated
 
 TASK_NAME = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*")
 """A task name (after lower-casing): letters, digits and inner hyphens."""
@@ -50,8 +50,8 @@ _GOOD = frozenset(
 )
 _NOT_QUITE_TAILS = frozenset({(), ("right",), ("yet",), ("it",)})
 _GRAMMAR_WORDS = _DEICTIC | _NOUNS | set(COLORS) | set(_LOCATION_WORDS) | {"task", "is", "it", "on"}
-_RESERVED_TASKS = _GRAMMAR_WORDS | _ARTICLES
-_RESERVED_LABELS = _GRAMMAR_WORDS | {"the"} | phrasing.NOT_LABELS  # "a" is fine: "button A"
+_RESERVED_TASKS = _GRAMMAR_WORDS | _ARTICLES | {"again", "me", "something", "more", "that"}
+_RESERVED_LABELS = _GRAMMAR_WORDS | {"the"} | NOT_LABELS  # "a" is fine: "button A"
 _BUTTON_WORDS = frozenset(COLORS) | frozenset(_LOCATION_WORDS)
 
 
@@ -276,6 +276,7 @@ def _words(text: str) -> list[str]:
             joined[-1] = f"far-{word}"
         else:
             joined.append(word)
+    joined = [word for word in joined if word != "please"]  # never meaningful, anywhere
     while joined and joined[0] in _LEADING_FILLERS:
         joined.pop(0)
     while joined and joined[-1] in _TRAILING_FILLERS:
@@ -285,10 +286,10 @@ def _words(text: str) -> list[str]:
 
 def _act(words: list[str]) -> DialogAct:
     """The act of a non-empty list of words: a negation, else the act of its canonical words."""
-    negated = phrasing.negated(words)
-    if negated is not None:
-        return Refrain(_refrained(negated))
-    words = phrasing.canonical(words, _BUTTON_WORDS)
+    refrained = negated(words)
+    if refrained is not None:
+        return Refrain(_refrained(refrained))
+    words = canonical(words, _BUTTON_WORDS)
     head, rest = words[0], words[1:]
     if words[:2] == ["lets", "learn"] or words[:3] == ["let", "us", "learn"]:
         return BeginTask(_task(words[3:] if head == "let" else words[2:]))

@@ -3,9 +3,9 @@
 People say "turn on the blue button", "show me buttons-on", "nice!" and "we're done with
 buttons-on"; the grammar (:mod:`leo.vocabulary.dialog`) reads "press the blue button", "do
 buttons-on", "good" and "buttons-on is done". :func:`canonical` maps the first onto the second
-with a fixed table of whole-utterance synonyms, prefixes and suffixes (documented in
-docs/dialog.md), so the grammar stays one small deterministic parser and every rewrite is a line
-here. :func:`negated` finds "don't ...", which is never an action. Words come in lower case,
+with fixed tables of synonyms, lead-ins, prefixes and suffixes (documented in docs/dialog.md), so
+the grammar stays one small deterministic parser and every rewrite is a line here.
+:func:`negated` finds "don't ...", which is never an action. Words come in lower case,
 apostrophes dropped ("let's" = "lets"), fillers already removed.
 """
 
@@ -15,79 +15,118 @@ from collections.abc import Sequence
 
 Words = tuple[str, ...]
 
-PRAISE: frozenset[Words] = frozenset(
-    tuple(phrase.split()) for phrase in (
-        "nice", "nice job", "nice work", "nice one", "perfect", "excellent", "awesome",
-        "great work", "good boy", "very nice", "well done", "thats right", "that is right",
-        "thats it", "that is it", "thats correct", "that is correct", "thats perfect",
-        "perfect thanks", "thank you", "thanks", "bravo", "yes thats right", "yes good",
-        "yes perfect", "good one", "that was good", "that was great", "that was perfect",
-        "you got it", "you did it", "exactly right",
-    )
+
+def _phrases(*phrases: str) -> frozenset[Words]:
+    return frozenset(tuple(phrase.split()) for phrase in phrases)
+
+
+PRAISE_WORDS = frozenset({
+    "good", "great", "nice", "perfect", "excellent", "awesome", "wonderful", "fantastic",
+    "brilliant", "super", "amazing", "bravo", "terrific", "superb", "outstanding", "cool",
+    "yay", "hooray", "splendid", "lovely", "beautiful", "marvellous", "marvelous", "sweet",
+})
+"""Words that make an utterance of praise words "Good!" ("wonderful", "nice job, Leo")."""
+PRAISE_FILLERS = frozenset({
+    "yes", "yeah", "yep", "oh", "wow", "very", "really", "so", "that", "thats", "was", "is",
+    "a", "job", "work", "one", "thanks", "thank", "you", "it", "just", "boy", "girl", "going",
+    "stuff", "all", "right", "done", "well", "now", "indeed", "totally", "absolutely",
+})
+"""Words praise may carry besides its praise words ("yes, very good work")."""
+PRAISE: frozenset[Words] = _phrases(
+    "well done", "thats right", "that is right", "thats it", "that is it", "thats correct",
+    "that is correct", "thank you", "thanks", "you got it", "you did it", "exactly right",
+    "way to go", "there you go", "there you are", "yes thats right", "yes thats it",
+    "thats the one", "good job", "you did well", "well played", "correct well done",
 )
-"""Said as a whole, these are "Good!"."""
+"""Other phrases that are "Good!" as a whole."""
 
-NOT_QUITE: frozenset[Words] = frozenset(
-    tuple(phrase.split()) for phrase in (
-        "not yet", "almost", "almost there", "nearly", "nearly there", "not really",
-        "thats not right", "that is not right", "thats not it", "that is not it",
-        "thats wrong", "that is wrong", "wrong", "not right", "not like that",
-        "no thats not right", "no thats wrong", "no not yet", "no thats not it", "not exactly",
-        "thats not quite it", "close", "close but not quite", "so close", "keep going",
-        "not done yet", "you are not done", "youre not done",
-    )
+NOT_QUITE_WORDS = frozenset({"almost", "nearly", "close", "wrong"})
+"""Words that make an utterance of not-quite words "Not quite" ("almost, but not quite")."""
+NOT_QUITE_TAILS = frozenset({"quite", "yet", "right", "it", "exactly", "done", "finished",
+                             "good", "correct"})
+"""After "not", these make it "Not quite" ("not yet", "that's not right")."""
+NOT_QUITE_FILLERS = frozenset({
+    "but", "not", "quite", "yet", "there", "so", "no", "nope", "nah", "oh", "thats", "that",
+    "is", "it", "right", "very", "button", "one", "the", "done", "still", "exactly", "really",
+    "hmm", "sorry", "you", "are", "youre", "finished", "close", "almost", "nearly", "wrong",
+    "a", "bit", "little", "pretty", "keep", "going", "good", "correct",
+})
+"""Words a not-quite may carry besides its own."""
+NOT_QUITE: frozenset[Words] = _phrases("keep going", "not like that", "not there yet")
+"""Other phrases that are "Not quite" as a whole."""
+
+LEAD_IN = frozenset({
+    "i", "im", "am", "id", "ill", "will", "would", "like", "want", "going", "gonna", "to",
+    "we", "were", "are", "well", "lets", "let", "us", "me", "you", "youre", "youll", "now",
+    "today", "time", "its", "next", "first", "then", "so", "ok", "try",
+    "and", "is", "it", "your", "turn", "go", "ahead", "see", "how", "a",
+})
+"""Words that may come before the verb of a task phrase ("I'd like to teach you X", "it's
+time to learn X", "now it's your turn to do X")."""
+BEGIN_VERBS = _phrases("learn", "teach you", "show you", "start")
+"""A task lesson's verbs after a lead-in: canonical "lets learn"."""
+TASK_INTRO = (
+    "a new task called", "a new task named", "the task called", "the task named",
+    "a task called", "a task named", "a new task", "new task", "something called",
+    "something new called", "something named", "a new one called", "one called",
+    "a thing called", "something new", "the new task", "how to do", "how to", "the task",
+    "task", "about",
 )
-"""Said as a whole, these are "Not quite"."""
+"""Words between a lesson's verb and the task name, dropped ("a new task called X")."""
 
-BEGIN = ("lets learn", "let us learn", "im going to teach you", "i am going to teach you",
-         "i will teach you", "ill teach you", "let me teach you", "lets teach you",
-         "now you will learn", "you will learn", "we will learn", "were going to learn",
-         "we are going to learn", "lets start", "start learning", "learn")
-"""Prefixes that begin a task: canonical "lets learn"."""
-TASK_INTRO = ("a new task called", "a new task named", "the task called", "the task named",
-              "a task called", "a task named", "a new task", "new task", "something called",
-              "how to do", "how to")
-"""Words between a begin prefix and the task name, dropped ("a new task called X")."""
-
-END_PREFIX = ("were done with", "we are done with", "were finished with",
-              "we are finished with", "im done with", "i am done with", "done with",
-              "finished with", "thats the end of", "that is the end of", "thats all for",
-              "that is all for", "thats it for", "that is it for", "end of", "finish")
+END_PREFIX = (
+    "were done with", "we are done with", "were finished with", "we are finished with",
+    "im done with", "i am done with", "done with", "finished with", "all done with",
+    "thats the end of", "that is the end of", "thats all for", "that is all for",
+    "thats it for", "that is it for", "end of", "finish", "you learned", "youve learned",
+    "now you know", "you know", "thats how you do", "that is how you do", "thats how to do",
+    "and thats", "thats", "that is", "that was",
+)
 """Prefixes that end the task named after them: canonical "X is done"."""
 END_SUFFIX = ("is done", "is finished", "is complete", "is completed", "is over", "is all done",
-              "is done now", "is finished now", "done", "finished", "complete")
+              "is done now", "is finished now", "done", "finished", "complete", "is learned")
 """Suffixes after a task name that end it."""
+END_LEAD_IN = frozenset({"ok", "okay", "and", "so", "now", "all", "right", "alright", "good",
+                         "great", "thats", "that", "it", "is", "then", "well", "there"})
+"""Words that may come before "X is done" ("that's it, buttons-on is done")."""
+NOT_TASKS = frozenset({"it", "that", "this", "we", "i", "you", "me", "all", "right", "good"})
+"""Words that are never the task of "X is done" here ("that's done" is not a task ending)."""
 
-DO_PREFIX = ("do", "show me", "show me how to", "show me how you", "try", "perform",
-             "go ahead and do", "lets see", "lets see you do", "you do", "now you do",
-             "your turn to do", "run")
-"""Prefixes that ask for a task: canonical "do X"."""
+DO_VERBS = _phrases("do", "show me", "show me how to", "show me how to do", "show me how you do",
+                    "try", "perform", "run", "see you do", "you do", "do it")
+"""A task request's verbs after a lead-in: canonical "do"."""
 DO_SUFFIX = ("again", "once more", "now", "for me", "on your own", "yourself", "by yourself",
-             "please")
+             "one more time", "again for me")
 """Words after "do X" that do not change it."""
 
 PRESS = ("press", "push", "hit", "tap", "click", "press down", "push down", "turn on",
-         "switch on", "turn off", "switch off", "light up", "toggle", "activate")
+         "switch on", "turn off", "switch off", "light up", "toggle", "activate", "touch",
+         "press on", "push on", "click on", "tap on")
 """Verbs that press a button: canonical "press"."""
 PRESS_PARTICLES = ("on", "off", "up")
 """Particles of a split verb at the end ("turn the red one on"): "turn X on" = "turn on X"."""
 SPLIT_VERBS = ("turn", "switch", "light")
-LOOK = ("look at", "look to", "look over at", "look toward", "look towards", "see",
-        "check", "watch", "check out", "have a look at", "take a look at", "find")
+LOOK = ("look at", "look to", "look over at", "look toward", "look towards", "see", "check",
+        "watch", "check out", "have a look at", "take a look at", "find")
 """Verbs that look at a button: canonical "look at"."""
 POINT = ("point at", "point to", "point toward", "point towards", "show me", "where is",
-         "wheres", "which one is", "show")
+         "wheres", "which one is", "which is", "show")
 """Verbs that point at a button: canonical "point at"."""
+COMMAND_SUFFIX = ("again", "too", "as well", "for me", "now", "also", "once more", "next",
+                  "first", "then")
+"""Words after a command's object that do not change it ("press the red button too")."""
 REFERENT_START = frozenset({"this", "that", "the", "a", "button", "one", "it"})
 """A first word that makes "show me ..." name a button rather than a task."""
 
-LABEL_PREFIX = ("call this button", "call this one", "call this", "call that button",
-                "call that one", "call that", "lets call this one", "lets call this",
-                "lets call that one", "lets call that", "name this button", "name this one",
-                "name this", "name that one", "name that", "this one is called",
-                "this one is named", "this is called", "this is named", "this button is called",
-                "this ones called", "this ones name is", "this ones", "thats called",
-                "that one is called", "that is called", "this is button", "this is")
+LABEL_PREFIX = (
+    "call this button", "call this one", "call this", "call that button", "call that one",
+    "call that", "call it", "lets call this one", "lets call this", "lets call that one",
+    "lets call that", "lets call it", "name this button", "name this one", "name this",
+    "name that one", "name that", "name it", "this one is called", "this one is named",
+    "this is called", "this is named", "this button is called", "this ones called",
+    "this ones name is", "this ones", "thats called", "that one is called", "that is called",
+    "its called", "it is called", "this is button", "this is",
+)
 """Prefixes that label the pointed-at button: canonical "this is button NAME"."""
 NOT_LABELS = frozenset({"done", "finished", "complete", "right", "wrong", "correct", "good",
                         "it", "perfect", "great", "nice"})
@@ -95,20 +134,23 @@ NOT_LABELS = frozenset({"done", "finished", "complete", "right", "wrong", "corre
 LABEL_MIDDLE = ("button", "the button")
 """Words allowed between a label prefix and the name ("call this one button B")."""
 
-NEGATIONS = ("dont", "do not", "never", "please dont", "no dont", "no do not", "stop",
-             "dont you", "you shouldnt", "do not ever", "dont ever")
+NEGATIONS = ("dont", "do not", "never", "no dont", "no do not", "dont you", "you shouldnt",
+             "do not ever", "dont ever", "stop", "no stop")
 """Prefixes that negate what follows: never an action."""
+HALT = _phrases("stop", "stop it", "wait", "hold on", "no stop", "stop that", "dont do that",
+                "dont", "never mind", "nevermind")
+"""Said as a whole, these are a negation of whatever Leo would do ("Don't do that")."""
 
 
 def canonical(words: Sequence[str], button_words: frozenset[str]) -> list[str]:
     """The grammar's words for an everyday phrasing (the words unchanged if no rule applies);
     ``button_words`` are the colours and places that make "show me ..." name a button."""
     words = tuple(words)
-    if words in PRAISE:
+    if _is_praise(words):
         return ["good"]
-    if words in NOT_QUITE:
+    if _is_not_quite(words):
         return ["not", "quite"]
-    rewrites = (_begin, _end, _label, lambda w: _command(w, button_words), _do)
+    rewrites = (_end, _begin, _label, lambda w: _command(w, button_words), _do)
     for rewrite in rewrites:
         found = rewrite(words)
         if found is not None:
@@ -118,17 +160,37 @@ def canonical(words: Sequence[str], button_words: frozenset[str]) -> list[str]:
 
 def negated(words: Sequence[str]) -> list[str] | None:
     """The words after a negation ("don't press the red button" -> "press the red button"),
-    or None if the utterance is not one; a bare "no, don't" is an answer, not a negation."""
+    ``do that`` for a bare "stop", or None if the utterance is no negation; a bare "no, don't"
+    is an answer, not a negation."""
     words = tuple(words)
+    if words in HALT:
+        return ["do", "that"]
     rest = _after(words, NEGATIONS)
-    if rest is None or not rest:
+    if not rest:
         return None
     return list(rest)
 
 
+def _is_praise(words: Words) -> bool:
+    if words in PRAISE:
+        return True
+    return (bool(PRAISE_WORDS & set(words))
+            and all(w in PRAISE_WORDS or w in PRAISE_FILLERS for w in words))
+
+
+def _is_not_quite(words: Words) -> bool:
+    if words in NOT_QUITE:
+        return True
+    if not all(w in NOT_QUITE_WORDS or w in NOT_QUITE_FILLERS for w in words):
+        return False
+    nots = [i for i, w in enumerate(words) if w == "not"]
+    return (bool(NOT_QUITE_WORDS & set(words))
+            or any(words[i + 1:i + 2] and words[i + 1] in NOT_QUITE_TAILS for i in nots))
+
+
 def _begin(words: Words) -> Words | None:
-    rest = _after(words, BEGIN)
-    if rest is None or not rest:
+    rest = _after_lead_in(words, BEGIN_VERBS)
+    if not rest:
         return None
     intro = _after(rest, TASK_INTRO)
     return ("lets", "learn", *(intro if intro else rest))
@@ -136,16 +198,21 @@ def _begin(words: Words) -> Words | None:
 
 def _end(words: Words) -> Words | None:
     rest = _after(words, END_PREFIX)
-    if rest is not None and len(rest) == 1:
+    if rest is not None and len(rest) == 1 and rest[0] not in NOT_TASKS:
         return (rest[0], "is", "done")
-    for suffix in sorted(END_SUFFIX, key=len, reverse=True):
+    for suffix in sorted(END_SUFFIX, key=lambda s: len(s.split()), reverse=True):
         tail = tuple(suffix.split())
         head = words[: len(words) - len(tail)]
-        if words[len(head):] == tail and head and head[-1] not in ("not", "isnt", "arent"):
-            if head[:1] == ("task",) or head[:2] == ("the", "task"):
-                head = head[2:] if head[0] == "the" else head[1:]
-            if len(head) == 1 and head[0] not in ("it", "that", "this", "we", "i", "you"):
-                return (head[0], "is", "done")
+        if not head or words[len(head):] != tail:
+            continue
+        while len(head) > 1 and head[0] in END_LEAD_IN:
+            head = head[1:]
+        if head[:2] == ("the", "task"):
+            head = head[2:]
+        elif head[:1] == ("task",):
+            head = head[1:]
+        if len(head) == 1 and head[0] not in NOT_TASKS:
+            return (head[0], "is", "done")
     return None
 
 
@@ -166,33 +233,47 @@ def _command(words: Words, button_words: frozenset[str]) -> Words | None:
     for verbs, canonical_verb in ((PRESS, ("press",)), (LOOK, ("look", "at")),
                                   (POINT, ("point", "at"))):
         rest = _after(words, verbs)
-        if rest is None or not rest:
+        if not rest:
             continue
         if verbs is POINT and rest[0] not in REFERENT_START and not button_words & set(rest):
             continue
-        return (*canonical_verb, *_it(rest))
+        return (*canonical_verb, *_object(rest))
     if len(words) > 2 and words[0] in SPLIT_VERBS and words[-1] in PRESS_PARTICLES:
-        return ("press", *_it(words[1:-1]))
+        return ("press", *_object(words[1:-1]))
     return None
 
 
 def _do(words: Words) -> Words | None:
-    rest = _after(words, DO_PREFIX)
-    if rest is None or not rest:
+    rest = _after_lead_in(words, DO_VERBS)
+    if not rest:
         return None
     while len(rest) > 1:
         trimmed = _before(rest, DO_SUFFIX)
         if trimmed is None:
             break
         rest = trimmed
-    if rest[:1] == ("it",) and len(rest) == 1:
-        return ("do", "it")  # the grammar says why: 'it' cannot be a task name
     return ("do", *rest)
 
 
-def _it(words: Words) -> Words:
-    """ "it" as an object is "this" (the teacher points at it)."""
+def _object(words: Words) -> Words:
+    """A command's object: "it" is "this" (the teacher points at it); "too", "again" dropped."""
+    while len(words) > 1:
+        trimmed = _before(words, COMMAND_SUFFIX)
+        if trimmed is None:
+            break
+        words = trimmed
     return ("this", *words[1:]) if words[:1] == ("it",) else words
+
+
+def _after_lead_in(words: Words, verbs: frozenset[Words]) -> Words | None:
+    """The words after the first of ``verbs`` that only lead-in words come before, or None."""
+    for start in range(len(words)):
+        for verb in sorted(verbs, key=len, reverse=True):
+            if words[start:start + len(verb)] == verb:
+                return words[start + len(verb):]
+        if words[start] not in LEAD_IN:
+            return None
+    return None
 
 
 def _after(words: Words, prefixes: Sequence[str]) -> Words | None:
