@@ -63,6 +63,13 @@ class Question:
     target: str | None = None
     feature: str | None = None
     world: tuple = ()
+    too: bool = False
+    """A label query about an object beyond what the robot plans to act on ("... too?")."""
+
+    def worded(self, acted: bool) -> str:
+        """The words to ask with: "too" only once the robot has acted in this world (before
+        anything was done, "Should I press the green button?")."""
+        return self.text if acted or not self.too else self.text.removesuffix(" too?") + "?"
 
     @property
     def subject(self) -> dict[str, FeatureValue] | None:
@@ -190,7 +197,8 @@ def _label_queries(task: EvidenceTask, choice: Choice, world: World) -> list:
         text = f"Should I {action} {words}{' too' if too else ''}?"
         key = question_key(LABEL_QUERY, task.name,
                            (action, tuple(sorted(_identity(world, target).items()))))
-        question = Question(task.name, LABEL_QUERY, text, key, action, target, world=frozen)
+        question = Question(task.name, LABEL_QUERY, text, key, action, target, world=frozen,
+                            too=too)
         found.append((_expected_confidence(choice.atoms, acts), question))
     return found
 

@@ -33,7 +33,7 @@ from control.errors import ControlError
 from learning import Action, TaskLearner
 from learning.errors import LearningError
 from learning.question import CONTRADICTION_QUERY, Question, Reply
-from leo.interaction import expression
+from leo.interaction import expression, repair
 from leo.interaction.actions import ActionRecord, did_not_light
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
 from leo.interaction.looking import Looking, eyes
@@ -78,6 +78,8 @@ class _Pending:
     task: str
     question: Question
     then_execute: bool
+    text: str
+    """The words asked ("too" only after Leo acted in this trial)."""
 
 
 class Agent:
@@ -112,6 +114,9 @@ class Agent:
         """The questions Leo asked this trial: ``{"text", "answer"}`` (None: unanswered)."""
         self._asked: list[Question] = []
         self.looking: Looking | None = None  # what Leo does with its eyes (with state: nothing)
+        self.suggestions: list[str] = []
+        """After words a person said that Leo could not parse: the nearest phrases it
+        understands (see :mod:`leo.interaction.repair`)."""
         self._pending: _Pending | None = None
         self._heard = ""
 
@@ -138,6 +143,11 @@ class Agent:
         """The question Leo is waiting on (the teacher's next utterance is its answer)."""
         return self._pending.question if self._pending is not None else None
 
+    @property
+    def question_text(self) -> str | None:
+        """The words of the question Leo is waiting on, as it asked them."""
+        return self._pending.text if self._pending is not None else None
+
     def silence(self) -> None:
         """The teacher does not answer: after a short wait Leo acts on its best guess."""
         pending, self._pending = self._pending, None
@@ -154,10 +164,14 @@ class Agent:
 
     # -- the teacher's turn -------------------------------------------------------------
 
-    def hear(self, utterance: Utterance) -> None:
-        """The teacher says one thing (pointing, maybe); Leo answers it, repeats included."""
+    def hear(self, utterance: Utterance, repair: bool = False) -> None:
+        """The teacher says one thing (pointing, maybe); Leo answers it. Words Leo cannot
+        parse get the hand-to-ear cue and are repeated (a scripted teacher's policy) or, with
+        ``repair`` (a person is the teacher), get it once and the turn goes back at once with
+        the nearest phrases Leo understands (``suggestions``)."""
         heard = utterance.heard
-        for _ in range(MAX_REPEATS):
+        self.suggestions = []
+        for _ in range(1 if repair else MAX_REPEATS):
             self._teacher_speaks(utterance)
             try:
                 act = self.recognizer.hear(heard if heard is not None else utterance.text)
@@ -178,11 +192,21 @@ class Agent:
             break
         else:
             self.not_understood.append(utterance.text)
-            self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
-            self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
-                     "tries; let's go on.")
+            if repair:
+                self._ask_to_rephrase(utterance.text)
+            else:
+                self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+                self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
+                         "tries; let's go on.")
         self._teacher.rest()
         self._looking.arm_rests()
+
+    def _ask_to_rephrase(self, text: str) -> None:
+        """Hand the turn back with the nearest phrases Leo understands in this session."""
+        tasks = [*self.learner.tasks, *([self.learner.teaching] if self.learner.teaching else [])]
+        phrases = repair.candidates(self.beliefs(), tasks, asking=self._pending is not None)
+        self.suggestions = repair.nearest(text, phrases)
+        self.say(repair.repair_line(text, self.suggestions))
 
     def say(self, text: str) -> None:
         """Leo speaks (a short report, e.g. that it gave up on a button)."""
@@ -316,12 +340,13 @@ class Agent:
 
     def _ask(self, task: str, question: Question, then_execute: bool) -> None:
         """Ask the teacher, then wait for the answer looking at them, ears perked."""
-        self._log(Event(self._body.time, Who.LEO, Kind.QUESTION, question.text))
-        self.questions.append({"text": question.text, "answer": None})
+        text = question.worded(acted=any(a.action == "press" for a in self.actions))
+        self._log(Event(self._body.time, Who.LEO, Kind.QUESTION, text))
+        self.questions.append({"text": text, "answer": None})
         self._asked.append(question)
         self.make_eye_contact()
         self.cue("perks ears", g.perk_ears(self._model, self._qpos))
-        self._pending = _Pending(task, question, then_execute)
+        self._pending = _Pending(task, question, then_execute, text)
 
     def _take_answer(self, pending: _Pending, act: Answer) -> None:
         self.questions[-1]["answer"] = self._heard

@@ -98,6 +98,8 @@ class Turn:
     beliefs: Beliefs
     question: str | None = None
     """A question Leo is waiting on, if any: the teacher's next utterance is its answer."""
+    suggestions: tuple[str, ...] = ()
+    """After words Leo could not parse: up to three nearest phrases it understands here."""
 
 
 @dataclass
@@ -301,11 +303,17 @@ class LiveSession:
             self.agent.make_eye_contact()
         return self._result(start)
 
-    def say(self, text: str, point: int | None = None, heard: str | None = None) -> Turn:
+    def say(
+        self, text: str, point: int | None = None, heard: str | None = None, *,
+        repeat: bool = False,
+    ) -> Turn:
         """The teacher says ``text``, pointing at slot ``point``; Leo answers and acts.
 
-        ``heard`` is what the speech recogniser makes of the first attempt (a mumble, say);
-        Leo's hand-to-ear cue then gets the words repeated as said.
+        Words Leo cannot parse get one hand-to-ear cue, and the turn comes back at once with
+        the nearest phrases it understands (``Turn.suggestions``): a person is the teacher and
+        rephrases. ``repeat`` is a scripted teacher's policy instead: the words are said again
+        after each hand-to-ear, up to 5 times (what :meth:`teach` does). ``heard`` is what the
+        speech recogniser makes of the first attempt (a mumble, say).
         """
         trial = self._require_trial("say")
         check_text("text", text)
@@ -318,7 +326,7 @@ class LiveSession:
             raise LiveSessionError("point", f"{point!r} is not a button here (0 to {slots - 1})")
         with self._turn() as start:
             self._name_task(trial, text)
-            self.agent.hear(Utterance(text, point, heard))
+            self.agent.hear(Utterance(text, point, heard), repair=not repeat)
         return self._result(start)
 
     def teach(self, teacher: Teacher, max_turns: int = MAX_TURNS) -> list[Turn]:
@@ -334,7 +342,8 @@ class LiveSession:
             if utterance is None:  # no answer to Leo's question: it acts on its best guess
                 turns.append(self.pass_turn())
             else:
-                turns.append(self.say(utterance.text, utterance.point, utterance.heard))
+                turns.append(self.say(utterance.text, utterance.point, utterance.heard,
+                                      repeat=True))
 
     def pass_turn(self) -> Turn:
         """The teacher says nothing: a question Leo waits on goes unanswered, and after a short
@@ -382,6 +391,7 @@ class LiveSession:
     def _turn(self) -> Iterator[int]:
         """One call: yields where its events start; paces it and counts its wall time."""
         start = time.perf_counter()
+        self.agent.suggestions = []
         if self._pacer is not None:
             self._pacer.restart(self.time)
         try:
@@ -390,9 +400,8 @@ class LiveSession:
             self._busy += time.perf_counter() - start
 
     def _result(self, start: int) -> Turn:
-        question = self.agent.question
         return Turn(self._events[start:], self.buttons(), self.beliefs(),
-                    question.text if question is not None else None)
+                    self.agent.question_text, tuple(self.agent.suggestions))
 
     def _callbacks(self, world: World) -> list[StepCallback]:
         callbacks = []
@@ -416,7 +425,7 @@ class LiveSession:
         return TeacherView(
             events=self._events[trial.first_event:],
             beliefs=self.true_beliefs(),
-            question=self.agent.question.text if self.agent.question is not None else None,
+            question=self.agent.question_text,
             feedback_pending=self.agent.feedback_pending,
             asked=self.agent.question,
         )

@@ -222,3 +222,11 @@ def test_objects_are_described_by_what_sets_them_apart(buttons):
     assert describe(world, "button2") == "the red button on the right"
     world["button0"]["label"] = "A"
     assert describe(world, "button0") == "button A"
+
+
+def test_too_is_said_only_once_the_robot_has_acted() -> None:
+    question = Question("t", "label", "Should I press the green button too?", ("k",), too=True)
+    assert question.worded(acted=False) == "Should I press the green button?"
+    assert question.worded(acted=True) == "Should I press the green button too?"
+    plain = Question("t", "label", "Should I press the green button?", ("k",))
+    assert plain.worded(acted=False) == plain.worded(acted=True) == plain.text

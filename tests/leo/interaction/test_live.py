@@ -208,3 +208,33 @@ def test_beliefs_give_the_confidence_leo_then_acts_on_beside_the_posterior_share
     assert entry["confidence"] == pytest.approx(beliefs.confidence, abs=1e-4)
     assert entry["posterior_share"] == pytest.approx(beliefs.posterior_share, abs=1e-4)
     assert [b["state"] for b in live.buttons()] == ["ON", "ON", "ON"]
+
+
+def test_words_leo_cannot_parse_get_one_hand_to_ear_and_the_turn_back_with_suggestions() -> None:
+    """A person rephrases: one hand-to-ear, the teacher's words once, and the nearest phrases
+    of this session (its colours, its task) offered; the scripted teacher still repeats."""
+    live = LiveSession()
+    live.new_trial(buttons("red:OFF,blue:OFF"))
+    live.say("Let's learn blue-on")
+    start = live.time
+    turn = live.say("Prss the blu buton")
+    assert said(turn, "cue").count("hand to ear") == 1
+    assert [e.text for e in turn.events if e.who == "teacher"] == ["Prss the blu buton"]
+    assert turn.suggestions[0] == "Press the blue button" and len(turn.suggestions) <= 3
+    assert said(turn, "speech") == [
+        f"I didn't understand 'Prss the blu buton'. Did you mean "
+        f"{' or '.join(', '.join(repr(s) for s in turn.suggestions).rsplit(', ', 1))}?"]
+    assert live.time - start < 6.0  # five repeats took 23 s or more
+    assert states(turn) == ["OFF", "OFF"]
+    turn = live.say("Do it")
+    assert "Do blue-on" in turn.suggestions
+    assert live.say("Press the blue button").suggestions == ()
+
+
+def test_a_negation_is_acknowledged_and_never_pressed() -> None:
+    live = LiveSession()
+    live.new_trial(buttons("red:OFF,blue:OFF"))
+    turn = live.say("Don't press the red button")
+    assert said(turn, "speech") == ["All right, I won't press the red button."]
+    assert said(turn, "action") == [] and states(turn) == ["OFF", "OFF"]
+    assert live.world.presses == []

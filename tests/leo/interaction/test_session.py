@@ -323,8 +323,8 @@ def test_a_one_colour_task_in_a_new_layout_presses_that_colour_by_itself() -> No
 
 def test_after_one_ambiguous_example_leo_asks_and_needs_no_leading() -> None:
     _, asked, alone = report("ask-first")["trials"]
-    assert asked["questions"] == [{"text": "Should I press the green button too?",
-                                   "answer": "Yes"}]
+    assert asked["questions"] == [{"text": "Should I press the green button?",  # nothing
+                                   "answer": "Yes"}]  # pressed yet: no "too"
     assert [(a["button"], a["led"]) for a in asked["leo_actions"]] == [
         (0, False), (1, False), (2, False)]
     assert asked["confidence"] == pytest.approx(0.932, abs=1e-3)
