@@ -27,7 +27,8 @@ README = ROOT / "README.md"
 LIVE_SESSION = ROOT / "docs" / "live-session.md"
 HELP_WIDTH = 100
 """Columns of the help text in the reference (argparse would take the terminal's)."""
-EXCERPT_INTRO = "A transcript reads like this (from `leo teach`):\n\n```\n"
+EXCERPT_INTRO = ("A transcript reads like this: the first of the Fig. 2 session's four trials, "
+                 "as `leo teach`\nprints it (shortened: trials 2 to 4 are left out):\n\n```\n")
 """The README's words just before the excerpt's code block."""
 BENCH_SPAN = re.compile(r"(<!-- bench: .*? -->\n)(.*?)(<!-- /bench -->)", re.S)
 """The README's figures table, between its two markers."""

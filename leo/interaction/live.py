@@ -200,6 +200,11 @@ class LiveSession:
         """Sim time now (s)."""
         return float(self._world.data.time) if self._world is not None else 0.0
 
+    def lag(self) -> float:
+        """How far the wall clock is past the paced moment of the sim time now (s; 0 when not
+        paced): what an event logged now is late by."""
+        return self._pacer.lag(self.time) if self._pacer is not None else 0.0
+
     @property
     def feedback_pending(self) -> bool:
         """Whether Leo executed a task and waits for "Good!" or "Not quite"."""

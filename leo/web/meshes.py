@@ -5,7 +5,9 @@ mjviser draws a capsule with 4,096 triangles (trimesh's default), which puts Leo
 about 230,000: a GPU does not mind, but a browser without one (a headless test, a machine like
 this one) then draws about one frame a second. The same shapes at 80 to 320 triangles each
 keep the scene near 25,000, which a software renderer draws at interactive rates. Colours are
-the geom's material colour (or its own), flat; textures are left out.
+the geom's material colour (or its own), flat; a textured material (Leo's fur) is drawn in its
+texture's mean colour, so Leo is as brown in the page as in MuJoCo. A wall is one quad that
+faces into the room (:func:`wall_mesh`), drawn one-sided: seen from outside it is not there.
 """
 
 import mujoco
@@ -48,10 +50,37 @@ def geom_mesh(model: mujoco.MjModel, geom: int) -> trimesh.Trimesh:
 
 
 def geom_color(model: mujoco.MjModel, geom: int) -> np.ndarray:
-    """The geom's RGBA as bytes: its material's colour if it has one, else its own."""
+    """The geom's RGBA as bytes: its material's colour (times its texture's mean colour) if it
+    has one, else its own."""
     material = model.geom_matid[geom]
-    rgba = model.mat_rgba[material] if material >= 0 else model.geom_rgba[geom]
+    if material < 0:
+        rgba = model.geom_rgba[geom]
+    else:
+        rgba = model.mat_rgba[material].copy()
+        texture = model.mat_texid[material][mujoco.mjtTextureRole.mjTEXROLE_RGB]
+        if texture >= 0:
+            rgba[:3] *= _mean_texel(model, int(texture))
     return np.round(255 * np.clip(rgba, 0, 1)).astype(np.uint8)
+
+
+def wall_mesh(model: mujoco.MjModel, geom: int) -> trimesh.Trimesh:
+    """A plane as one quad in its body's frame, wound to face along the plane's +z (into the
+    room): drawn one-sided, it hides nothing from a camera outside."""
+    x, y = model.geom_size[geom][:2]
+    corners = np.array([[-x, -y, 0.0], [x, -y, 0.0], [x, y, 0.0], [-x, y, 0.0]])
+    mesh = trimesh.Trimesh(corners, [[0, 1, 2], [0, 2, 3]], process=False)
+    pose = trimesh.transformations.quaternion_matrix(model.geom_quat[geom])
+    pose[:3, 3] = model.geom_pos[geom]
+    return mesh.apply_transform(pose)
+
+
+def _mean_texel(model: mujoco.MjModel, texture: int) -> np.ndarray:
+    """The mean RGB (0..1) of a texture's pixels."""
+    start = model.tex_adr[texture]
+    channels = model.tex_nchannel[texture]
+    count = model.tex_width[texture] * model.tex_height[texture] * channels
+    pixels = model.tex_data[start:start + count].reshape(-1, channels)[:, :3]
+    return pixels.mean(axis=0) / 255.0
 
 
 def _model_mesh(model: mujoco.MjModel, mesh: int) -> trimesh.Trimesh:

@@ -1,9 +1,11 @@
 """One tab's live 3D scene: the world's bodies in the browser, the buttons' lamps, picking.
 
-The server sends each geom's mesh once (:mod:`leo.web.meshes`), under a frame per body, and
-then only the poses of the bodies that moved; the browser draws them with three.js, so a person
-orbits the view without the server rendering a pixel. A geom whose material the world switches
-(a lit button's cap and LED ring) is recoloured when it changes. The lights are plain (no
+The server sends each geom's mesh once (:mod:`leo.web.meshes`), in the MJCF's colours (Leo's
+fur, the room's walls and ceiling, one-sided so the camera can orbit outside the room), under a
+frame per body, and then only the poses of the bodies that moved; the browser draws them with
+three.js, so a person orbits the view without the server rendering a pixel. A geom whose
+material the world switches (a lit button's cap and LED ring) is recoloured when it changes;
+the button the teacher points at wears a ring (:meth:`SceneView.mark`). The lights are plain (no
 image-based environment, which a browser without a GPU takes seconds a frame to draw), and
 nothing casts shadows. Pose updates come from the physics thread through
 :meth:`SceneView.on_step`, at most ``fps`` per second of wall time. A click is a ray;
@@ -16,11 +18,12 @@ import time
 
 import mujoco
 import numpy as np
+import trimesh
 import viser
 
 from description.scene import button_of_part
 from leo.sim.world import World
-from leo.web.meshes import geom_color, geom_mesh
+from leo.web.meshes import geom_color, geom_mesh, wall_mesh
 
 FPS = 30.0
 """Pose updates sent to the browser per second of wall time (at most)."""
@@ -34,9 +37,14 @@ MOVED = 1e-5
 KEY_LIGHT = (0.6, -0.6, 2.2)
 """Where the scene's key light is (as in the MJCF), shining towards the origin."""
 
-# Where the view starts: near the front camera, looking at the middle of the table.
-CAMERA_POSITION = (0.95, -0.7, 1.25)
-CAMERA_LOOK_AT = (0.12, 0.0, 0.78)
+# Where the view starts: beside the table on Leo's right, Leo on the left of the page and the
+# teacher right of the middle, both clear of the panel on the page's right.
+CAMERA_POSITION = (0.75, -1.3, 1.45)
+CAMERA_LOOK_AT = (0.72, 0.15, 0.9)
+MARK_COLOR = (255, 200, 0)
+"""The ring around the button the teacher points at."""
+MARK_RADII = (0.024, 0.032)
+"""Inner and outer radius of the ring (m), just outside a button's cap."""
 
 
 class SceneView:
@@ -56,6 +64,9 @@ class SceneView:
         self._geoms: dict[int, viser.MeshHandle] = {}
         self._lock = threading.Lock()
         self._last = 0.0
+        self._mark: viser.MeshHandle | None = None
+        self.marked: int | None = None
+        """The slot the ring is around (None: no ring)."""
         client.scene.set_up_direction("+z")
         client.scene.configure_environment_map(hdri=None)
         client.scene.configure_default_lights(enabled=False)
@@ -74,7 +85,10 @@ class SceneView:
             self._pick_model = pick_model(world)
             self._pick_data = mujoco.MjData(self._pick_model)
             model, data = world.model, world.data
-            geoms = [g for g in range(model.ngeom) if self._pick_model.geom_group[g] < 3
+            if self._mark is not None:
+                self._mark.remove()
+            self.marked, self._mark = None, None
+            geoms = [g for g in range(model.ngeom) if model.geom_group[g] < 3
                      and geom_color(model, g)[3] > 0]
             with self.client.atomic():
                 for geom in geoms:
@@ -92,12 +106,32 @@ class SceneView:
         if body not in self._bodies:
             self._bodies[body] = self.client.scene.add_frame(
                 name, show_axes=False, position=data.xpos[body], wxyz=data.xquat[body])
-        mesh, rgba = geom_mesh(model, geom), geom_color(model, geom)
+        wall = _is_wall(model, geom)
+        mesh = wall_mesh(model, geom) if wall else geom_mesh(model, geom)
+        rgba = geom_color(model, geom)
         self._geoms[geom] = self.client.scene.add_mesh_simple(
             f"{name}/{model.geom(geom).name or geom}", mesh.vertices, mesh.faces,
             color=tuple(int(c) for c in rgba[:3]),
-            opacity=None if rgba[3] == 255 else rgba[3] / 255,
+            opacity=None if rgba[3] == 255 else rgba[3] / 255, side="front",
             cast_shadow=False, receive_shadow=False)
+
+    def mark(self, slot: int | None) -> None:
+        """Put the ring around a button's cap (None: take it away)."""
+        with self._lock:
+            if self._mark is not None:
+                self._mark.remove()
+                self._mark, self.marked = None, None
+            if slot is None or self.world is None:
+                return
+            data = self.world.data
+            top = data.site(f"button{slot}_cap_top").xpos
+            ring = trimesh.creation.annulus(*MARK_RADII, height=0.004, sections=32)
+            self._mark = self.client.scene.add_mesh_simple(
+                "/pointed", ring.vertices, ring.faces, color=MARK_COLOR, side="double",
+                position=tuple(np.add(top, (0.0, 0.0, 0.003))), cast_shadow=False,
+                receive_shadow=False)
+            self.marked = slot
+        self.client.flush()
 
     def on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """After a physics step: send what moved if a frame is due."""
@@ -146,6 +180,12 @@ class SceneView:
         self._bodies, self._geoms = {}, {}
 
 
+def _is_wall(model: mujoco.MjModel, geom: int) -> bool:
+    """A plane other than the floor: a wall or the ceiling."""
+    return bool(model.geom_type[geom] == mujoco.mjtGeom.mjGEOM_PLANE
+                and model.geom(geom).name != FLOOR)
+
+
 def _moves(model: mujoco.MjModel, body: int) -> bool:
     """Whether a body can move: on a joint, or a mocap body (the teacher's head and arm)."""
     return bool(model.body_weldid[body] != 0 or model.body_mocapid[body] >= 0)
@@ -163,12 +203,12 @@ def pick_button(model: mujoco.MjModel, data: mujoco.MjData, origin, direction) -
 
 
 def pick_model(world: World) -> mujoco.MjModel:
-    """A copy of the world's model as the view shows it, for picks: the walls and the ceiling
-    (left out, so that the camera can orbit outside the room) in a hidden group."""
+    """A copy of the world's model for picks: the walls and the ceiling (one-sided in the view,
+    so a camera outside the room sees through them) in a hidden group, so a click never stops
+    on them."""
     model = copy.copy(world.model)
     for geom in range(model.ngeom):
-        plane = model.geom_type[geom] == mujoco.mjtGeom.mjGEOM_PLANE
-        if plane and model.geom(geom).name != FLOOR:
+        if _is_wall(model, geom):
             model.geom_group[geom] = HIDDEN_GROUP
     return model
 

@@ -34,7 +34,8 @@ from leo.arguments import buttons_list
 from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES
 from leo.interaction.live import MAX_TEXT, LiveSession
-from leo.vocabulary.transcript import printable
+from leo.vocabulary.dialog import Answer, phrase
+from leo.vocabulary.transcript import Event, Kind, Who, printable
 from leo.web.panel import DEFAULT_BUTTONS, Handlers, Panel
 from leo.web.scene import SceneView
 
@@ -99,7 +100,7 @@ class Tab:
         if tasks is not None and tasks.exists():
             learner = TaskLearner.load(tasks, primitives=set(PRIMITIVES.values()))
         self.session = LiveSession(learner=learner, name="leo serve", on_step=self._on_step,
-                                   pace=PACE, perception=perception)
+                                   pace=PACE, perception=perception, log=self._on_event)
         self.new_trial(DEFAULT_BUTTONS)
 
     # -- the page's input ---------------------------------------------------------------------
@@ -118,6 +119,7 @@ class Tab:
             self._refuse(f"@{point}: there is no button {point} here ({shown})")
             return
         self._point = None
+        self.view.mark(point)  # the ring stays on the pointed button until the next utterance
         self.panel.pointing("Click a button in the scene to point.")
         self._submit(f"say {text!r}", lambda: self.session.say(text, point))
 
@@ -138,6 +140,7 @@ class Tab:
             self._refuse("the click hit no button; click on a button's cap to point at it")
             return
         self._point = slot
+        self.view.mark(slot)
         color = self.session.world.buttons[slot].color
         self.panel.error(None)
         self.panel.pointing(f"Pointing at button {slot} ({color}): say e.g. “Press this”.")
@@ -193,6 +196,17 @@ class Tab:
                 traceback.print_exc()
                 print(f"leo serve: session {self.number}: tasks not saved")
 
+    def _on_event(self, event: Event) -> None:
+        """A transcript event as it happens (on the worker, the sim paced to the wall clock):
+        onto the page at once, and into the status line."""
+        if self._closed.is_set():
+            return
+        self.panel.transcript(self.session.events)
+        if event.who is Who.LEO and event.kind in (Kind.ACTION, Kind.CUE, Kind.SPEECH):
+            shown = f"[{event.text}]" if event.kind is Kind.CUE else event.text
+            self._status(busy=True, doing=shown)
+        self.client.flush()
+
     def _on_step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         if self._closed.is_set():
             raise TabClosed
@@ -228,11 +242,45 @@ class Tab:
         finally:
             with self._queue_lock:
                 self._queued -= 1
-        self.panel.show(self.session.events, self.session.beliefs())
+        agent = self.session.agent
+        self.panel.show(self.session.events, self.session.beliefs(), agent.question_text,
+                        self._answers(), agent.suggestions, self.hint())
         self._status(busy=False)
 
-    def _status(self, busy: bool) -> None:
-        state = "Leo is acting…" if busy and self._queued else "your turn"
+    def hint(self) -> str:
+        """What to say next, from the session's state."""
+        agent, learner = self.session.agent, self.session.learner
+        if agent.question is not None:
+            return "Leo waits for your answer: click one above, or type it."
+        if agent.suggestions:
+            return "Leo did not catch that: click what you meant above, or say it another way."
+        if learner.teaching is not None:
+            task = learner.teaching
+            return (f"Teaching {task}: show it (“Press the red button”, or click a button and "
+                    f"say “Press this”), then say “{task} is done”.")
+        if agent.feedback_pending:
+            return "Did Leo do it right? Say “Good!”, or “Not quite” and show the rest."
+        if learner.tasks:
+            task = next(reversed(learner.tasks))
+            return (f"Say “Do {task}” to see what Leo learned (try a new trial's buttons), or "
+                    "“Let's learn …” for another task.")
+        return "Say “Let's learn buttons-on” to start a lesson."
+
+    def _answers(self) -> list[str]:
+        """The answers to the question Leo waits on: yes, no, and "only the …" for each value
+        of the feature it is about (the colour, unless it asked about another) on this table."""
+        question = self.session.agent.question
+        if question is None:
+            return []
+        feature = question.feature if question.feature in ("color", "location") else "color"
+        values = dict.fromkeys(b[feature] for b in self.session.world_beliefs() if feature in b)
+        return [phrase(Answer(agree=True)), phrase(Answer(agree=False))] + [
+            phrase(Answer(agree=False, only=(feature, value))) for value in values]
+
+    def _status(self, busy: bool, doing: str | None = None) -> None:
+        state = "your turn"
+        if busy and self._queued:
+            state = f"Leo is acting: {doing}" if doing else "Leo is acting…"
         self.panel.status(f"Session {self.number} · trial {self.session.trial_index} · "
                           f"sim {self.session.time:.1f} s · {state}")
 

@@ -238,3 +238,22 @@ def test_a_negation_is_acknowledged_and_never_pressed() -> None:
     assert said(turn, "speech") == ["All right, I won't press the red button."]
     assert said(turn, "action") == [] and states(turn) == ["OFF", "OFF"]
     assert live.world.presses == []
+
+
+def test_a_paced_session_publishes_each_event_when_its_sim_time_comes() -> None:
+    """Pace 1: every event reaches the log within 0.2 s of its sim time on the (stall-adjusted)
+    wall clock, one by one as Leo acts, not at the end of the turn."""
+    published: list[tuple[float, float, float]] = []  # (wall, sim, lag)
+
+    def log(event) -> None:
+        published.append((time.perf_counter(), event.time, live.lag()))
+
+    live = LiveSession(pace=1.0, log=log)
+    live.new_trial(buttons("red:OFF,green:OFF"))
+    start, first = time.perf_counter(), len(published)
+    live.say("Press the red button")
+    during = published[first:]
+    assert len(during) >= 5 and max(lag for _, _, lag in during) <= 0.2, during
+    walls = [wall for wall, _, _ in during]
+    assert walls[-1] - walls[0] >= 3.0  # spread over the press, not bunched at its end
+    assert time.perf_counter() - walls[-1] < 1.0 and walls[0] - start < 1.0

@@ -105,3 +105,82 @@ def on_screen(tab, geom: str) -> tuple[float, float]:
     local = vtf.SO3(np.asarray(camera.wxyz)).as_matrix().T @ (point - camera.position)
     focal = (HEIGHT / 2) / np.tan(camera.fov / 2)
     return WIDTH / 2 + focal * local[0] / local[2], HEIGHT / 2 + focal * local[1] / local[2]
+
+
+def test_leos_question_is_in_view_and_the_transcript_grows_as_leo_acts(chromium, server,
+                                                                       tmp_path):
+    """After one lesson, "Do buttons-on" on three OFF buttons: Leo's question is drawn large
+    inside the viewport (no scrolling) without "too", with answer buttons; after "Yes" the
+    three presses reach the page one by one (three or more transcript updates before the
+    trial's attempt ends), and the newest line is in view."""
+    from playwright.sync_api import expect, sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch_persistent_context(
+            tmp_path / "profile", executable_path=str(chromium), args=ARGS, headless=True,
+            viewport={"width": WIDTH, "height": HEIGHT})
+        try:
+            page = browser.new_page()
+            page.goto(f"http://127.0.0.1:{server.port}/")
+            transcript = page.locator(".leo-transcript")
+            expect(transcript).to_contain_text("trial 1: red:OFF, green:ON", timeout=TURN)
+            (tab,) = server.tabs.values()
+            for text, after in (("Let's learn buttons-on", "[subtle nod]"),
+                                ("Press the red button", "button 0 is ON"),
+                                ("buttons-on is done", "buttons-on is done")):
+                say(page, tab, text)
+                expect(transcript).to_contain_text(after, timeout=TURN)
+            tab.wait()
+            type_buttons(page, tab, "red:OFF,green:OFF,blue:OFF")
+            page.get_by_role("button", name="New trial", exact=True).click()
+            expect(transcript).to_contain_text("trial 2: red:OFF, green:OFF, blue:OFF",
+                                               timeout=TURN)
+            tab.wait()
+            say(page, tab, "Do buttons-on")
+            question = page.locator(".leo-question")
+            expect(question).to_contain_text("Should I press the green button?", timeout=TURN)
+            tab.wait()
+            for notice in page.locator(".mantine-Notification-closeButton").all():
+                notice.click()
+            box = question.bounding_box()
+            assert box is not None and box["y"] >= 0 and box["y"] + box["height"] <= HEIGHT
+            assert box["x"] >= 0 and box["x"] + box["width"] <= WIDTH
+            assert page.evaluate("window.scrollY") == 0
+            assert "too" not in question.inner_text()
+            page.screenshot(path=tmp_path / "question.png")
+            answers = page.locator("div.mantine-Flex-root",
+                                   has=page.locator("label:text-is('Answer')"))
+            for answer in ("Yes", "No", "No, only the red ones", "No, only the blue ones"):
+                expect(answers.get_by_role("button", name=answer, exact=True)).to_be_visible()
+
+            answers.get_by_role("button", name="Yes", exact=True).click()
+            seen, deadline = [transcript.inner_text()], time.monotonic() + TURN / 1000
+            while "perks ears, leans forward" not in seen[-1]:
+                assert time.monotonic() < deadline, "Leo never finished the attempt"
+                text = transcript.inner_text()
+                if text != seen[-1]:
+                    seen.append(text)
+                time.sleep(0.05)
+            presses = [s for s in seen if "press button" in s.rsplit("Yes", 1)[-1]]
+            assert len(seen) - 1 >= 3 and len(presses) >= 3, seen[-1]
+            last = transcript.inner_text().splitlines()[-1]
+            line = page.get_by_text(last.strip(), exact=False).last
+            expect(line).to_be_in_viewport()  # the newest line is scrolled into view
+            tab.wait()
+            assert tab.session.buttons() == [{"color": c, "state": "ON"}
+                                             for c in ("red", "green", "blue")]
+        finally:
+            browser.close()
+    if os.environ.get("LEO_SCREENSHOT") == "docs":
+        shutil.copy(tmp_path / "question.png", SCREENSHOT.with_name("serve-question.png"))
+
+
+def type_buttons(page, tab, text: str) -> None:
+    """Fill the trial's Buttons box and wait until the server has the value."""
+    field = page.locator("div.mantine-Flex-root",
+                         has=page.locator("label:text-is('Buttons')")).locator("input")
+    field.fill(text)
+    deadline = time.monotonic() + 30
+    while tab.panel.buttons.value != text:
+        assert time.monotonic() < deadline, f"the server never saw {text!r} typed"
+        time.sleep(0.05)

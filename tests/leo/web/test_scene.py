@@ -6,7 +6,7 @@ import pytest
 
 from leo.scenarios.format import ButtonSpec
 from leo.sim.world import World
-from leo.web.meshes import geom_color, geom_mesh
+from leo.web.meshes import geom_color, geom_mesh, wall_mesh
 from leo.web.scene import HIDDEN_GROUP, pick_button, pick_model
 
 
@@ -32,10 +32,33 @@ def test_the_scene_is_low_poly_and_keeps_each_geoms_shape_and_colour(world):
 
 
 
-def test_walls_and_ceiling_are_left_out_of_the_view(world):
+WALLS = {"back_wall", "side_wall_l", "side_wall_r", "front_wall", "ceiling"}
+
+
+def test_walls_and_ceiling_face_into_the_room_and_never_take_a_click(world):
+    """Each is one quad whose front (the side three.js draws) faces the room's middle, so a
+    camera outside sees through it; picks skip them."""
+    model = world.model
+    middle = np.array([0.5, 0.0, 1.0])
+    for name in WALLS:
+        geom = model.geom(name).id
+        mesh = wall_mesh(model, geom)
+        assert len(mesh.faces) == 2
+        centre = mesh.vertices.mean(axis=0)
+        assert all(np.dot(normal, middle - centre) > 0 for normal in mesh.face_normals), name
+        assert geom_color(model, geom)[3] == 255
     shown = pick_model(world)
     hidden = {shown.geom(g).name for g in range(shown.ngeom) if shown.geom_group[g] == HIDDEN_GROUP}
-    assert {"back_wall", "side_wall_l", "side_wall_r", "front_wall", "ceiling"} == hidden
+    assert hidden == WALLS
+
+
+def test_leos_fur_is_brown_as_in_mujoco(world):
+    """A textured material is drawn in its texture's mean colour: brown fur, cream muzzle."""
+    model = world.model
+    red, green, blue, _ = (int(c) for c in geom_color(model, model.geom("ear_l").id))
+    assert 100 < red < 200 and red > green > blue  # not white (255, 255, 255)
+    cream = geom_color(model, model.geom("snout").id)
+    assert cream[0] > 200 and cream[2] < cream[0] - 40
 
 
 def test_a_ray_picks_the_button_it_hits_first(world):
