@@ -68,10 +68,43 @@ def test_a_click_on_a_cap_points_at_it_and_the_words_go_with_it(server, connect)
     cap = world.data.geom_xpos[world.model.geom("button1_cap").id]
     click(peer, np.add(cap, (0.0, 0.0, 0.3)).tolist(), (0.0, 0.0, -1.0))
     peer.hears("Pointing at button 1 (green)")
-    assert tab._point == 1
+    assert tab._point == 1 and tab.view.marked == 1  # a ring in 3D around the green cap
     peer.type_and_click("Look at this")
     peer.hears("look button 1 (green)", timeout=40)
-    assert tab._point is None
+    assert tab._point is None and tab.view.marked == 1  # through the words that point
+    tab.wait()
+    peer.type_and_click("Let's learn buttons-on")
+    peer.hears("teacher  Let's learn buttons-on", timeout=40)
+    assert tab.view.marked is None  # gone with the next utterance
+
+
+def test_hints_follow_the_session_and_words_leo_missed_offer_what_it_understands(server,
+                                                                                 connect):
+    peer = ready(connect())
+    tab = only_tab(server)
+    peer.hears("Say “Let's learn buttons-on” to start a lesson.")
+    peer.say("Let's learn buttons-on")
+    tab.wait()
+    peer.hears("Teaching buttons-on: show it")
+    assert "No task yet" not in repr(peer.messages[-20:])
+    peer.type_and_click("Prss the rd buton")
+    peer.hears("Did you mean &#x27;Press the red button&#x27;", timeout=40)
+    tab.wait()
+    assert tab.session.agent.suggestions[0] == "Press the red button"
+    peer.gui("GuiButtonGroupMessage", "Did you mean")  # the suggestions, as buttons
+    peer.hears("Leo did not catch that")
+
+
+def test_events_reach_the_page_while_leo_acts(server, connect):
+    """A press: its events are sent one by one as they happen, before the turn ends."""
+    peer = ready(connect())
+    tab = only_tab(server)
+    tab.wait()
+    peer.type_and_click("Press the red button")
+    peer.hears("press button 0 (red)", timeout=40)
+    assert tab._queued == 1  # the turn is still running: Leo has only started to press
+    assert not peer.said("button 0 is ON")
+    peer.hears("button 0 is ON", timeout=40)
 
 
 MALFORMED = {"a text frame": "{bad json", "not msgpack": b"\x93\xc1garbage",
