@@ -33,10 +33,11 @@ from control.errors import ControlError
 from learning import Action, TaskLearner
 from learning.errors import LearningError
 from learning.question import CONTRADICTION_QUERY, Question, Reply
-from leo.interaction import expression, repair
+from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
 from leo.interaction.looking import Looking, eyes
+from leo.interaction.repair import nearest_phrases, repair_line
 from leo.interaction.teacher import TeacherBody
 from leo.perception.vision import Vision
 from leo.sim.body import Body
@@ -73,13 +74,13 @@ QUESTION_WAIT = 2.0
 
 @dataclass(frozen=True)
 class _Pending:
-    """A question Leo waits on: about which task, and whether Leo acts once it is answered."""
+    """A question Leo waits on: about which task, whether Leo acts once it is answered, and
+    the words it asked ("too" only after Leo pressed something this trial)."""
 
     task: str
     question: Question
     then_execute: bool
     text: str
-    """The words asked ("too" only after Leo acted in this trial)."""
 
 
 class Agent:
@@ -115,8 +116,7 @@ class Agent:
         self._asked: list[Question] = []
         self.looking: Looking | None = None  # what Leo does with its eyes (with state: nothing)
         self.suggestions: list[str] = []
-        """After words a person said that Leo could not parse: the nearest phrases it
-        understands (see :mod:`leo.interaction.repair`)."""
+        """After words a person said that Leo missed: the nearest phrases it understands."""
         self._pending: _Pending | None = None
         self._heard = ""
 
@@ -145,7 +145,7 @@ class Agent:
 
     @property
     def question_text(self) -> str | None:
-        """The words of the question Leo is waiting on, as it asked them."""
+        """The words of the question Leo is waiting on, as asked."""
         return self._pending.text if self._pending is not None else None
 
     def silence(self) -> None:
@@ -165,10 +165,9 @@ class Agent:
     # -- the teacher's turn -------------------------------------------------------------
 
     def hear(self, utterance: Utterance, repair: bool = False) -> None:
-        """The teacher says one thing (pointing, maybe); Leo answers it. Words Leo cannot
-        parse get the hand-to-ear cue and are repeated (a scripted teacher's policy) or, with
-        ``repair`` (a person is the teacher), get it once and the turn goes back at once with
-        the nearest phrases Leo understands (``suggestions``)."""
+        """The teacher says one thing (pointing, maybe); Leo answers it. Words it cannot parse
+        get the hand-to-ear cue and are repeated, or with ``repair`` (a person teaches) get it
+        once and the turn back with the nearest phrases it understands (``suggestions``)."""
         heard = utterance.heard
         self.suggestions = []
         for _ in range(1 if repair else MAX_REPEATS):
@@ -192,21 +191,16 @@ class Agent:
             break
         else:
             self.not_understood.append(utterance.text)
-            if repair:
-                self._ask_to_rephrase(utterance.text)
+            if repair:  # the nearest phrases Leo understands in this session
+                self.suggestions = nearest_phrases(utterance.text, self.beliefs(), self.learner,
+                                                   asking=self._pending is not None)
+                self.say(repair_line(utterance.text, self.suggestions))
             else:
                 self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
                 self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
                          "tries; let's go on.")
         self._teacher.rest()
         self._looking.arm_rests()
-
-    def _ask_to_rephrase(self, text: str) -> None:
-        """Hand the turn back with the nearest phrases Leo understands in this session."""
-        tasks = [*self.learner.tasks, *([self.learner.teaching] if self.learner.teaching else [])]
-        phrases = repair.candidates(self.beliefs(), tasks, asking=self._pending is not None)
-        self.suggestions = repair.nearest(text, phrases)
-        self.say(repair.repair_line(text, self.suggestions))
 
     def say(self, text: str) -> None:
         """Leo speaks (a short report, e.g. that it gave up on a button)."""
@@ -217,8 +211,7 @@ class Agent:
         self._log(Event(self._body.time, Who.LEO, Kind.NOTE, text, hypothesis=hypothesis))
 
     def detail(self, text: str) -> None:
-        """An internal note on how Leo moved (another way to a cue, a motion it could not
-        make): the transcript keeps it, a person's front end shows it only when asked."""
+        """How Leo moved (a front end shows it only when asked)."""
         self._log(Event(self._body.time, Who.LEO, Kind.DETAIL, text))
 
     def cue(self, name: str, *gestures: g.Gesture) -> None:
@@ -253,8 +246,7 @@ class Agent:
     # -- answering ----------------------------------------------------------------------
 
     def _respond(self, act: DialogAct) -> None:
-        """Answer an act; a negation ("don't press the red button") is never an action: it
-        answers a question Leo waits on with "no", else Leo nods that it will not."""
+        """Answer an act; a negation is never an action: "no" to a question, else a nod."""
         if not isinstance(act, Refrain):
             self._answer(act)
         elif self._pending is not None:
@@ -492,21 +484,12 @@ class Agent:
         return expression.upright(self._model, self._qpos)
 
     def _hand_to_ear(self) -> None:
-        """The hand-to-ear cue, performed the first way Leo can plan and move through safely
-        (:func:`~leo.interaction.expression.hand_to_ear_ways`); the way taken, if not the
-        first, is noted."""
+        """The hand-to-ear cue (:func:`~leo.interaction.expression.hand_to_ear`); the way
+        taken, if not the first, is an internal detail."""
         self._log(Event(self._body.time, Who.LEO, Kind.CUE, "hand to ear"))
-        for number, (how, gestures) in enumerate(
-            expression.hand_to_ear_ways(self._model, self._qpos)
-        ):
-            try:
-                self._body.perform(gestures())
-            except ControlError:
-                continue
-            if number:
-                self.detail(f"hand to ear {how}")
-            return
-        self.detail("could not perform 'hand to ear' in any way")
+        how = expression.hand_to_ear(self._body, self._model, self._qpos)
+        if how:
+            self.detail(f"hand to ear {how}")
 
     def _relax(self) -> None:
         self._body.perform([self._upright()])
@@ -540,7 +523,6 @@ class Agent:
     @property
     def _qpos(self) -> np.ndarray:
         return self._body.world.data.qpos
-
 
 
 def describe_goal(hypothesis: dict) -> str:

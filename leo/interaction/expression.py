@@ -12,7 +12,9 @@ import mujoco
 import numpy as np
 
 from control import gestures as g
+from control.errors import ControlError
 from description.joints import JOINT_GROUPS
+from leo.sim.body import Body
 
 HAND_TO_EAR_LEAN = 0.12
 """Forward lean of the torso while the hand is at the ear (rad)."""
@@ -31,6 +33,18 @@ def upright(model: mujoco.MjModel, qpos: np.ndarray) -> g.Gesture:
     """Ears, torso and shoulders back to the home keyframe, after a lean."""
     pose = g.home(model, (*EARS, *g.LEAN_JOINTS))
     return g.joint_gesture("upright", model, qpos, [pose])
+
+
+def hand_to_ear(body: Body, model: mujoco.MjModel, qpos: np.ndarray) -> str | None:
+    """Perform the hand-to-ear cue the first way Leo can plan and move through safely
+    (:func:`hand_to_ear_ways`); returns how, if not the first way (None for the first)."""
+    for number, (how, gestures) in enumerate(hand_to_ear_ways(model, qpos)):
+        try:
+            body.perform(gestures())
+        except ControlError:
+            continue
+        return how if number else None
+    return "could not be performed in any way"
 
 
 def hand_to_ear_ways(model: mujoco.MjModel, qpos: np.ndarray) -> list[Way]:

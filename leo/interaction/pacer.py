@@ -1,7 +1,9 @@
-"""Pacing a session to wall time: sim time kept at ``pace`` times wall time (``leo chat``, the
-web page), a person's thinking time between turns not made up for."""
+"""Pacing a session to the wall clock: the sim steps no faster than ``pace`` times real time.
 
-from __future__ import annotations
+A person watching Leo (``leo chat``, ``leo serve``) sees each motion take the time it takes in a
+room, and each transcript event when its sim time comes. Time the sim stands still (Leo plans a
+motion, the machine is busy) is not made up for by racing afterwards: the clock restarts.
+"""
 
 import time
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable, Mapping
 
+from learning import TaskLearner
 from leo.vocabulary.dialog import (
     Answer,
     BeginTask,
@@ -59,6 +60,14 @@ def candidates(beliefs: Mapping[str, Mapping[str, str]], tasks: Iterable[str],
         colors = sorted({b["color"] for b in beliefs.values() if b.get("color")})
         acts += [Answer(agree=False, only=("color", color)) for color in colors]
     return list(dict.fromkeys(phrase(act) for act in acts))
+
+
+def nearest_phrases(text: str, beliefs: Mapping[str, Mapping[str, str]], learner: TaskLearner,
+                    asking: bool = False) -> list[str]:
+    """The nearest phrases to ``text`` among :func:`candidates` of this table and the tasks
+    the learner knows or is being taught."""
+    tasks = [*learner.tasks, *([learner.teaching] if learner.teaching else [])]
+    return nearest(text, candidates(beliefs, tasks, asking))
 
 
 def nearest(text: str, phrases: Iterable[str]) -> list[str]:

@@ -25,7 +25,7 @@ TENTATIVE = 0.5
 
 STYLE = """<style>
 .leo-box{font:13px/1.35 system-ui,sans-serif}
-.leo-scroll{display:flex;flex-direction:column-reverse;max-height:260px;overflow-y:auto;
+.leo-scroll{display:flex;flex-direction:column-reverse;max-height:150px;overflow-y:auto;
   background:#f6f6f8;border-radius:4px}
 .leo-transcript{font:12px/1.3 ui-monospace,monospace;white-space:pre-wrap;overflow-wrap:anywhere;
   margin:0;padding:4px}
