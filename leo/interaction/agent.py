@@ -274,9 +274,10 @@ class Agent:
             self.learner.begin(act.task, self.beliefs())
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
         elif isinstance(act, EndTask):
+            task = act.task or self.learner.teaching  # a bare "Done": the lesson being taught
             self.learner.end(self.beliefs(), act.task)
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
-            self._ask_about_contradiction(act.task)
+            self._ask_about_contradiction(task)
         elif isinstance(act, DoTask):
             self._do_task(act.task)
         elif isinstance(act, CanYou):
@@ -484,8 +485,7 @@ class Agent:
         return expression.upright(self._model, self._qpos)
 
     def _hand_to_ear(self) -> None:
-        """The hand-to-ear cue (:func:`~leo.interaction.expression.hand_to_ear`); the way
-        taken, if not the first, is an internal detail."""
+        """The hand-to-ear cue; the way taken, if not the first, is an internal detail."""
         self._log(Event(self._body.time, Who.LEO, Kind.CUE, "hand to ear"))
         how = expression.hand_to_ear(self._body, self._model, self._qpos)
         if how:

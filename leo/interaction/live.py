@@ -443,7 +443,7 @@ class LiveSession:
             return
         if isinstance(act, CanYou):
             act = act.act
-        if isinstance(act, BeginTask | EndTask | DoTask):
+        if isinstance(act, BeginTask | EndTask | DoTask) and act.task is not None:
             self._focus = act.task
             if trial.task is None:
                 trial.task = act.task

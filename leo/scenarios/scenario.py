@@ -51,7 +51,7 @@ class Trial:
             act = utterance.act
             if isinstance(act, CanYou):
                 act = act.act
-            if isinstance(act, BeginTask | EndTask | DoTask):
+            if isinstance(act, BeginTask | EndTask | DoTask) and act.task is not None:
                 return act.task
         return None
 

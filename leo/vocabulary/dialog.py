@@ -108,9 +108,10 @@ class BeginTask:
 
 @dataclass(frozen=True)
 class EndTask:
-    """ "X is done" / "Task X is done": the demonstration of X is complete."""
+    """ "X is done" / "Task X is done": the demonstration of X is complete; a bare "Done"
+    (``task`` None) ends the lesson being taught, whatever its name."""
 
-    task: str
+    task: str | None = None
 
 
 @dataclass(frozen=True)
@@ -221,7 +222,7 @@ def phrase(act: DialogAct) -> str:
         case BeginTask(task):
             return f"Let's learn {task}"
         case EndTask(task):
-            return f"{task} is done"
+            return "Done" if task is None else f"{task} is done"
         case DoTask(task):
             return f"Do {task}"
         case CanYou(inner):
@@ -290,6 +291,8 @@ def _act(words: list[str]) -> DialogAct:
     if refrained is not None:
         return Refrain(_refrained(refrained))
     words = canonical(words, _BUTTON_WORDS)
+    if words == ["done"]:
+        return EndTask()
     head, rest = words[0], words[1:]
     if words[:2] == ["lets", "learn"] or words[:3] == ["let", "us", "learn"]:
         return BeginTask(_task(words[3:] if head == "let" else words[2:]))

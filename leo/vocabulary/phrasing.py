@@ -11,6 +11,7 @@ apostrophes dropped ("let's" = "lets"), fillers already removed.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 
 Words = tuple[str, ...]
@@ -30,8 +31,12 @@ PRAISE_FILLERS = frozenset({
     "yes", "yeah", "yep", "oh", "wow", "very", "really", "so", "that", "thats", "was", "is",
     "a", "job", "work", "one", "thanks", "thank", "you", "it", "just", "boy", "girl", "going",
     "stuff", "all", "right", "done", "well", "now", "indeed", "totally", "absolutely",
+    "exactly", "correct",
 })
 """Words praise may carry besides its praise words ("yes, very good work")."""
+PRAISE_PAIRS = (("well", "done"), ("thats", "right"), ("thats", "it"), ("exactly", "right"),
+                ("thats", "correct"))
+"""Word pairs that are praise among praise fillers ("well done, that's right")."""
 PRAISE: frozenset[Words] = _phrases(
     "well done", "thats right", "that is right", "thats it", "that is it", "thats correct",
     "that is correct", "thank you", "thanks", "you got it", "you did it", "exactly right",
@@ -63,14 +68,15 @@ LEAD_IN = frozenset({
 })
 """Words that may come before the verb of a task phrase ("I'd like to teach you X", "it's
 time to learn X", "now it's your turn to do X")."""
-BEGIN_VERBS = _phrases("learn", "teach you", "show you", "start")
+BEGIN_VERBS = _phrases("learn", "teach you", "show you", "start", "new task", "next task",
+                       "a new task")
 """A task lesson's verbs after a lead-in: canonical "lets learn"."""
 TASK_INTRO = (
     "a new task called", "a new task named", "the task called", "the task named",
     "a task called", "a task named", "a new task", "new task", "something called",
     "something new called", "something named", "a new one called", "one called",
     "a thing called", "something new", "the new task", "how to do", "how to", "the task",
-    "task", "about",
+    "task", "about", "with", "with the task", "on",
 )
 """Words between a lesson's verb and the task name, dropped ("a new task called X")."""
 
@@ -86,6 +92,11 @@ END_PREFIX = (
 END_SUFFIX = ("is done", "is finished", "is complete", "is completed", "is over", "is all done",
               "is done now", "is finished now", "done", "finished", "complete", "is learned")
 """Suffixes after a task name that end it."""
+END_BARE = _phrases("done", "all done", "finished", "were done", "we are done", "im done",
+                    "i am done", "that is all", "thats all", "were finished", "we are finished",
+                    "im finished", "done now", "ok done", "and done", "the end", "lesson over",
+                    "thats the end", "end of lesson", "that was it")
+"""Said as a whole, these end the lesson being taught: canonical "done"."""
 END_LEAD_IN = frozenset({"ok", "okay", "and", "so", "now", "all", "right", "alright", "good",
                          "great", "thats", "that", "it", "is", "then", "well", "there"})
 """Words that may come before "X is done" ("that's it, buttons-on is done")."""
@@ -93,7 +104,8 @@ NOT_TASKS = frozenset({"it", "that", "this", "we", "i", "you", "me", "all", "rig
 """Words that are never the task of "X is done" here ("that's done" is not a task ending)."""
 
 DO_VERBS = _phrases("do", "show me", "show me how to", "show me how to do", "show me how you do",
-                    "try", "perform", "run", "see you do", "you do", "do it")
+                    "try", "perform", "run", "see you do", "you do", "do it", "your turn",
+                    "your turn to do", "see")
 """A task request's verbs after a lead-in: canonical "do"."""
 DO_SUFFIX = ("again", "once more", "now", "for me", "on your own", "yourself", "by yourself",
              "one more time", "again for me")
@@ -106,22 +118,27 @@ PRESS = ("press", "push", "hit", "tap", "click", "press down", "push down", "tur
 PRESS_PARTICLES = ("on", "off", "up")
 """Particles of a split verb at the end ("turn the red one on"): "turn X on" = "turn on X"."""
 SPLIT_VERBS = ("turn", "switch", "light")
-LOOK = ("look at", "look to", "look over at", "look toward", "look towards", "see", "check",
+LOOK = ("look at", "look to", "look over at", "look toward", "look towards", "check",
         "watch", "check out", "have a look at", "take a look at", "find")
 """Verbs that look at a button: canonical "look at"."""
 POINT = ("point at", "point to", "point toward", "point towards", "show me", "where is",
          "wheres", "which one is", "which is", "show")
 """Verbs that point at a button: canonical "point at"."""
 COMMAND_SUFFIX = ("again", "too", "as well", "for me", "now", "also", "once more", "next",
-                  "first", "then")
+                  "first", "then", "down", "in")
 """Words after a command's object that do not change it ("press the red button too")."""
+COMMAND_LEAD_IN = frozenset({"go", "ahead", "and", "i", "want", "you", "to", "id", "would",
+                             "like", "just", "now", "then", "next", "try", "lets", "should",
+                             "need", "first"})
+"""Words that may come before a command's verb ("go ahead and press", "I want you to hit")."""
 REFERENT_START = frozenset({"this", "that", "the", "a", "button", "one", "it"})
 """A first word that makes "show me ..." name a button rather than a task."""
 
 LABEL_PREFIX = (
     "call this button", "call this one", "call this", "call that button", "call that one",
     "call that", "call it", "lets call this one", "lets call this", "lets call that one",
-    "lets call that", "lets call it", "name this button", "name this one", "name this",
+    "lets call that", "lets call it", "lets name this one", "lets name this",
+    "lets name it", "name this button", "name this one", "name this",
     "name that one", "name that", "name it", "this one is called", "this one is named",
     "this is called", "this is named", "this button is called", "this ones called",
     "this ones name is", "this ones", "thats called", "that one is called", "that is called",
@@ -150,6 +167,8 @@ def canonical(words: Sequence[str], button_words: frozenset[str]) -> list[str]:
         return ["good"]
     if _is_not_quite(words):
         return ["not", "quite"]
+    if words in END_BARE:
+        return ["done"]
     rewrites = (_end, _begin, _label, lambda w: _command(w, button_words), _do)
     for rewrite in rewrites:
         found = rewrite(words)
@@ -174,7 +193,8 @@ def negated(words: Sequence[str]) -> list[str] | None:
 def _is_praise(words: Words) -> bool:
     if words in PRAISE:
         return True
-    return (bool(PRAISE_WORDS & set(words))
+    pairs = set(itertools.pairwise(words))
+    return ((bool(PRAISE_WORDS & set(words)) or any(p in pairs for p in PRAISE_PAIRS))
             and all(w in PRAISE_WORDS or w in PRAISE_FILLERS for w in words))
 
 
@@ -229,7 +249,12 @@ def _label(words: Words) -> Words | None:
 
 
 def _command(words: Words, button_words: frozenset[str]) -> Words | None:
-    """Press, look and point phrasings; "show me" only before a button ("show me the red one")."""
+    """Press, look and point phrasings, after lead-in words ("go ahead and press ...", "I want
+    you to press ..."); "show me" only before a button ("show me the red one")."""
+    start = 0
+    while start < len(words) - 1 and words[start] in COMMAND_LEAD_IN:
+        start += 1
+    words = words[start:]
     for verbs, canonical_verb in ((PRESS, ("press",)), (LOOK, ("look", "at")),
                                   (POINT, ("point", "at"))):
         rest = _after(words, verbs)

@@ -257,3 +257,13 @@ def test_a_paced_session_publishes_each_event_when_its_sim_time_comes() -> None:
     walls = [wall for wall, _, _ in during]
     assert walls[-1] - walls[0] >= 3.0  # spread over the press, not bunched at its end
     assert time.perf_counter() - walls[-1] < 1.0 and walls[0] - start < 1.0
+
+
+def test_a_bare_done_ends_the_lesson_being_taught() -> None:
+    live = LiveSession()
+    live.new_trial(buttons("red:OFF,green:ON"))
+    live.say("I'm going to teach you red-on")
+    live.say("Turn on the red button")
+    turn = live.say("Done!")
+    assert turn.beliefs.task == "red-on" and turn.beliefs.best is not None
+    assert live.learner.task("red-on").examples == 1 and live.learner.teaching is None
