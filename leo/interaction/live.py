@@ -200,9 +200,23 @@ class LiveSession:
         """Sim time now (s)."""
         return float(self._world.data.time) if self._world is not None else 0.0
 
+    @property
+    def question(self) -> str | None:
+        """The words of the question Leo waits on (its answer is the teacher's next turn)."""
+        return self.agent.question_text
+
+    @property
+    def question_about(self) -> str | None:
+        """The feature the question Leo waits on is about ("color", "location"), if any."""
+        return self.agent.question.feature if self.agent.question is not None else None
+
+    @property
+    def suggestions(self) -> tuple[str, ...]:
+        """After words Leo could not parse in the last turn: the nearest phrases it knows."""
+        return tuple(self.agent.suggestions)
+
     def lag(self) -> float:
-        """How far the wall clock is past the paced moment of the sim time now (s; 0 when not
-        paced): what an event logged now is late by."""
+        """How late on the paced wall clock an event logged now is (s; 0 when not paced)."""
         return self._pacer.lag(self.time) if self._pacer is not None else 0.0
 
     @property

@@ -80,6 +80,7 @@ class Panel:
         self._answers: viser.GuiButtonGroupHandle | None = None
         self._suggestions: viser.GuiButtonGroupHandle | None = None
         self._offered: tuple[tuple[str, ...], tuple[str, ...]] = ((), ())
+        self._question: str | None = None
         self._hint = gui.add_html("", order=ORDER["hint"])
         with gui.add_folder("Teach", order=ORDER["teach"]):
             self.words = gui.add_text("Teacher says", "", hint="e.g. Press this; @1 points")
@@ -137,8 +138,6 @@ class Panel:
         self._hypotheses.content = self._box(hypothesis_bars(beliefs))
         self._hint.content = self._box(f'<div class="leo-hint">{html.escape(hint)}</div>')
         self._offer(tuple(answers) if question else (), tuple(suggestions))
-
-    _question: str | None = None
 
     def _offer(self, answers: tuple[str, ...], suggestions: tuple[str, ...]) -> None:
         """Buttons for the answers and the suggestions, made anew when they change."""

@@ -242,23 +242,23 @@ class Tab:
         finally:
             with self._queue_lock:
                 self._queued -= 1
-        agent = self.session.agent
-        self.panel.show(self.session.events, self.session.beliefs(), agent.question_text,
-                        self._answers(), agent.suggestions, self.hint())
+        session = self.session
+        self.panel.show(session.events, session.beliefs(), session.question, self._answers(),
+                        session.suggestions, self.hint())
         self._status(busy=False)
 
     def hint(self) -> str:
         """What to say next, from the session's state."""
-        agent, learner = self.session.agent, self.session.learner
-        if agent.question is not None:
+        session, learner = self.session, self.session.learner
+        if session.question is not None:
             return "Leo waits for your answer: click one above, or type it."
-        if agent.suggestions:
+        if session.suggestions:
             return "Leo did not catch that: click what you meant above, or say it another way."
         if learner.teaching is not None:
             task = learner.teaching
             return (f"Teaching {task}: show it (“Press the red button”, or click a button and "
                     f"say “Press this”), then say “{task} is done”.")
-        if agent.feedback_pending:
+        if session.feedback_pending:
             return "Did Leo do it right? Say “Good!”, or “Not quite” and show the rest."
         if learner.tasks:
             task = next(reversed(learner.tasks))
@@ -269,10 +269,10 @@ class Tab:
     def _answers(self) -> list[str]:
         """The answers to the question Leo waits on: yes, no, and "only the …" for each value
         of the feature it is about (the colour, unless it asked about another) on this table."""
-        question = self.session.agent.question
-        if question is None:
+        if self.session.question is None:
             return []
-        feature = question.feature if question.feature in ("color", "location") else "color"
+        about = self.session.question_about
+        feature = about if about in ("color", "location") else "color"
         values = dict.fromkeys(b[feature] for b in self.session.world_beliefs() if feature in b)
         return [phrase(Answer(agree=True)), phrase(Answer(agree=False))] + [
             phrase(Answer(agree=False, only=(feature, value))) for value in values]

@@ -90,7 +90,7 @@ def test_hints_follow_the_session_and_words_leo_missed_offer_what_it_understands
     peer.type_and_click("Prss the rd buton")
     peer.hears("Did you mean &#x27;Press the red button&#x27;", timeout=40)
     tab.wait()
-    assert tab.session.agent.suggestions[0] == "Press the red button"
+    assert tab.session.suggestions[0] == "Press the red button"
     peer.gui("GuiButtonGroupMessage", "Did you mean")  # the suggestions, as buttons
     peer.hears("Leo did not catch that")
 
