@@ -24,7 +24,6 @@ turn-taking                    makes / breaks eye contact          frames turns
 """
 
 from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -32,9 +31,10 @@ from control import gestures as g
 from control.errors import ControlError
 from learning import Action, TaskLearner
 from learning.errors import LearningError
-from learning.question import CONTRADICTION_QUERY, Question, Reply
+from learning.question import Question
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
+from leo.interaction.asking import Asking, Pending
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
 from leo.interaction.looking import Looking, eyes
 from leo.interaction.repair import nearest_phrases, repair_line
@@ -69,21 +69,8 @@ SPEECH_PER_WORD = 0.12
 MAX_REPEATS = 5
 """How often the teacher repeats an utterance Leo did not understand before moving on."""
 PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
-QUESTION_WAIT = 2.0
-"""How long Leo waits for an answer to its question before acting on its best guess (s)."""
 
-@dataclass(frozen=True)
-class _Pending:
-    """A question Leo waits on: about which task, whether Leo acts once it is answered, and
-    the words it asked ("too" only after Leo pressed something this trial)."""
-
-    task: str
-    question: Question
-    then_execute: bool
-    text: str
-
-
-class Agent:
+class Agent(Asking):
     """Leo: hears the teacher, answers with Table I's cues, acts, and learns.
 
     Args:
@@ -117,7 +104,7 @@ class Agent:
         self.looking: Looking | None = None  # what Leo does with its eyes (with state: nothing)
         self.suggestions: list[str] = []
         """After words a person said that Leo missed: the nearest phrases it understands."""
-        self._pending: _Pending | None = None
+        self._pending: Pending | None = None
         self._heard = ""
 
     # -- the trial's world --------------------------------------------------------------
@@ -137,27 +124,6 @@ class Agent:
         self._pending = None
         if not g.is_upright(self._model, self._qpos):  # a trial starts from home
             self._body.perform([self._upright()])
-
-    @property
-    def question(self) -> Question | None:
-        """The question Leo is waiting on (the teacher's next utterance is its answer)."""
-        return self._pending.question if self._pending is not None else None
-
-    @property
-    def question_text(self) -> str | None:
-        """The words of the question Leo is waiting on, as asked."""
-        return self._pending.text if self._pending is not None else None
-
-    def silence(self) -> None:
-        """The teacher does not answer: after a short wait Leo acts on its best guess."""
-        pending, self._pending = self._pending, None
-        if pending is None:
-            return
-        self._body.wait(QUESTION_WAIT)
-        self.learner.answer(pending.question, None)
-        self.note("no answer: acting on my best guess" if pending.then_execute else "no answer")
-        if pending.then_execute:
-            self._do_task(pending.task, ask=False)
 
     def beliefs(self) -> dict[str, dict[str, str]]:
         return self._perception.beliefs()
@@ -328,33 +294,6 @@ class Agent:
             return
         self.cue("nods", g.nod(self._model, self._qpos, "subtle"))
         self._answer(inner)
-
-    # -- questions ----------------------------------------------------------------------
-
-    def _ask(self, task: str, question: Question, then_execute: bool) -> None:
-        """Ask the teacher, then wait for the answer looking at them, ears perked."""
-        text = question.worded(acted=any(a.action == "press" for a in self.actions))
-        self._log(Event(self._body.time, Who.LEO, Kind.QUESTION, text))
-        self.questions.append({"text": text, "answer": None})
-        self._asked.append(question)
-        self.make_eye_contact()
-        self.cue("perks ears", g.perk_ears(self._model, self._qpos))
-        self._pending = _Pending(task, question, then_execute, text)
-
-    def _take_answer(self, pending: _Pending, act: Answer) -> None:
-        self.questions[-1]["answer"] = self._heard
-        self.learner.answer(pending.question, Reply(act.agree, act.feature, act.matters, act.only))
-        self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
-        if pending.then_execute:
-            self._do_task(pending.task)
-
-    def _ask_about_contradiction(self, task: str) -> None:
-        """After a lesson that no hypothesis explains together with the earlier ones."""
-        if self.learner.teaching is not None:
-            return
-        question = self.learner.question(task, self.beliefs(), self._asked)
-        if question is not None and question.kind == CONTRADICTION_QUERY:
-            self._ask(task, question, then_execute=False)
 
     def _do_task(self, task: str, ask: bool = True) -> None:
         if not self.learner.knows(task):

@@ -322,17 +322,14 @@ class LiveSession:
             self.agent.make_eye_contact()
         return self._result(start)
 
-    def say(
-        self, text: str, point: int | None = None, heard: str | None = None, *,
-        repeat: bool = False,
-    ) -> Turn:
+    def say(self, text: str, point: int | None = None, heard: str | None = None, *,
+            repeat: bool = False) -> Turn:
         """The teacher says ``text``, pointing at slot ``point``; Leo answers and acts.
 
-        Words Leo cannot parse get one hand-to-ear cue, and the turn comes back at once with
-        the nearest phrases it understands (``Turn.suggestions``): a person is the teacher and
-        rephrases. ``repeat`` is a scripted teacher's policy instead: the words are said again
-        after each hand-to-ear, up to 5 times (what :meth:`teach` does). ``heard`` is what the
-        speech recogniser makes of the first attempt (a mumble, say).
+        Words Leo cannot parse get one hand-to-ear, and the turn comes back at once with the
+        nearest phrases it understands (``Turn.suggestions``): a person rephrases. ``repeat``
+        is a scripted teacher's policy (:meth:`teach`): the words said again, up to 5 times.
+        ``heard`` is what the speech recogniser makes of the first attempt (a mumble, say).
         """
         trial = self._require_trial("say")
         check_text("text", text)

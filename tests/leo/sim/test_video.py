@@ -179,7 +179,7 @@ def test_the_top_band_cuts_the_hypothesis_after_a_word() -> None:
     long = "a lesson's description " * 50_000
     fitted = Typesetter(font).fit_words(long, 620)
     assert fitted.endswith(" …") and long[len(fitted) - 2] == " "  # whole words, cut after one
-    assert 560 < font.font.getlength(fitted) <= 620
+    assert 620 - font.font.getlength(" description") < font.font.getlength(fitted) <= 620
     assert font.measures <= 30
 
 
