@@ -46,11 +46,12 @@ class Peer:
     def send_raw(self, frame: bytes | str) -> None:
         self.socket.send(frame)
 
-    def said(self, text: str) -> bool:
-        """Whether any message from the server carried this text (as is, or HTML-escaped)."""
+    def said(self, text: str, since: int = 0) -> bool:
+        """Whether any message from the server (from the ``since``-th on) carried this text (as
+        is, or HTML-escaped)."""
         shown = html.escape(text)
         with self._lock:
-            return any(text in repr(m) or shown in repr(m) for m in self.messages)
+            return any(text in repr(m) or shown in repr(m) for m in self.messages[since:])
 
     def wait_for(self, check: Callable[[], bool], timeout: float = 60.0) -> None:
         deadline = time.monotonic() + timeout
@@ -83,9 +84,14 @@ class Peer:
         self.click(button)
 
     def say(self, text: str) -> None:
-        """Say something and wait until the transcript has it (the page's pace, not faster)."""
+        """Say something and wait until the transcript has it and Leo is done answering (the
+        status line says "your turn" again): the page's pace, not faster. The transcript
+        reaches the page as Leo acts, so the words alone arrive before the turn ends."""
+        with self._lock:
+            start = len(self.messages)
         self.type_and_click(text)
         self.hears(f"teacher  {text.partition(' ')[2] if text.startswith('@') else text}")
+        self.wait_for(lambda: self.said("your turn", since=start))
 
     def click(self, button: str) -> None:
         self.send({"type": "GuiUpdateMessage", "uuid": self.gui("GuiButtonMessage", button),
