@@ -172,5 +172,6 @@ def test_no_question_twice_in_a_trial(run) -> None:
 
 def test_an_answered_question_is_not_asked_again(run) -> None:
     result = run("answered-once")
-    assert questions(result, 2) == [("Should I press the green button too?", "No")]
+    assert questions(result, 2) == [("Should I press the green button?", "No")]  # no "too":
+    # nothing was pressed yet
     assert questions(result, 3) == [] and acts(result, 3) == [0]
