@@ -24,7 +24,6 @@ turn-taking                    makes / breaks eye contact          frames turns
 """
 
 from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -32,11 +31,13 @@ from control import gestures as g
 from control.errors import ControlError
 from learning import Action, Learner
 from learning.errors import LearningError
-from learning.question import CONTRADICTION_QUERY, Question, Reply
+from learning.question import Question
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
+from leo.interaction.asking import Asking, Pending
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
 from leo.interaction.looking import Looking, eyes
+from leo.interaction.repair import nearest_phrases, repair_line
 from leo.interaction.teacher import TeacherBody
 from leo.perception.vision import Vision
 from leo.sim.body import Body
@@ -56,6 +57,7 @@ from leo.vocabulary.dialog import (
     Press,
     Recognizer,
     Referent,
+    Refrain,
     UtteranceError,
 )
 from leo.vocabulary.transcript import CUES, Event, HypothesisSummary, Kind, Who
@@ -67,19 +69,8 @@ SPEECH_PER_WORD = 0.12
 MAX_REPEATS = 5
 """How often the teacher repeats an utterance Leo did not understand before moving on."""
 PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
-QUESTION_WAIT = 2.0
-"""How long Leo waits for an answer to its question before acting on its best guess (s)."""
 
-@dataclass(frozen=True)
-class _Pending:
-    """A question Leo waits on: about which task, and whether Leo acts once it is answered."""
-
-    task: str
-    question: Question
-    then_execute: bool
-
-
-class Agent:
+class Agent(Asking):
     """Leo: hears the teacher, answers with Table I's cues, acts, and learns.
 
     Args:
@@ -111,7 +102,9 @@ class Agent:
         """The questions Leo asked this trial: ``{"text", "answer"}`` (None: unanswered)."""
         self._asked: list[Question] = []
         self.looking: Looking | None = None  # what Leo does with its eyes (with state: nothing)
-        self._pending: _Pending | None = None
+        self.suggestions: list[str] = []
+        """After words a person said that Leo missed: the nearest phrases it understands."""
+        self._pending: Pending | None = None
         self._heard = ""
         self._attempted: str | None = None  # the task last attempted (explorers go on with it)
 
@@ -132,34 +125,18 @@ class Agent:
         if not g.is_upright(self._model, self._qpos):  # a trial starts from home
             self._body.perform([self._upright()])
 
-    @property
-    def question(self) -> Question | None:
-        """The question Leo is waiting on (the teacher's next utterance is its answer)."""
-        return self._pending.question if self._pending is not None else None
-
-    def silence(self) -> None:
-        """The teacher says nothing: Leo acts on its best guess, or (if it explores) goes on."""
-        pending, self._pending = self._pending, None
-        if pending is None:
-            if self.learner.explores and self.feedback_pending and self._attempted is not None:
-                self._relax()  # back from the lean that solicited feedback: no reward yet
-                self._do_task(self._attempted, ask=False)
-            return
-        self._body.wait(QUESTION_WAIT)
-        self.learner.answer(pending.question, None)
-        self.note("no answer: acting on my best guess" if pending.then_execute else "no answer")
-        if pending.then_execute:
-            self._do_task(pending.task, ask=False)
-
     def beliefs(self) -> dict[str, dict[str, str]]:
         return self._perception.beliefs()
 
     # -- the teacher's turn -------------------------------------------------------------
 
-    def hear(self, utterance: Utterance) -> None:
-        """The teacher says one thing (pointing, maybe); Leo answers it, repeats included."""
+    def hear(self, utterance: Utterance, repair: bool = False) -> None:
+        """The teacher says one thing (pointing, maybe); Leo answers it. Words it cannot parse
+        get the hand-to-ear cue and are repeated, or with ``repair`` (a person teaches) get it
+        once and the turn back with the nearest phrases it understands (``suggestions``)."""
         heard = utterance.heard
-        for _ in range(MAX_REPEATS):
+        self.suggestions = []
+        for _ in range(1 if repair else MAX_REPEATS):
             self._teacher_speaks(utterance)
             try:
                 act = self.recognizer.hear(heard if heard is not None else utterance.text)
@@ -171,18 +148,23 @@ class Agent:
                 continue
             self._heard = utterance.text
             try:
-                self._answer(act)
+                self._respond(act)
             except LearningError as error:
                 self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
                 self.say(f"I can't: {error}")
             except ControlError as error:  # a cue Leo cannot move into: the session goes on
-                self.note(f"could not move as the answer asked: {error}")
+                self.detail(f"could not move as the answer asked: {error}")
             break
         else:
             self.not_understood.append(utterance.text)
-            self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
-            self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
-                     "tries; let's go on.")
+            if repair:  # the nearest phrases Leo understands in this session
+                self.suggestions = nearest_phrases(utterance.text, self.beliefs(), self.learner,
+                                                   asking=self._pending is not None)
+                self.say(repair_line(utterance.text, self.suggestions))
+            else:
+                self.cue("shakes head", g.shake(self._model, self._qpos), self._ears_back())
+                self.say(f"I did not understand {utterance.text!r}, even after {MAX_REPEATS} "
+                         "tries; let's go on.")
         self._teacher.rest()
         self._looking.arm_rests()
 
@@ -194,6 +176,10 @@ class Agent:
         """Leo's aside in the transcript (what it perceives or decides)."""
         self._log(Event(self._body.time, Who.LEO, Kind.NOTE, text, hypothesis=hypothesis))
 
+    def detail(self, text: str) -> None:
+        """How Leo moved (a front end shows it only when asked)."""
+        self._log(Event(self._body.time, Who.LEO, Kind.DETAIL, text))
+
     def cue(self, name: str, *gestures: g.Gesture) -> None:
         """Log a Table I cue at the current sim time and perform its gestures."""
         assert name in CUES, name
@@ -202,7 +188,7 @@ class Agent:
             try:
                 self._body.perform(gestures)
             except ControlError as error:  # shown in the transcript; never ends the session
-                self.note(f"could not perform {name!r}: {error}")
+                self.detail(f"could not perform {name!r}: {error}")
 
     def _teacher_speaks(self, utterance: Utterance) -> None:
         self._log(Event(self._body.time, Who.TEACHER, Kind.SPEECH, utterance.text,
@@ -225,6 +211,16 @@ class Agent:
 
     # -- answering ----------------------------------------------------------------------
 
+    def _respond(self, act: DialogAct) -> None:
+        """Answer an act; a negation is never an action: "no" to a question, else a nod."""
+        if not isinstance(act, Refrain):
+            self._answer(act)
+        elif self._pending is not None:
+            self._answer(Answer(agree=False))
+        else:
+            self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
+            self.say(f"All right, I won't {act.words}.")
+
     def _answer(self, act: DialogAct) -> None:
         if not isinstance(act, Good | NotQuite | Answer) and not g.is_upright(self._model,
                                                                                self._qpos):
@@ -244,9 +240,10 @@ class Agent:
             self.learner.begin(act.task, self.beliefs())
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
         elif isinstance(act, EndTask):
+            task = act.task or self.learner.teaching  # a bare "Done": the lesson being taught
             self.learner.end(self.beliefs(), act.task)
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
-            self._ask_about_contradiction(act.task)
+            self._ask_about_contradiction(task)
         elif isinstance(act, DoTask):
             self._do_task(act.task)
         elif isinstance(act, CanYou):
@@ -297,32 +294,6 @@ class Agent:
             return
         self.cue("nods", g.nod(self._model, self._qpos, "subtle"))
         self._answer(inner)
-
-    # -- questions ----------------------------------------------------------------------
-
-    def _ask(self, task: str, question: Question, then_execute: bool) -> None:
-        """Ask the teacher, then wait for the answer looking at them, ears perked."""
-        self._log(Event(self._body.time, Who.LEO, Kind.QUESTION, question.text))
-        self.questions.append({"text": question.text, "answer": None})
-        self._asked.append(question)
-        self.make_eye_contact()
-        self.cue("perks ears", g.perk_ears(self._model, self._qpos))
-        self._pending = _Pending(task, question, then_execute)
-
-    def _take_answer(self, pending: _Pending, act: Answer) -> None:
-        self.questions[-1]["answer"] = self._heard
-        self.learner.answer(pending.question, Reply(act.agree, act.feature, act.matters, act.only))
-        self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
-        if pending.then_execute:
-            self._do_task(pending.task)
-
-    def _ask_about_contradiction(self, task: str) -> None:
-        """After a lesson that no hypothesis explains together with the earlier ones."""
-        if self.learner.teaching is not None:
-            return
-        question = self.learner.question(task, self.beliefs(), self._asked)
-        if question is not None and question.kind == CONTRADICTION_QUERY:
-            self._ask(task, question, then_execute=False)
 
     def _do_task(self, task: str, ask: bool = True) -> None:
         if not self.learner.knows(task) and not self.learner.explores:
@@ -454,21 +425,11 @@ class Agent:
         return expression.upright(self._model, self._qpos)
 
     def _hand_to_ear(self) -> None:
-        """The hand-to-ear cue, performed the first way Leo can plan and move through safely
-        (:func:`~leo.interaction.expression.hand_to_ear_ways`); the way taken, if not the
-        first, is noted."""
+        """The hand-to-ear cue; the way taken, if not the first, is an internal detail."""
         self._log(Event(self._body.time, Who.LEO, Kind.CUE, "hand to ear"))
-        for number, (how, gestures) in enumerate(
-            expression.hand_to_ear_ways(self._model, self._qpos)
-        ):
-            try:
-                self._body.perform(gestures())
-            except ControlError:
-                continue
-            if number:
-                self.note(f"hand to ear {how}")
-            return
-        self.note("could not perform 'hand to ear' in any way")
+        how = expression.hand_to_ear(self._body, self._model, self._qpos)
+        if how:
+            self.detail(f"hand to ear {how}")
 
     def _relax(self) -> None:
         self._body.perform([self._upright()])
@@ -502,7 +463,6 @@ class Agent:
     @property
     def _qpos(self) -> np.ndarray:
         return self._body.world.data.qpos
-
 
 
 def describe_goal(hypothesis: dict) -> str:

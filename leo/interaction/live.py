@@ -39,6 +39,7 @@ from leo.interaction.checks import (  # noqa: F401  (MAX_TEXT, LiveSessionError:
 )
 from leo.interaction.pacer import Pacer
 from leo.interaction.teacher import Teacher, TeacherView
+from leo.interaction.turn import Beliefs, Turn
 from leo.sim.body import Body
 from leo.sim.perception import Perception
 from leo.sim.video import VideoRecorder
@@ -66,39 +67,6 @@ MAX_TURNS = MAX_UTTERANCES + MAX_QUESTIONS
 would go on is stopped."""
 
 StepCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
-
-
-@dataclass(frozen=True)
-class Beliefs:
-    """What Leo believes about one task: its best hypothesis, the confidence it would act on
-    here, and the runners-up."""
-
-    task: str | None
-    """The task in focus (taught, executed or last named), or the one asked about."""
-    best: dict | None
-    """The best hypothesis, as ``learner.summary(task)["best_hypothesis"]``; None if unknown."""
-    confidence: float | None
-    """The confidence Leo would act on if told to do the task now, with the buttons in front of
-    it (below .5 it acts tentatively, glancing at the teacher): the paper learner's posterior
-    share, the default learner's posterior mass of what it would do here. None if unknown or
-    before the first trial."""
-    top: list[tuple[dict, float]]
-    """The most probable hypotheses (described) with their posterior, most probable first."""
-    posterior_share: float | None = None
-    """The best hypothesis's posterior share (the report's ``posterior_share``)."""
-
-
-@dataclass(frozen=True)
-class Turn:
-    """What one call to the session produced."""
-
-    events: list[Event]
-    """The transcript events of this call, in order."""
-    buttons: list[dict]
-    """``{"color", "state"}`` of every button after the call, in slot order."""
-    beliefs: Beliefs
-    question: str | None = None
-    """A question Leo is waiting on, if any: the teacher's next utterance is its answer."""
 
 
 @dataclass
@@ -198,6 +166,25 @@ class LiveSession:
     def time(self) -> float:
         """Sim time now (s)."""
         return float(self._world.data.time) if self._world is not None else 0.0
+
+    @property
+    def question(self) -> str | None:
+        """The words of the question Leo waits on (its answer is the teacher's next turn)."""
+        return self.agent.question_text
+
+    @property
+    def question_about(self) -> str | None:
+        """The feature the question Leo waits on is about ("color", "location"), if any."""
+        return self.agent.question.feature if self.agent.question is not None else None
+
+    @property
+    def suggestions(self) -> tuple[str, ...]:
+        """After words Leo could not parse in the last turn: the nearest phrases it knows."""
+        return tuple(self.agent.suggestions)
+
+    def lag(self) -> float:
+        """How late on the paced wall clock an event logged now is (s; 0 when not paced)."""
+        return self._pacer.lag(self.time) if self._pacer is not None else 0.0
 
     @property
     def feedback_pending(self) -> bool:
@@ -300,11 +287,14 @@ class LiveSession:
             self.agent.make_eye_contact()
         return self._result(start)
 
-    def say(self, text: str, point: int | None = None, heard: str | None = None) -> Turn:
+    def say(self, text: str, point: int | None = None, heard: str | None = None, *,
+            repeat: bool = False) -> Turn:
         """The teacher says ``text``, pointing at slot ``point``; Leo answers and acts.
 
-        ``heard`` is what the speech recogniser makes of the first attempt (a mumble, say);
-        Leo's hand-to-ear cue then gets the words repeated as said.
+        Words Leo cannot parse get one hand-to-ear, and the turn comes back at once with the
+        nearest phrases it understands (``Turn.suggestions``): a person rephrases. ``repeat``
+        is a scripted teacher's policy (:meth:`teach`): the words said again, up to 5 times.
+        ``heard`` is what the speech recogniser makes of the first attempt (a mumble, say).
         """
         trial = self._require_trial("say")
         check_text("text", text)
@@ -317,7 +307,7 @@ class LiveSession:
             raise LiveSessionError("point", f"{point!r} is not a button here (0 to {slots - 1})")
         with self._turn() as start:
             self._name_task(trial, text)
-            self.agent.hear(Utterance(text, point, heard))
+            self.agent.hear(Utterance(text, point, heard), repair=not repeat)
         return self._result(start)
 
     def teach(self, teacher: Teacher, max_turns: int = MAX_TURNS) -> list[Turn]:
@@ -333,7 +323,8 @@ class LiveSession:
             if utterance is None:  # no answer to Leo's question: it acts on its best guess
                 turns.append(self.pass_turn())
             else:
-                turns.append(self.say(utterance.text, utterance.point, utterance.heard))
+                turns.append(self.say(utterance.text, utterance.point, utterance.heard,
+                                      repeat=True))
 
     def pass_turn(self) -> Turn:
         """The teacher says nothing: a question Leo waits on goes unanswered, and after a short
@@ -382,6 +373,7 @@ class LiveSession:
     def _turn(self) -> Iterator[int]:
         """One call: yields where its events start; paces it and counts its wall time."""
         start = time.perf_counter()
+        self.agent.suggestions = []
         if self._pacer is not None:
             self._pacer.restart(self.time)
         try:
@@ -390,9 +382,8 @@ class LiveSession:
             self._busy += time.perf_counter() - start
 
     def _result(self, start: int) -> Turn:
-        question = self.agent.question
         return Turn(self._events[start:], self.buttons(), self.beliefs(),
-                    question.text if question is not None else None)
+                    self.agent.question_text, tuple(self.agent.suggestions))
 
     def _callbacks(self, world: World) -> list[StepCallback]:
         callbacks = []
@@ -416,7 +407,7 @@ class LiveSession:
         return TeacherView(
             events=self._events[trial.first_event:],
             beliefs=self.true_beliefs(),
-            question=self.agent.question.text if self.agent.question is not None else None,
+            question=self.agent.question_text,
             feedback_pending=self.agent.feedback_pending,
             asked=self.agent.question,
         )
@@ -429,7 +420,7 @@ class LiveSession:
             return
         if isinstance(act, CanYou):
             act = act.act
-        if isinstance(act, BeginTask | EndTask | DoTask):
+        if isinstance(act, BeginTask | EndTask | DoTask) and act.task is not None:
             self._focus = act.task
             if trial.task is None:
                 trial.task = act.task

@@ -235,3 +235,62 @@ def test_a_learner_that_explores_presses_on_through_the_teachers_silence() -> No
     live.say("Good!")
     assert learner.examples("buttons-on") == 1
     assert learner.best("buttons-on")[0].goal == 0b11
+
+
+def test_words_leo_cannot_parse_get_one_hand_to_ear_and_the_turn_back_with_suggestions() -> None:
+    """A person rephrases: one hand-to-ear, the teacher's words once, and the nearest phrases
+    of this session (its colours, its task) offered; the scripted teacher still repeats."""
+    live = LiveSession()
+    live.new_trial(buttons("red:OFF,blue:OFF"))
+    live.say("Let's learn blue-on")
+    start = live.time
+    turn = live.say("Prss the blu buton")
+    assert said(turn, "cue").count("hand to ear") == 1
+    assert [e.text for e in turn.events if e.who == "teacher"] == ["Prss the blu buton"]
+    assert turn.suggestions[0] == "Press the blue button" and len(turn.suggestions) <= 3
+    assert said(turn, "speech") == [
+        f"I didn't understand 'Prss the blu buton'. Did you mean "
+        f"{' or '.join(', '.join(repr(s) for s in turn.suggestions).rsplit(', ', 1))}?"]
+    assert live.time - start < 6.0  # five repeats took 23 s or more
+    assert states(turn) == ["OFF", "OFF"]
+    turn = live.say("Do it")
+    assert "Do blue-on" in turn.suggestions
+    assert live.say("Press the blue button").suggestions == ()
+
+
+def test_a_negation_is_acknowledged_and_never_pressed() -> None:
+    live = LiveSession()
+    live.new_trial(buttons("red:OFF,blue:OFF"))
+    turn = live.say("Don't press the red button")
+    assert said(turn, "speech") == ["All right, I won't press the red button."]
+    assert said(turn, "action") == [] and states(turn) == ["OFF", "OFF"]
+    assert live.world.presses == []
+
+
+def test_a_paced_session_publishes_each_event_when_its_sim_time_comes() -> None:
+    """Pace 1: every event reaches the log within 0.2 s of its sim time on the (stall-adjusted)
+    wall clock, one by one as Leo acts, not at the end of the turn."""
+    published: list[tuple[float, float, float]] = []  # (wall, sim, lag)
+
+    def log(event) -> None:
+        published.append((time.perf_counter(), event.time, live.lag()))
+
+    live = LiveSession(pace=1.0, log=log)
+    live.new_trial(buttons("red:OFF,green:OFF"))
+    start, first = time.perf_counter(), len(published)
+    live.say("Press the red button")
+    during = published[first:]
+    assert len(during) >= 5 and max(lag for _, _, lag in during) <= 0.2, during
+    walls = [wall for wall, _, _ in during]
+    assert walls[-1] - walls[0] >= 3.0  # spread over the press, not bunched at its end
+    assert time.perf_counter() - walls[-1] < 1.0 and walls[0] - start < 1.0
+
+
+def test_a_bare_done_ends_the_lesson_being_taught() -> None:
+    live = LiveSession()
+    live.new_trial(buttons("red:OFF,green:ON"))
+    live.say("I'm going to teach you red-on")
+    live.say("Turn on the red button")
+    turn = live.say("Done!")
+    assert turn.beliefs.task == "red-on" and turn.beliefs.best is not None
+    assert live.learner.task("red-on").examples == 1 and live.learner.teaching is None
