@@ -1,14 +1,19 @@
 """`leo study STUDY|NAME [--workers N] [--ray ADDRESS|local] [--db FILE] [--plots DIR]`, and
-`leo study benchmark --learner NAME|module:factory [--families F,...] [--json FILE]`.
+`leo study benchmark --learner NAME|module:factory [--families F,...] [--json FILE]`;
+`leo study --status DB`.
 
 Every argument is checked before any cell runs (exit 2 with the argument and the reason); then
 the cells not yet in the database run, the summary table is printed and the plots written.
+``--status`` reads a results database (while its study runs, or after) and prints where each
+study in it stands.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import sys
+import time
 from pathlib import Path
 
 from leo.arguments import int_in, learner_spec
@@ -16,7 +21,7 @@ from leo.errors import UsageError
 from leo.paths import check_output, plan_outputs
 from leo.studies.plots import PLOTS, summary_table
 from leo.studies.runner import check_ray, default_workers, run_study
-from leo.studies.store import Store
+from leo.studies.store import Progress, Store
 from leo.studies.study import builtin_studies, load_study
 
 DEFAULT_DB = Path("out/studies")
@@ -32,7 +37,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     """Register `leo study`."""
     parser = subparsers.add_parser(
         "study", help="many lessons, teachers, conditions and seeds; results in SQLite")
-    parser.add_argument("study", help=f"a study file (TOML), a built-in: "
+    parser.add_argument("study", nargs="?", help=f"a study file (TOML), a built-in: "
                         f"{', '.join(builtin_studies())}; or {BENCHMARK} (the lesson "
                         "benchmark, with --learner)")
     parser.add_argument("--workers", type=WORKERS, default=None,
@@ -49,16 +54,26 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--families", help=f"{BENCHMARK} only: the lesson families, comma "
                         "separated (default: all)")
     parser.add_argument("--json", help=f"{BENCHMARK} only: write the rows here")
+    parser.add_argument("--status", metavar="DB",
+                        help="print each study's cells done, failed and remaining in the results "
+                        "database DB, and the rate of its last run (runs nothing)")
     parser.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Check every argument, run the study, print its summary and write its plots."""
+    if args.status is not None:
+        if args.study is not None:
+            raise UsageError(f"--status {args.status}: give a study to run or --status DB, "
+                             "not both")
+        return status(Path(args.status))
     if args.study == BENCHMARK:
         return run_benchmark_command(args)
     for option in ("learner", "families", "json"):
         if getattr(args, option) is not None:
             raise UsageError(f"--{option}: only with `leo study {BENCHMARK}`")
+    if args.study is None:
+        raise UsageError("STUDY: give a study file or a built-in study to run, or --status DB")
     study = load_study(args.study)
     workers = args.workers or default_workers()
     if args.ray is not None:
@@ -84,6 +99,10 @@ def run(args: argparse.Namespace) -> int:
         with output.staged() as temporary:
             PLOTS[output.target.name](sessions, trials, temporary)
         print(f"wrote {output}")
+    if summary.lost:
+        print(f"leo study: {summary.lost} cells lost with their Ray workers on every try, not "
+              "stored: run the study again to run them", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -112,3 +131,31 @@ def run_benchmark_command(args: argparse.Namespace) -> int:
                                   "rows": [dataclasses.asdict(row) for row in rows]})
         print(f"wrote {out['--json']}")
     return 0
+
+
+def status(db: Path) -> int:
+    """Print where each study in ``db`` stands; the database is only read."""
+    store = Store(db, readonly=True, option="--status")
+    try:
+        found = store.progress()
+    finally:
+        store.close()
+    if not found:
+        print(f"{db}: no study has started in it")
+    for progress in found:
+        print(status_line(progress, time.time()))
+    return 0
+
+
+def status_line(progress: Progress, now: float) -> str:
+    """One study's cells done, failed and remaining, and the rate of its last run."""
+    line = (f"{progress.study!r}: {progress.cells} cells, {progress.done} done, "
+            f"{progress.failed} failed, {progress.remaining} remaining")
+    rate = progress.rate
+    if rate is None:
+        return f"{line}; no cell stored since its last run started"
+    line += (f"; last run: {progress.run_cells} cells at {rate:.3g} cells/s, the last stored "
+             f"{now - progress.last_stored_at:.0f} s ago")
+    if progress.remaining:
+        line += f", about {progress.remaining / rate:.0f} s to go at that rate"
+    return line

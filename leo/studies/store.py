@@ -1,12 +1,19 @@
 """The results of studies in SQLite (stdlib ``sqlite3``, write-ahead log): one row per session
 and one per trial, each cell written in one transaction, so a killed study loses no finished
-cell and a re-run skips the cells already stored.
+cell and a re-run skips the cells already stored; one row per study with its size and the start
+of its last run, for ``leo study --status``.
+
+An existing file is used only if it is a results database of this schema version (its
+``user_version``, its tables and their columns), checked read-only before anything is written:
+another program's SQLite file is refused and left byte for byte as it was.
 """
 
 from __future__ import annotations
 
 import sqlite3
+import time
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from leo.errors import UsageError
@@ -36,6 +43,8 @@ CREATE TABLE IF NOT EXISTS sessions (
     sim_time_s REAL,
     wall_time_s REAL,
     failure TEXT,                      -- the error of a cell that raised, else NULL
+    node TEXT,                         -- where it ran: host (local workers) or ip/Ray node id
+    stored_at REAL,                    -- when the driver stored it (Unix time, seconds)
     PRIMARY KEY (study, cell)
 );
 CREATE TABLE IF NOT EXISTS trials (
@@ -56,6 +65,12 @@ CREATE TABLE IF NOT EXISTS trials (
     PRIMARY KEY (study, cell, trial),
     FOREIGN KEY (study, cell) REFERENCES sessions (study, cell)
 );
+CREATE TABLE IF NOT EXISTS studies (
+    study TEXT PRIMARY KEY,
+    cells INTEGER NOT NULL,            -- the study's cells, stored or not
+    source TEXT NOT NULL,              -- the study file (or built-in) it was run from
+    run_started_at REAL NOT NULL       -- when its last run started (Unix time, seconds)
+);
 """
 """The schema (documented in docs/studies.md, checked by the tests)."""
 
@@ -63,36 +78,98 @@ SESSION_COLUMNS: tuple[str, ...] = (
     "study", "cell", "lesson", "family", "task", "condition", "learner", "questions", "teacher",
     "fault_rate", "speech_failure_rate", "seed", "mastered", "turns_to_mastery", "turns",
     "trials", "examples", "leading_presses", "questions_asked", "answers", "sim_time_s",
-    "wall_time_s", "failure",
+    "wall_time_s", "failure", "node", "stored_at",
 )
 TRIAL_COLUMNS: tuple[str, ...] = (
     "study", "cell", "trial", "task", "kind", "buttons", "turns", "unaided", "presses",
     "leading_presses",
     "questions", "confidence", "examples", "sim_time_s",
 )
+STUDY_COLUMNS: tuple[str, ...] = ("study", "cells", "source", "run_started_at")
+TABLES: dict[str, tuple[str, ...]] = {
+    "sessions": SESSION_COLUMNS, "trials": TRIAL_COLUMNS, "studies": STUDY_COLUMNS}
+SCHEMA_VERSION = 2
+"""The schema's version, in the file's ``PRAGMA user_version`` (1: before ``node``,
+``stored_at`` and ``studies``, when no version was written)."""
 
 
 class StoreError(UsageError):
     """The results database cannot be opened or written."""
 
 
-class Store:
-    """A study's results database; rows are plain dicts keyed by the column names."""
+@dataclass(frozen=True)
+class Progress:
+    """Where a study stands in a database: its cells done, failed and remaining, and the rate
+    of its last run (cells stored per second since it started, None before its first cell)."""
 
-    def __init__(self, path: Path | str) -> None:
+    study: str
+    cells: int
+    done: int
+    failed: int
+    run_started_at: float
+    last_stored_at: float | None
+    run_cells: int
+    """Cells stored since the last run started."""
+
+    @property
+    def remaining(self) -> int:
+        return max(self.cells - self.done - self.failed, 0)
+
+    @property
+    def rate(self) -> float | None:
+        """Cells per second over the last run, from its start to its last stored cell."""
+        if not self.run_cells or self.last_stored_at is None:
+            return None
+        return self.run_cells / max(self.last_stored_at - self.run_started_at, 1e-3)
+
+
+class Store:
+    """A study's results database; rows are plain dicts keyed by the column names.
+
+    ``readonly`` opens an existing database without writing anything (``leo study --status``);
+    ``option`` names the path in errors.
+    """
+
+    def __init__(self, path: Path | str, *, readonly: bool = False, option: str = "--db") -> None:
         self.path = Path(path)
         try:
+            new = check_database(self.path, option)
+            if readonly:
+                if new:
+                    raise StoreError(f"{option} {self.path}: no results database there")
+                self._db = sqlite3.connect(f"{self.path.resolve().as_uri()}?mode=ro", uri=True)
+                return
             self.path.parent.mkdir(parents=True, exist_ok=True)
             self._db = sqlite3.connect(self.path)
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=NORMAL")
-            self._db.executescript(SCHEMA)
+            if new:
+                with self._db:
+                    self._db.executescript(SCHEMA)
+                    self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
         except (OSError, sqlite3.Error) as error:
-            raise StoreError(f"--db {self.path}: cannot use it as a results database "
+            raise StoreError(f"{option} {self.path}: cannot use it as a results database "
                              f"({error})") from None
 
     def close(self) -> None:
         self._db.close()
+
+    def start(self, study: str, cells: int, source: str) -> None:
+        """Record that a run of ``study`` (of ``cells`` cells in all) starts now."""
+        with self._db:
+            self._db.execute(_insert("studies", STUDY_COLUMNS),
+                             (study, cells, source, time.time()))
+
+    def progress(self) -> list[Progress]:
+        """Every study in the database and where it stands, by name."""
+        found = []
+        for study, cells, started in self._db.execute(
+                "SELECT study, cells, run_started_at FROM studies ORDER BY study").fetchall():
+            done, failed, last, since = self._db.execute(
+                "SELECT COUNT(*) - COUNT(failure), COUNT(failure), MAX(stored_at), "
+                "SUM(stored_at >= ?) FROM sessions WHERE study = ?", (started, study)).fetchone()
+            found.append(Progress(study, cells, done, failed, started, last, since or 0))
+        return found
 
     def done(self, study: str) -> set[str]:
         """The keys of the cells of ``study`` already stored (finished or failed)."""
@@ -100,7 +177,9 @@ class Store:
         return {cell for (cell,) in rows}
 
     def write(self, session: dict, trials: Iterable[dict]) -> None:
-        """Store one cell: its session row and its trial rows, in one transaction."""
+        """Store one cell: its session row (stamped ``stored_at`` now) and its trial rows, in
+        one transaction."""
+        session = {**session, "stored_at": time.time()}
         with self._db:
             self._db.execute(_insert("sessions", SESSION_COLUMNS),
                              [session.get(column) for column in SESSION_COLUMNS])
@@ -120,6 +199,57 @@ class Store:
         cursor = self._db.execute(
             f"SELECT {', '.join(columns)} FROM {table} WHERE study = ? ORDER BY {order}", (study,))
         return [dict(zip(columns, row, strict=True)) for row in cursor]
+
+
+def check_database(path: Path, option: str = "--db") -> bool:
+    """Whether ``path`` is to be a new database (no file, or an empty one); raises
+    :class:`StoreError` with the reason unless it is a results database of
+    :data:`SCHEMA_VERSION`. Read-only: the file is not touched."""
+    if not path.exists() or (path.is_file() and path.stat().st_size == 0):
+        return True
+    if not path.is_file():
+        raise StoreError(f"{option} {path}: is not a regular file")
+    reader = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
+    try:
+        version = reader.execute("PRAGMA user_version").fetchone()[0]
+        tables = {name: tuple(row[1] for row in reader.execute(f"PRAGMA table_info('{name}')"))
+                  for (name,) in reader.execute(
+                      "SELECT name FROM sqlite_master WHERE type IN ('table', 'view') "
+                      "AND name NOT LIKE 'sqlite_%'").fetchall()}
+    except sqlite3.DatabaseError as error:
+        raise StoreError(f"{option} {path}: cannot use it as a results database "
+                         f"({error})") from None
+    finally:
+        reader.close()
+    if not tables and version == 0:
+        return True
+    reason = _mismatch(tables, version)
+    if reason:
+        raise StoreError(f"{option} {path}: not a results database of schema version "
+                         f"{SCHEMA_VERSION} ({reason}); give a new file or a results database")
+    return False
+
+
+def _mismatch(tables: dict[str, tuple[str, ...]], version: int) -> str | None:
+    """Why a database with ``tables`` (name: columns) and ``version`` is not a results database
+    of this version, or None if it is."""
+    foreign = sorted(set(tables) - set(TABLES))
+    if foreign:
+        return f"another program's tables: {', '.join(foreign)}"
+    for table, columns in TABLES.items():
+        found = tables.get(table)
+        if found is None:
+            return f"no {table} table"
+        if found != columns:
+            missing = [c for c in columns if c not in found]
+            other = [c for c in found if c not in columns]
+            detail = "; ".join(part for part in (
+                f"missing {', '.join(missing)}" if missing else "",
+                f"unknown {', '.join(other)}" if other else "") if part) or "in another order"
+            return f"its {table} table has other columns: {detail}"
+    if version != SCHEMA_VERSION:
+        return f"it says schema version {version or 1}"
+    return None
 
 
 def _insert(table: str, columns: Sequence[str]) -> str:

@@ -20,15 +20,6 @@ from leo.studies.runner import dispatch_order, run_study
 from leo.studies.store import Store
 from leo.studies.study import load_study, parse_study
 
-RUN_DEPENDENT = ("wall_time_s",)
-"""The only columns that may differ between two runs of one cell."""
-
-
-def rows(store: Store, study: str) -> tuple[list[dict], list[dict]]:
-    sessions = [{k: v for k, v in row.items() if k not in RUN_DEPENDENT}
-                for row in store.sessions(study)]
-    return sessions, store.trials(study)
-
 
 @pytest.fixture(scope="module")
 def ray_cluster():
@@ -36,15 +27,6 @@ def ray_cluster():
     ray.init(address="local", num_cpus=2, include_dashboard=False, logging_level="error")
     yield
     ray.shutdown()
-
-
-@pytest.fixture(scope="module")
-def quick(tmp_path_factory) -> tuple[list[dict], list[dict]]:
-    """`quick` run once on two local worker processes: its session and trial rows."""
-    store = Store(tmp_path_factory.mktemp("local") / "quick.sqlite")
-    summary = run_study(load_study("quick"), store, workers=2, progress=False)
-    assert (summary.ran, summary.skipped, summary.failed) == (3, 0, 0)
-    return rows(store, "quick")
 
 
 def test_quick_rows(quick) -> None:
@@ -66,15 +48,15 @@ def test_quick_rows(quick) -> None:
     assert "100 %" in summary_table(sessions)
 
 
-def test_ray_gives_the_rows_of_local_workers(quick, ray_cluster, tmp_path) -> None:
+def test_ray_gives_the_rows_of_local_workers(quick, stored_rows, ray_cluster, tmp_path) -> None:
     store = Store(tmp_path / "ray.sqlite")
     summary = run_study(load_study("quick"), store, workers=2, ray_address="local",
                         progress=False)
     assert summary.ran == 3 and summary.failed == 0
-    assert rows(store, "quick") == quick
+    assert stored_rows(store, "quick") == quick
 
 
-def test_a_killed_study_resumes_to_the_same_rows(quick, tmp_path) -> None:
+def test_a_killed_study_resumes_to_the_same_rows(quick, stored_rows, tmp_path) -> None:
     db = tmp_path / "killed.sqlite"
     command = [sys.executable, "-m", "leo.cli", "study", "quick", "--workers", "1",
                "--db", str(db), "--no-progress"]
@@ -92,7 +74,7 @@ def test_a_killed_study_resumes_to_the_same_rows(quick, tmp_path) -> None:
     store = Store(db)
     summary = run_study(load_study("quick"), store, workers=2, progress=False)
     assert (summary.skipped, summary.ran) == (stored, 3 - stored)
-    assert rows(store, "quick") == quick
+    assert stored_rows(store, "quick") == quick
 
 
 def _stored(db) -> int:
@@ -165,3 +147,58 @@ def test_the_last_seed_is_handed_out_longest_first() -> None:
     assert sorted(order, key=study.cells.index) == study.cells
     assert [(cell.lesson.label, cell.seed) for cell in order] == [
         ("all-on-0", 0), ("two-level-0", 0), ("two-level-0", 1), ("all-on-0", 1)]
+
+
+def test_a_killed_driver_takes_its_workers_with_it(tmp_path) -> None:
+    command = [sys.executable, "-m", "leo.cli", "study", "quick", "--workers", "2",
+               "--db", str(tmp_path / "k.sqlite"), "--no-progress"]
+    driver = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    children: list[int] = []
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and driver.poll() is None:
+            children = _children(driver.pid)
+            if sum("spawn_main" in _cmdline(pid) for pid in children) == 2:
+                break
+            time.sleep(0.1)
+        kinds = sorted("tracker" if "resource_tracker" in _cmdline(pid) else "worker"
+                       for pid in children)
+        assert kinds == ["tracker", "worker", "worker"]
+        os.kill(driver.pid, signal.SIGKILL)  # the driver alone, as `kill -9 PID` does
+        driver.wait()
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline and any(map(_alive, children)):
+            time.sleep(0.05)
+        assert not [pid for pid in children if _alive(pid)]
+    finally:
+        driver.kill()
+        for pid in filter(_alive, children):  # a failed test leaves nothing running either
+            os.kill(pid, signal.SIGKILL)
+
+
+def _children(parent: int) -> list[int]:
+    """The pids whose parent is ``parent`` (from /proc)."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit() and _stat(int(entry))[1:2] == [str(parent)]:
+            found.append(int(entry))
+    return found
+
+
+def _stat(pid: int) -> list[str]:
+    """State, parent pid, ... of ``pid`` (/proc/PID/stat after the name), or []."""
+    try:
+        return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()
+    except OSError:
+        return []
+
+
+def _alive(pid: int) -> bool:
+    return _stat(pid)[:1] not in ([], ["Z"], ["X"])  # a zombie has exited
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        return open(f"/proc/{pid}/cmdline", "rb").read().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""

@@ -1,11 +1,22 @@
-"""The results database: the documented schema, WAL, one transaction per cell, resumable."""
+"""The results database: the documented schema, WAL, one transaction per cell, resumable; only
+a results database of this schema version is used, anything else left untouched; --status."""
 
+import hashlib
 import sqlite3
+from contextlib import closing
 from pathlib import Path
 
 import pytest
 
-from leo.studies.store import SCHEMA, SESSION_COLUMNS, TRIAL_COLUMNS, Store, StoreError
+from leo.cli import main
+from leo.studies.store import (
+    SCHEMA,
+    SCHEMA_VERSION,
+    SESSION_COLUMNS,
+    TRIAL_COLUMNS,
+    Store,
+    StoreError,
+)
 
 DOCS = Path(__file__).parents[3] / "docs" / "studies.md"
 
@@ -60,3 +71,72 @@ def test_a_file_that_is_not_a_database_is_refused(tmp_path) -> None:
     with pytest.raises(StoreError, match=f"--db {path}: cannot use it as a results database"):
         Store(path)
     assert path.read_text() == "not a database, " * 100
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _foreign(path: Path, *statements: str) -> str:
+    """An SQLite file of another program, made with ``statements``; its digest."""
+    with closing(sqlite3.connect(path)) as db, db:
+        for statement in statements:
+            db.execute(statement)
+    return _digest(path)
+
+
+@pytest.mark.parametrize(("statements", "reason"), [
+    (("CREATE TABLE notes (id INTEGER PRIMARY KEY, text TEXT)",
+      "INSERT INTO notes (text) VALUES ('keep me')"), "another program's tables: notes"),
+    (("CREATE TABLE sessions (id INTEGER, user TEXT, cell TEXT)",),
+     "its sessions table has other columns: missing study, lesson"),
+    ((*[statement + ";" for statement in SCHEMA.split(";\n") if statement.strip()],),
+     "it says schema version 1"),  # the right tables, no version: an older leo's
+])
+def test_a_database_of_another_program_or_version_is_refused_untouched(
+        tmp_path, capsys, statements, reason) -> None:
+    path = tmp_path / "other.sqlite"
+    digest = _foreign(path, *statements)
+    assert main(["study", "quick", "--db", str(path), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"leo study: --db {path}: not a results database of schema version "
+                          f"{SCHEMA_VERSION} (") and reason in err
+    assert _digest(path) == digest  # byte for byte
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["other.sqlite"]  # no -wal, no -shm
+    with pytest.raises(StoreError, match=reason):
+        Store(path)
+    assert _digest(path) == digest
+
+
+def test_an_empty_file_becomes_a_results_database_and_is_used_again(tmp_path) -> None:
+    path = tmp_path / "empty.sqlite"
+    path.touch()
+    Store(path).close()
+    with closing(sqlite3.connect(path)) as db:
+        assert db.execute("PRAGMA user_version").fetchone() == (SCHEMA_VERSION,)
+    store = Store(path)
+    store.write(session("a"), [])
+    assert store.done("s") == {"a"}
+
+
+def test_status_prints_done_failed_remaining_and_the_rate(tmp_path, capsys, monkeypatch) -> None:
+    path = tmp_path / "r.sqlite"
+    clock = iter([1000.0, 1010.0, 1030.0])  # the run starts, then two cells are stored
+    monkeypatch.setattr("leo.studies.store.time.time", lambda: next(clock))
+    store = Store(path)
+    name = "s\x1b[2J"  # a study's name is shown escaped, as notes are
+    store.start(name, 5, "study.toml")
+    store.write(session("a", study=name), [trial("a", 1) | {"study": name}])
+    store.write(session("b", study=name, failure="ValueError: boom (x.py:3)"), [])
+    store.close()
+    digest = _digest(path)
+    monkeypatch.setattr("leo.studies.command.time.time", lambda: 1040.0)
+    assert main(["study", "--status", str(path)]) == 0
+    out = capsys.readouterr().out.strip()
+    assert out == ("'s\\x1b[2J': 5 cells, 1 done, 1 failed, 3 remaining; last run: 2 cells at "
+                   "0.0667 cells/s, the last stored 10 s ago, about 45 s to go at that rate")
+    assert _digest(path) == digest
+    assert main(["study", "--status", str(tmp_path / "none.sqlite")]) == 2
+    assert "no results database there" in capsys.readouterr().err
+    assert not (tmp_path / "none.sqlite").exists()
+    assert main(["study"]) == 2 and main(["study", "quick", "--status", str(path)]) == 2
