@@ -21,7 +21,7 @@ from ray.cluster_utils import Cluster
 from leo.studies import runner
 from leo.studies.runner import WINDOW, run_study
 from leo.studies.store import Store
-from leo.studies.study import parse_study
+from leo.studies.study import Cell, parse_study
 
 NODE_START_S = 60
 """How long a node may take to join (Cluster's own wait), on a busy machine."""
@@ -85,7 +85,7 @@ def test_quick_on_two_nodes_gives_the_rows_of_local_workers(two_nodes, quick, st
 def trivial_cell(spec: dict) -> dict:
     """A cell's rows without the physics: what the driver holds per cell, in a test of the
     driver alone (a session row and six trial rows, as a long lesson has)."""
-    session = {"study": spec["study"], "cell": f"{spec['lesson']['name']}|{spec['seed']}",
+    session = {"study": spec["study"], "cell": Cell.from_json(spec).key,
                "lesson": spec["lesson"]["name"], "family": "file", "condition": "c",
                "learner": "default", "questions": 0, "teacher": "scripted", "fault_rate": 0.0,
                "speech_failure_rate": 0.0, "seed": spec["seed"], "failure": None,
@@ -143,6 +143,31 @@ def test_thousands_of_cells_go_out_in_bounded_chunks_in_flat_memory(two_nodes, t
     assert max(in_flight) == WINDOW * 2  # two CPUs: the window full, never more
     warm = rss[len(rss) // 10]
     assert max(rss[len(rss) // 10:]) - warm < 20, (warm, max(rss))  # MiB, over 1800 cells
+
+
+def dying_cell(spec: dict) -> dict:
+    """A cell whose worker process dies under it, every time (as a node lost each try)."""
+    os._exit(1)
+
+
+def test_a_cell_lost_on_every_try_is_not_stored_and_runs_again(two_nodes, tmp_path) -> None:
+    cluster, _ = two_nodes
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    study = parse_study('name = "lost"\n[lessons]\ngenerated = { all-on = 1 }\n'
+                        '[conditions]\nlearner = ["default"]\nteacher = ["scripted"]\n')
+    store = Store(tmp_path / "lost.sqlite")
+    ray.init(address=cluster.address, logging_level="error")
+    try:
+        lost = run_study(study, store, ray_address=cluster.address, progress=False,
+                         cell=dying_cell)
+        again = run_study(study, store, ray_address=cluster.address, progress=False,
+                          cell=trivial_cell)
+    finally:
+        ray.shutdown()
+        cloudpickle.unregister_pickle_by_value(sys.modules[__name__])
+    assert (lost.ran, lost.lost, lost.skipped) == (0, 1, 0)  # after Ray's RAY_RETRIES tries
+    assert (again.ran, again.lost, again.skipped) == (1, 0, 0)
+    assert [row["cell"] for row in store.sessions("lost")] == [study.cells[0].key]
 
 
 def test_a_node_killed_mid_study_loses_no_cell(two_nodes, tmp_path) -> None:
