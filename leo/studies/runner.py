@@ -88,9 +88,9 @@ def run_study(study: Study, store: Store, *, workers: int | None = None,
         raise RunnerError(f"--workers {workers}: at least one worker is needed")
     cells = study.cells
     done = store.done(study.name)
-    todo = [cell for cell in dispatch_order(study) if cell.key not in done]
+    todo = [each for each in dispatch_order(study) if each.key not in done]
     store.start(study.name, len(cells), study.source)
-    specs = (cell.to_json() for cell in todo)
+    specs = (each.to_json() for each in todo)
     if ray_address is not None:
         results = ray_results(specs, ray_address, workers, cell or run_ray_cell)
     else:

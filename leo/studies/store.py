@@ -212,7 +212,8 @@ def check_database(path: Path, option: str = "--db") -> bool:
     reader = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
     try:
         version = reader.execute("PRAGMA user_version").fetchone()[0]
-        tables = {name: tuple(row[1] for row in reader.execute(f"PRAGMA table_info('{name}')"))
+        tables = {name: tuple(row[1] for row in reader.execute(
+                      "PRAGMA table_info('{}')".format(name.replace("'", "''"))))
                   for (name,) in reader.execute(
                       "SELECT name FROM sqlite_master WHERE type IN ('table', 'view') "
                       "AND name NOT LIKE 'sqlite_%'").fetchall()}
@@ -234,19 +235,18 @@ def _mismatch(tables: dict[str, tuple[str, ...]], version: int) -> str | None:
     """Why a database with ``tables`` (name: columns) and ``version`` is not a results database
     of this version, or None if it is."""
     foreign = sorted(set(tables) - set(TABLES))
-    if foreign:
-        return f"another program's tables: {', '.join(foreign)}"
+    if foreign:  # names from the file, quoted and escaped (repr) for the terminal
+        return f"another program's tables: {', '.join(map(repr, foreign))}"
     for table, columns in TABLES.items():
         found = tables.get(table)
         if found is None:
             return f"no {table} table"
         if found != columns:
-            missing = [c for c in columns if c not in found]
-            other = [c for c in found if c not in columns]
+            missing = ", ".join(c for c in columns if c not in found)
+            other = ", ".join(repr(c) for c in found if c not in columns)
             detail = "; ".join(part for part in (
-                f"missing {', '.join(missing)}" if missing else "",
-                f"unknown {', '.join(other)}" if other else "") if part) or "in another order"
-            return f"its {table} table has other columns: {detail}"
+                missing and f"missing {missing}", other and f"unknown {other}") if part)
+            return f"its {table} table has other columns: {detail or 'in another order'}"
     if version != SCHEMA_VERSION:
         return f"it says schema version {version or 1}"
     return None

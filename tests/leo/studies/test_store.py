@@ -2,6 +2,7 @@
 a results database of this schema version is used, anything else left untouched; --status."""
 
 import hashlib
+import re
 import sqlite3
 from contextlib import closing
 from pathlib import Path
@@ -87,9 +88,10 @@ def _foreign(path: Path, *statements: str) -> str:
 
 @pytest.mark.parametrize(("statements", "reason"), [
     (("CREATE TABLE notes (id INTEGER PRIMARY KEY, text TEXT)",
-      "INSERT INTO notes (text) VALUES ('keep me')"), "another program's tables: notes"),
+      "INSERT INTO notes (text) VALUES ('keep me')"), "another program's tables: 'notes'"),
     (("CREATE TABLE sessions (id INTEGER, user TEXT, cell TEXT)",),
      "its sessions table has other columns: missing study, lesson"),
+    (("CREATE TABLE \"it's\x1b[2J\" (x)",), "another program's tables: \"it's\\x1b[2J\""),
     ((*[statement + ";" for statement in SCHEMA.split(";\n") if statement.strip()],),
      "it says schema version 1"),  # the right tables, no version: an older leo's
 ])
@@ -103,7 +105,7 @@ def test_a_database_of_another_program_or_version_is_refused_untouched(
                           f"{SCHEMA_VERSION} (") and reason in err
     assert _digest(path) == digest  # byte for byte
     assert sorted(p.name for p in tmp_path.iterdir()) == ["other.sqlite"]  # no -wal, no -shm
-    with pytest.raises(StoreError, match=reason):
+    with pytest.raises(StoreError, match=re.escape(reason)):
         Store(path)
     assert _digest(path) == digest
 
