@@ -23,6 +23,7 @@ from leo.studies.plots import PLOTS, summary_table
 from leo.studies.runner import check_ray, default_workers, run_study
 from leo.studies.store import Progress, Store
 from leo.studies.study import builtin_studies, load_study
+from leo.vocabulary.transcript import printable
 
 DEFAULT_DB = Path("out/studies")
 """Where a study's database goes by default: ``out/studies/<study name>.sqlite``."""
@@ -148,8 +149,9 @@ def status(db: Path) -> int:
 
 
 def status_line(progress: Progress, now: float) -> str:
-    """One study's cells done, failed and remaining, and the rate of its last run."""
-    line = (f"{progress.study!r}: {progress.cells} cells, {progress.done} done, "
+    """One study's cells done, failed and remaining, and the rate of its last run (the name
+    escaped for the terminal: it comes from a file)."""
+    line = (f"{printable(progress.study)}: {progress.cells} cells, {progress.done} done, "
             f"{progress.failed} failed, {progress.remaining} remaining")
     rate = progress.rate
     if rate is None:

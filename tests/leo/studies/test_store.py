@@ -135,7 +135,7 @@ def test_status_prints_done_failed_remaining_and_the_rate(tmp_path, capsys, monk
     monkeypatch.setattr("leo.studies.command.time.time", lambda: 1040.0)
     assert main(["study", "--status", str(path)]) == 0
     out = capsys.readouterr().out.strip()
-    assert out == ("'s\\x1b[2J': 5 cells, 1 done, 1 failed, 3 remaining; last run: 2 cells at "
+    assert out == ("s\\x1b[2J: 5 cells, 1 done, 1 failed, 3 remaining; last run: 2 cells at "
                    "0.0667 cells/s, the last stored 10 s ago, about 45 s to go at that rate")
     assert _digest(path) == digest
     assert main(["study", "--status", str(tmp_path / "none.sqlite")]) == 2
