@@ -197,7 +197,7 @@ def test_a_node_killed_mid_study_loses_no_cell(two_nodes, tmp_path) -> None:
         store = Store(tmp_path / "kill.sqlite")
         summary = run_study(study, store, ray_address=cluster.address, progress=False,
                             on_result=kill_when_busy)
-        alive = {node["NodeID"]: node["Alive"] for node in ray.nodes()}
+        alive = _alive_once_seen(second_id)
     finally:
         ray.shutdown()
     assert killed["running"], "no cell was running on the second node when it was killed"
@@ -210,6 +210,17 @@ def test_a_node_killed_mid_study_loses_no_cell(two_nodes, tmp_path) -> None:
     after = sessions_by_time(sessions)[killed["stored"]:]
     assert after and all(row["node"].endswith(head_id) for row in after)
     assert all(row["failure"] is None for row in sessions)
+
+
+def _alive_once_seen(dead: str, timeout_s: float = 60) -> dict[str, bool]:
+    """Each node's liveness in the GCS, once it has seen ``dead`` die (its health checks take
+    some seconds; a study on fast cores can end before) or ``timeout_s`` has passed."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        alive = {node["NodeID"]: node["Alive"] for node in ray.nodes()}
+        if not alive.get(dead, True) or time.monotonic() > deadline:
+            return alive
+        time.sleep(0.2)
 
 
 def sessions_by_time(sessions: list[dict]) -> list[dict]:
