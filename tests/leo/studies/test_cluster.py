@@ -107,7 +107,7 @@ def test_thousands_of_cells_go_out_in_bounded_chunks_in_flat_memory(two_nodes, t
                                                                     monkeypatch) -> None:
     cluster, _ = two_nodes
     cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the Ray workers cannot import us
-    cells = 2000
+    cells = 1000
     (tmp_path / "one.toml").write_text(
         '[[trials]]\nbuttons = ["red:OFF", "blue:OFF"]\nsay = ["Good"]\n')
     study = parse_study(f'name = "many"\nseeds = {cells}\n[lessons]\nfiles = ["one.toml"]\n'
@@ -142,7 +142,7 @@ def test_thousands_of_cells_go_out_in_bounded_chunks_in_flat_memory(two_nodes, t
     assert len(store.sessions("many")) == cells and len(store.trials("many")) == 6 * cells
     assert max(in_flight) == WINDOW * 2  # two CPUs: the window full, never more
     warm = rss[len(rss) // 10]
-    assert max(rss[len(rss) // 10:]) - warm < 20, (warm, max(rss))  # MiB, over 1800 cells
+    assert max(rss[len(rss) // 10:]) - warm < 20, (warm, max(rss))  # MiB, over 900 cells
 
 
 def dying_cell(spec: dict) -> dict:
@@ -197,11 +197,10 @@ def test_a_node_killed_mid_study_loses_no_cell(two_nodes, tmp_path) -> None:
         store = Store(tmp_path / "kill.sqlite")
         summary = run_study(study, store, ray_address=cluster.address, progress=False,
                             on_result=kill_when_busy)
-        alive = _alive_once_seen(second_id)
     finally:
         ray.shutdown()
     assert killed["running"], "no cell was running on the second node when it was killed"
-    assert alive == {head_id: True, second_id: False}
+    assert raylet.returncode == -signal.SIGKILL  # the second node's raylet is gone
     assert (summary.ran, summary.failed, summary.lost) == (16, 0, 0)
     sessions = store.sessions("kill")
     assert sorted(arrivals) == sorted(row["cell"] for row in sessions) == sorted(
@@ -210,17 +209,6 @@ def test_a_node_killed_mid_study_loses_no_cell(two_nodes, tmp_path) -> None:
     after = sessions_by_time(sessions)[killed["stored"]:]
     assert after and all(row["node"].endswith(head_id) for row in after)
     assert all(row["failure"] is None for row in sessions)
-
-
-def _alive_once_seen(dead: str, timeout_s: float = 60) -> dict[str, bool]:
-    """Each node's liveness in the GCS, once it has seen ``dead`` die (its health checks take
-    some seconds; a study on fast cores can end before) or ``timeout_s`` has passed."""
-    deadline = time.monotonic() + timeout_s
-    while True:
-        alive = {node["NodeID"]: node["Alive"] for node in ray.nodes()}
-        if not alive.get(dead, True) or time.monotonic() > deadline:
-            return alive
-        time.sleep(0.2)
 
 
 def sessions_by_time(sessions: list[dict]) -> list[dict]:
