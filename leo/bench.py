@@ -30,6 +30,7 @@ from leo.scenarios.scenario import Scenario
 from leo.sim.render import FrameRenderer
 from leo.sim.video import VideoRecorder
 from leo.sim.world import World
+from leo.speech.bench import speed_rows as speech_rows
 from leo.studies.bench import study_rows
 from leo.vocabulary.buttons import ButtonSpec
 
@@ -314,6 +315,7 @@ SECTIONS: tuple[Callable[[], list[Row]], ...] = (
     ik_rows, control_rows, learner_rows, session_rows,
     lambda: [Row(**row) for row in vision_rows(SESSION_SCENARIO)], cli_rows,
     lambda: [Row(**row) for row in study_rows()],
+    lambda: [Row(**row) for row in speech_rows()],
 )
 
 

@@ -28,6 +28,7 @@ from leo.vocabulary.transcript import printable
 
 if TYPE_CHECKING:
     from leo.paths import Output
+    from leo.speech.ear import Ear
 
 # Physics, rendering, IK and dynamics are imported by the commands that use them, so that
 # `leo --help`, `leo scenarios` and a refused argument answer at once.
@@ -35,6 +36,7 @@ if TYPE_CHECKING:
 MODULE_COMMANDS = {
     "chat": ("leo.chat", "teach Leo yourself, typing in a terminal"),
     "faces": ("leo.sim.faces", "a contact sheet of every expression (PNG)"),
+    "hear": ("leo.speech.command", "the dialog act Leo hears in a WAV recording"),
     "study": ("leo.studies.command",
               "many lessons, teachers, conditions and seeds; results in SQLite"),
     "plot": ("leo.studies.plot_command",
@@ -128,8 +130,9 @@ def _teach(args: argparse.Namespace) -> int:
             stack.callback(video.close)
         show = video.print if video else _say
         log = (lambda line: None) if args.quiet else (lambda line: show(printable(line)))
+        ear = _ear(scenario, args.seed, learner) if args.speech == "asr" else None
         session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner,
-                          perception=args.perception)
+                          perception=args.perception, ear=ear)
         try:
             with _signals_interrupt():
                 report = session.run()
@@ -170,6 +173,14 @@ def _signals_interrupt() -> Iterator[None]:
 
 
 STOPS = (signal.SIGTERM, signal.SIGHUP)
+
+
+def _ear(scenario, seed: int | None, learner) -> "Ear":
+    """Leo's ear for ``--speech asr``: the lesson's tasks and the learner's in its grammar."""
+    from leo.speech.ear import Ear, lesson_tasks
+
+    return Ear(scenario.seed if seed is None else seed, scenario.speech_snr_db,
+               tasks={*lesson_tasks(scenario), *learner.tasks})
 
 
 def _say(line: str) -> None:
@@ -289,6 +300,7 @@ STRIP_WIDTH = int_in(16, 1280)
 TIMES = floats_in(0.0, 3600.0, 12)
 CAMERA = choice_of(CAMERAS)
 LEARNER = choice_of(("default", "paper"))
+SPEECH = choice_of(("text", "asr"))
 """learning.learner.MODES, spelled out so that parsing arguments imports no learner."""
 FRAME = size_in((16, 1920), (16, 1080))
 VIDEO_FRAME = size_in((16, 1920), (16, 1080), even=True)
@@ -320,6 +332,10 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
                        help=f"the default learner, or the paper's 2004 one: {LEARNER}")
     teach.add_argument("--perception", type=PERCEPTION, default="state",
                        help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
+    teach.add_argument("--speech", type=SPEECH, default="text",
+                       help=f"hear the teacher's words as typed, or synthesised, noised at the "
+                       f"scenario's speech_snr_db and recognised by PocketSphinx: {SPEECH} "
+                       "(default: text)")
     teach.add_argument("--quiet", action="store_true",
                        help="no transcript on stdout and no progress bar")
     teach.add_argument("--no-goal-check", dest="goal_check", action="store_false",
@@ -358,7 +374,7 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     snap.add_argument("--size", type=FRAME, default="640x480",
                       help=f"WIDTHxHEIGHT, {FRAME} (default: 640x480)")
     snap.set_defaults(run=_snapshot)
-    for name in ("faces", "study", "plot", "serve"):
+    for name in ("faces", "hear", "study", "plot", "serve"):
         _add_module_command(sub, name, chosen)
     return parser
 

@@ -36,6 +36,7 @@ from learning.question import CONTRADICTION_QUERY, Question, Reply
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
+from leo.interaction.hearing import Hearing
 from leo.interaction.looking import Looking, eyes
 from leo.interaction.teacher import TeacherBody
 from leo.perception.vision import Vision
@@ -79,7 +80,7 @@ class _Pending:
     then_execute: bool
 
 
-class Agent:
+class Agent(Hearing):
     """Leo: hears the teacher, answers with Table I's cues, acts, and learns.
 
     Args:
@@ -157,9 +158,8 @@ class Agent:
         """The teacher says one thing (pointing, maybe); Leo answers it, repeats included."""
         heard = utterance.heard
         for _ in range(MAX_REPEATS):
-            self._teacher_speaks(utterance)
             try:
-                act = self.recognizer.hear(heard if heard is not None else utterance.text)
+                act = self._listen(utterance, heard if heard is not None else utterance.text)
             except UtteranceError as error:
                 self.note(f"did not understand {error.utterance!r}: {error.reason}")
                 self._hand_to_ear()
@@ -201,16 +201,20 @@ class Agent:
             except ControlError as error:  # shown in the transcript; never ends the session
                 self.note(f"could not perform {name!r}: {error}")
 
-    def _teacher_speaks(self, utterance: Utterance) -> None:
+    def _teacher_speaks(self, utterance: Utterance, onset: float | None = 0.0,
+                        duration: float | None = None) -> None:
         self._log(Event(self._body.time, Who.TEACHER, Kind.SPEECH, utterance.text,
                         act=utterance.act))
         if utterance.point is not None:
             self._teacher.point_at(utterance.point)
         words = len(utterance.text.split())
-        speech = SPEECH_BASE + SPEECH_PER_WORD * words
+        speech = SPEECH_BASE + SPEECH_PER_WORD * words if duration is None else duration
         start = self._body.time
-        self.cue("perks ears", g.perk_ears(self._model, self._qpos),
-                 g.blink(self._model, self._qpos))  # a blink as attention turns to the speaker
+        if onset:  # heard through an ear (leo.interaction.hearing): perk when speech began
+            self._body.wait(onset)
+        if onset is not None:
+            self.cue("perks ears", g.perk_ears(self._model, self._qpos),
+                     g.blink(self._model, self._qpos))  # a blink as attention turns to the speaker
         self._looking.follow_hand(utterance.point, self._teacher.point_at, MAX_REPEATS)
         pointed = self._perception.pointed_button()
         if pointed is not None:

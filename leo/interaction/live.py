@@ -336,12 +336,12 @@ class LiveSession:
             else:
                 turns.append(self.say(utterance.text, utterance.point, utterance.heard))
 
-    def pass_turn(self) -> Turn:
-        """The teacher says nothing: a question Leo waits on goes unanswered, and after a short
-        wait Leo acts on its best guess (without a question, nothing happens)."""
+    def pass_turn(self, missed: str | None = None) -> Turn:
+        """No words: a question waits unanswered, then Leo acts on its best guess; ``missed``:
+        Leo's ears caught something they could not make out (a microphone): hand to ear."""
         self._require_trial("pass_turn")
         with self._turn() as start:
-            self.agent.silence()
+            self.agent.missed(missed) if missed is not None else self.agent.silence()
         return self._result(start)
 
     def end_trial(self) -> dict:

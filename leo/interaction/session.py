@@ -11,6 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from learning import TaskLearner
+from leo.interaction.hearing import Ear, give_ears
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher
 from leo.scenarios.scenario import Scenario
@@ -30,6 +31,7 @@ class Session:
         log: Called with each transcript line as it happens.
         learner: The learner to teach (default: one that knows nothing yet).
         perception: ``state`` or ``vision`` (Leo's eye camera, :mod:`leo.perception`).
+        ear: Hear the teacher through sound (``leo.speech.ear.Ear``) instead of as typed.
     """
 
     scenario: Scenario
@@ -38,6 +40,7 @@ class Session:
     log: Callable[[str], None] = lambda line: None
     learner: TaskLearner = field(default_factory=TaskLearner)
     perception: str = "state"
+    ear: Ear | None = None
 
     def __post_init__(self) -> None:
         if self.seed is None:
@@ -48,6 +51,8 @@ class Session:
             log=lambda event: self.log(str(event)), trials=len(self.scenario.trials),
             perception=self.perception,
         )
+        if self.ear is not None:
+            give_ears(self.live.agent, self.ear, self.video)
 
     @property
     def events(self) -> list[Event]:
@@ -69,7 +74,9 @@ class Session:
             if auto:
                 start = [button.state for button in trial.buttons]
                 self.live.teach(AutoTeacher(goal, start=start))
-            self.live.end_trial()
+            entry = self.live.end_trial()
+            if self.ear is not None:  # what was heard beside what was said
+                entry["speech"], self.live.agent.heard = self.live.agent.heard, []
         return self.report()
 
     def report(self) -> dict:

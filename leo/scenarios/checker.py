@@ -35,7 +35,10 @@ from leo.vocabulary.features import GOAL_FEATURES, LOCATIONS, OBJECT_TYPES
 from leo.vocabulary.goal import GoalSpec
 from leo.vocabulary.utterance import MAX_TEXT, MAX_UTTERANCES, Utterance
 
-_TOP_KEYS = ("name", "description", "seed", "goals", "trials", "fault_rate", "speech_failure_rate")
+_TOP_KEYS = ("name", "description", "seed", "goals", "trials", "fault_rate", "speech_failure_rate",
+             "speech_snr_db")
+SNR_RANGE = (-10.0, 60.0)
+"""The signal-to-noise ratios (dB) a scenario may set for ``--speech asr``."""
 _TRIAL_KEYS = ("buttons", "say", "answers", "feedback", "faults", "fault_rate",
                "speech_failure_rate", "light", "led", "covers", "pointing_error")
 _GOAL_KEYS = ("where", "state")
@@ -50,6 +53,17 @@ MAX_POINTING_ERROR = 30.0
 
 class ScenarioChecker(TomlChecker):
     """Turns a decoded TOML document into a :class:`Scenario`, or fails at the first bad field."""
+
+    def snr(self, document: dict[str, Any]) -> float | None:
+        """``speech_snr_db``: the room's signal-to-noise ratio for ``--speech asr`` (None:
+        no noise)."""
+        value = document.get("speech_snr_db")
+        low, high = SNR_RANGE
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int | float)
+                                  or not low <= value <= high):
+            self.fail(("speech_snr_db",), f"expected a number of dB from {low:g} to {high:g}, "
+                      f"got {shown(value)}")
+        return None if value is None else float(value)
 
     def scenario(self, document: dict[str, Any]) -> Scenario:
         """The whole file."""
@@ -71,6 +85,7 @@ class ScenarioChecker(TomlChecker):
             ),
             fault_rate=fault_rate,
             speech_failure_rate=speech_rate,
+            speech_snr_db=self.snr(document),
             source=self._file,
         )
         for trial in scenario.trials:

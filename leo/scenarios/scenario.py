@@ -67,6 +67,9 @@ class Scenario:
     trials: tuple[Trial, ...]
     fault_rate: float = 0.0
     speech_failure_rate: float = 0.0
+    speech_snr_db: float | None = None
+    """The room's signal-to-noise ratio when the teacher is heard through sound (``--speech
+    asr``); None: no noise."""
     source: str = "<string>"
 
     def goal_of(self, trial: Trial) -> GoalSpec | None:

@@ -85,6 +85,23 @@ class Encoder:
         return lines[-1] if lines else "no message"
 
 
+def add_soundtrack(video: Path, samples: np.ndarray, rate: int) -> None:
+    """Give a finished .mp4 an AAC audio track of mono float samples in [-1, 1] (the video
+    stream copied, not re-encoded); the file is replaced only once ffmpeg has succeeded."""
+    pcm = (np.clip(samples, -1.0, 1.0) * 32767.0).astype("<i2").tobytes()
+    muxed = video.with_name(f".{video.stem}.sound{video.suffix}")
+    command = [imageio_ffmpeg.get_ffmpeg_exe(), "-y", "-loglevel", "error", "-nostdin",
+               "-i", str(video), "-f", "s16le", "-ar", str(rate), "-ac", "1", "-i", "-",
+               "-map", "0:v", "-map", "1:a", "-c:v", "copy", "-c:a", "aac", "-b:a", "96k",
+               str(muxed)]
+    done = subprocess.run(command, input=pcm, capture_output=True, check=False)
+    if done.returncode != 0:
+        muxed.unlink(missing_ok=True)
+        reason = done.stderr.decode(errors="replace").strip().splitlines()[-1:] or ["no message"]
+        raise EncoderError(f"{video}: ffmpeg could not add the soundtrack ({reason[0]})")
+    os.replace(muxed, video)
+
+
 def _lower_priority(pid: int) -> None:
     with contextlib.suppress(OSError):  # it may have ended: its error comes at the next write
         os.setpriority(os.PRIO_PROCESS, pid, os.getpriority(os.PRIO_PROCESS, pid) + NICE)

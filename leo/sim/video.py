@@ -26,13 +26,15 @@ from PIL import Image, ImageDraw, ImageFont
 from tqdm import tqdm
 
 from leo.errors import REFUSED_INPUT, LeoError
-from leo.sim.encoder import NICE, Encoder
+from leo.sim.encoder import NICE, Encoder, add_soundtrack
 from leo.sim.recorder_thread import Worker
 from leo.sim.render import FrameRenderer, check_gl
 from leo.vocabulary.transcript import Event, Kind, Who
 
 TITLE_SECONDS = 2.0
 """Length of the title card, shown before the first sim frame (s of video)."""
+SOUND_RATE = 16000
+"""Samples per second of the soundtrack (the teacher's synthesised voice)."""
 SPEECH_HOLD = 3.0
 """How long Leo's words or question stay in the bottom band (s of sim time)."""
 FONT_FILES = ("DejaVuSans.ttf", "NotoSans-Regular.ttf")
@@ -201,6 +203,12 @@ class VideoRecorder:
         self._scene: tuple[mujoco.MjModel, mujoco.MjData] | None = None
         self._render = Worker("video-render")
         self._encode = Worker("video-encode", nice=NICE)
+        self._sounds: list[tuple[float, np.ndarray]] = []
+
+    def add_sound(self, audio, time: float) -> None:
+        """Put a clip (``leo.speech.audio.Audio``, 16 kHz) into the soundtrack at sim ``time``;
+        a video given any sound gets an audio track of its whole length."""
+        self._sounds.append((time, np.asarray(audio.samples, dtype=np.float32)))
 
     def use(self, model: mujoco.MjModel) -> None:
         """Film a new trial's scene from here on."""
@@ -233,6 +241,17 @@ class VideoRecorder:
             self._encode.close()
             self._encoder.close()
             self._progress.close()
+        if self._sounds:
+            add_soundtrack(self.path, self.soundtrack(), SOUND_RATE)
+
+    def soundtrack(self) -> np.ndarray:
+        """The video's sound: silence, with every clip at its sim time after the title card."""
+        track = np.zeros(round(self.frames / self.fps * SOUND_RATE), dtype=np.float32)
+        for at, samples in self._sounds:
+            start = round((self.title_frames / self.fps + at) * SOUND_RATE)
+            piece = samples[: max(0, len(track) - start)]
+            track[start : start + len(piece)] += piece
+        return track
 
     def _open(self, model: mujoco.MjModel | None) -> None:
         """On the render thread: a renderer (and a state to pose) for this model, or none."""

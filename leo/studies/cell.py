@@ -8,8 +8,9 @@ import random
 import time
 import traceback
 
+from leo.interaction.hearing import give_ears
 from leo.interaction.live import LiveSession
-from leo.studies.conditions import LEARNERS, TEACHERS
+from leo.studies.conditions import LEARNERS, TEACHERS, ear_for
 from leo.studies.study import Cell
 from leo.studies.teachers import Strategy, TrialRecord
 
@@ -46,8 +47,11 @@ def _run(cell: Cell, start: float) -> dict:
     scenario, truth = cell.lesson.load()
     condition = cell.condition
     learner = LEARNERS[condition.learner].make(condition.questions)
+    ear = ear_for(condition.speech, condition.speech_snr_db, cell.seed, scenario, truth)
     live = LiveSession(learner=learner, seed=cell.seed, name=cell.lesson.label,
                        description=scenario.description, perception=condition.perception)
+    if ear is not None:
+        give_ears(live.agent, ear)
     strategy = TEACHERS[condition.teacher].make(
         scenario, truth, budget=cell.turn_budget, fault_rate=condition.fault_rate,
         speech_failure_rate=condition.speech_failure_rate,

@@ -1,7 +1,10 @@
-"""The conditions table: learner modes, teacher strategies and perceptions a study can name.
+"""The conditions table: learner modes, teacher strategies, perceptions and ways of hearing
+a study can name.
 
 A new learner mode or teacher strategy is one entry here: a name, a line of description, and
-how to make it.
+how to make it. Hearing is "text" (the words as the simulated teacher chose them, misheard only
+by the seeded ``speech_failure_rate`` coin flip) or "asr" (the words synthesised, noised at the
+condition's ``speech_snr_db`` and recognised by PocketSphinx, :mod:`leo.speech`).
 """
 
 from __future__ import annotations
@@ -83,3 +86,21 @@ def truth_of(scenario: Scenario) -> Truth | None:
     task = scenario.trials[-1].task
     goal = scenario.goals.get(task) if task is not None else None
     return None if goal is None else Truth(task, goal)
+
+
+SPEECH: dict[str, str] = {
+    "text": "the words as said, misheard only by the seeded speech failure rate",
+    "asr": "the words synthesised, noised at speech_snr_db and recognised by PocketSphinx",
+}
+"""The ways a study's Leo can hear, by name."""
+
+
+def ear_for(speech: str, snr_db: float | None, seed: int, scenario: Scenario,
+            truth: Truth | None):
+    """Leo's ear for a cell (``leo.speech.ear.Ear``), or None when it hears the text."""
+    if speech == "text":
+        return None
+    from leo.speech.ear import Ear, lesson_tasks
+
+    tasks = lesson_tasks(scenario) | ({truth.task} if truth is not None else set())
+    return Ear(seed, snr_db, tasks)

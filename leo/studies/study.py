@@ -19,6 +19,8 @@ teacher = ["demonstrating"]     # teacher strategies (leo.studies.conditions.TEA
 fault_rate = [0.0, 0.2]         # probability that a press fails to light
 speech_failure_rate = [0.0]     # probability that an utterance is not recognised
 perception = ["state", "vision"]  # how Leo perceives (default: state)
+speech = ["text", "asr"]        # hearing: the words as typed, or through sound (PocketSphinx)
+speech_snr_db = [20, 10]        # the room's signal-to-noise ratios for speech = "asr"
 ```
 
 ``[[conditions]]`` (an array of such tables) gives several products; each table may name the
@@ -40,20 +42,21 @@ from typing import Any
 
 from learning.bounds import read_bounded
 from learning.errors import BoundsError
+from leo.scenarios.checker import SNR_RANGE
 from leo.scenarios.errors import ScenarioError
 from leo.scenarios.format import builtin_names, load_scenario
 from leo.scenarios.generator import FAMILIES, Truth, generate
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import Scenario
 from leo.scenarios.toml import MAX_BYTES, TomlChecker, read_toml
-from leo.studies.conditions import LEARNERS, PERCEPTIONS, TEACHERS, truth_of
+from leo.studies.conditions import LEARNERS, PERCEPTIONS, SPEECH, TEACHERS, truth_of
 
 _BUILTIN = resources.files("leo.studies").joinpath("builtin")
 """The folder of the built-in studies."""
 _TOP_KEYS = ("name", "description", "seeds", "turn_budget", "lessons", "conditions")
 _LESSON_KEYS = ("builtin", "files", "generated", "generator_seed")
 _CONDITION_KEYS = ("learner", "questions", "teacher", "fault_rate", "speech_failure_rate",
-                   "perception", "lessons")
+                   "perception", "speech", "speech_snr_db", "lessons")
 LESSON_KINDS = ("builtin", "files", "generated")
 """The kinds of lesson a ``[[conditions]]`` table may apply to (``LessonRef.kind`` + "s")."""
 DEFAULT_TURN_BUDGET = 60
@@ -106,15 +109,23 @@ class Condition:
     fault_rate: float = 0.0
     speech_failure_rate: float = 0.0
     perception: str = "state"
+    speech: str = "text"
+    """How Leo hears (leo.studies.conditions.SPEECH): "text", or "asr" through sound."""
+    speech_snr_db: float | None = None
+    """The room's SNR for ``speech = "asr"`` (None: no noise, or text)."""
 
     @property
     def name(self) -> str:
         """A short name, e.g. ``default+q/demonstrating/f0.2/s0`` (``/vision`` appended when
-        Leo perceives through its eye camera)."""
+        Leo perceives through its eye camera, ``/asr10dB`` when it hears through sound at
+        10 dB)."""
         asks = "+q" if self.questions else ""
         seen = "" if self.perception == "state" else f"/{self.perception}"
+        heard = ""
+        if self.speech == "asr":
+            heard = "/asr" + ("" if self.speech_snr_db is None else f"{self.speech_snr_db:g}dB")
         return (f"{self.learner}{asks}/{self.teacher}/f{self.fault_rate:g}"
-                f"/s{self.speech_failure_rate:g}{seen}")
+                f"/s{self.speech_failure_rate:g}{seen}{heard}")
 
 
 @dataclass(frozen=True)
@@ -278,11 +289,24 @@ class _StudyChecker(TomlChecker):
         faults = self.rates(table, path, "fault_rate")
         speech = self.rates(table, path, "speech_failure_rate")
         seen = self.names(table, path, "perception", PERCEPTIONS) or ["state"]
+        hearing = self.names(table, path, "speech", SPEECH) if "speech" in table else ["text"]
+        snrs = [self.snr(value, (*path, "speech_snr_db", i)) for i, value
+                in enumerate(self.items(table, path, "speech_snr_db", [None]))]
         return tuple(dict.fromkeys(
-            Condition(learner, asks and LEARNERS[learner].asks, teacher, fault, misheard, eyes)
-            for learner, asks, teacher, fault, misheard, eyes in itertools.product(
-                learners, questions, teachers, faults, speech, seen)
+            Condition(learner, asks and LEARNERS[learner].asks, teacher, fault, misheard, eyes,
+                      heard, snr if heard == "asr" else None)
+            for learner, asks, teacher, fault, misheard, eyes, heard, snr in itertools.product(
+                learners, questions, teachers, faults, speech, seen, hearing, snrs)
         ))
+
+    def snr(self, value: Any, path: FieldPath) -> float | None:
+        low, high = SNR_RANGE
+        if value is None:
+            return None
+        if isinstance(value, bool) or not isinstance(value, int | float) or not (
+                low <= value <= high):
+            self.fail(path, f"expected a number of dB from {low:g} to {high:g}")
+        return float(value)
 
     def seeds(self, value: Any) -> tuple[int, ...]:
         if isinstance(value, int) and not isinstance(value, bool):

@@ -9,6 +9,7 @@ tab as gone, and its late connect opens nothing. Nothing the page sends names a 
 file the server touches is the ``tasks`` file it was started with.
 """
 
+import functools
 import html
 import threading
 import time
@@ -20,6 +21,7 @@ import viser
 
 from learning.errors import LearningError
 from leo.errors import LeoError
+from leo.web.microphone import Microphones
 from leo.web.tab import Tab
 
 MAX_SESSIONS = 4
@@ -63,6 +65,9 @@ class LeoServer:
         """Tabs closed while serving whose session may still be stopping (a stop waits for them)."""
         self._lock = threading.Lock()
         self._started = 0
+        self.host = host
+        self.microphones = Microphones(host)
+        self._microphone_of: dict[int, str] = {}
         self.viser = viser.ViserServer(host=host, port=port, label="Leo", verbose=False)
         self.viser.gui.configure_theme(show_share_button=False, control_width="large")
         self.viser.on_client_connect(self._connect)
@@ -87,6 +92,7 @@ class LeoServer:
         tabs += closing
         deadline = time.monotonic() + timeout
         late = [tab for tab in tabs if not tab.finished(max(0.0, deadline - time.monotonic()))]
+        self.microphones.stop()
         self.viser.stop()
         return late
 
@@ -112,6 +118,7 @@ class LeoServer:
             tab = self.tabs.pop(client.client_id, None)
             if tab is not None:
                 self._close(tab)
+            self.microphones.detach(self._microphone_of.pop(client.client_id, ""))
             self._admit()
 
     def _crashed(self, tab: Tab) -> None:
@@ -127,6 +134,21 @@ class LeoServer:
         tab.close()
         self._closing = [t for t in self._closing if not t.finished(0.0)] + [tab]
 
+    def _listen(self, tab: Tab) -> None:
+        """Give a tab its microphone (leo.web.microphone): heard words are said, a failure is
+        the hand-to-ear cue."""
+
+        def heard(hearing) -> None:
+            if hearing.act is not None:
+                tab.say(hearing.hypothesis)
+            else:
+                tab.missed(hearing.error.reason if hearing.error else "nothing was heard")
+
+        token, frame = self.microphones.attach(
+            heard, lambda: {*tab.session.learner.tasks, *_lesson_tasks()}, self.host)
+        self._microphone_of[tab.client.client_id] = token
+        tab.client.gui.add_html(frame)
+
     def _admit(self) -> None:
         """Give free slots to the tabs waiting longest (the lock is held)."""
         while self.waiting and len(self.tabs) < self.max_sessions and not self._stopped:
@@ -139,10 +161,20 @@ class LeoServer:
         """Start a session for a tab (the lock is held); a failure stays in that tab."""
         self._started += 1
         try:
-            self.tabs[client.client_id] = Tab(client, self._started, self.tasks, self._crashed,
-                                            self.perception)
+            tab = self.tabs[client.client_id] = Tab(client, self._started, self.tasks,
+                                                    self._crashed, self.perception)
+            self._listen(tab)
         except (LeoError, LearningError) as error:  # the task file, broken meanwhile, say
             client.gui.add_html(f"<b>This session could not start:</b> {html.escape(str(error))}")
         except Exception:  # a crash while starting one session must not stop the server
             traceback.print_exc()
             client.gui.add_html("<b>This session could not start</b> (see the server's log).")
+
+
+@functools.cache
+def _lesson_tasks() -> frozenset[str]:
+    """The task names of the built-in lessons: the microphone hears them from the start."""
+    from leo.scenarios.format import builtin_scenarios
+    from leo.speech.ear import lesson_tasks
+
+    return frozenset(name for scenario in builtin_scenarios() for name in lesson_tasks(scenario))

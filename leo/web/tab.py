@@ -121,6 +121,11 @@ class Tab:
         self.panel.pointing("Click a button in the scene to point.")
         self._submit(f"say {text!r}", lambda: self.session.say(text, point))
 
+    def missed(self, reason: str) -> None:
+        """The microphone heard something it could not make out: Leo's hand-to-ear cue."""
+        if self.session.in_trial:
+            self._submit("not understood", lambda: self.session.pass_turn(missed=reason))
+
     def new_trial(self, text: object) -> None:
         """A new trial with the buttons of "red:OFF,green:ON"."""
         buttons = self._accept(lambda: _checked_buttons(text))

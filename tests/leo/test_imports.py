@@ -11,7 +11,7 @@ ROOT = Path(__file__).resolve().parents[2]
 FLOORS = (
     ("leo", "leo.errors", "leo.paths", "leo.arguments", "leo.vocabulary"),
     ("leo.scenarios",),
-    ("leo.sim", "leo.perception"),
+    ("leo.sim", "leo.perception", "leo.speech"),
     ("leo.interaction",),
     ("leo.studies", "leo.web", "leo.chat", "leo.bench", "leo.perception.measure",
      "leo.perception.bench"),
