@@ -14,7 +14,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable, Mapping
 
-from learning import TaskLearner
+from learning.protocol import Learner
 from leo.vocabulary.dialog import (
     Answer,
     BeginTask,
@@ -62,7 +62,7 @@ def candidates(beliefs: Mapping[str, Mapping[str, str]], tasks: Iterable[str],
     return list(dict.fromkeys(phrase(act) for act in acts))
 
 
-def nearest_phrases(text: str, beliefs: Mapping[str, Mapping[str, str]], learner: TaskLearner,
+def nearest_phrases(text: str, beliefs: Mapping[str, Mapping[str, str]], learner: Learner,
                     asking: bool = False) -> list[str]:
     """The nearest phrases to ``text`` among :func:`candidates` of this table and the tasks
     the learner knows or is being taught."""

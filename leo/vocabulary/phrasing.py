@@ -86,9 +86,9 @@ END_PREFIX = (
     "thats the end of", "that is the end of", "thats all for", "that is all for",
     "thats it for", "that is it for", "end of", "finish", "you learned", "youve learned",
     "now you know", "you know", "thats how you do", "that is how you do", "thats how to do",
-    "and thats", "thats", "that is", "that was",
 )
-"""Prefixes that end the task named after them: canonical "X is done"."""
+"""Prefixes that end the task named after them: canonical "X is done" ("that is X" stays a
+label: "That is A")."""
 END_SUFFIX = ("is done", "is finished", "is complete", "is completed", "is over", "is all done",
               "is done now", "is finished now", "done", "finished", "complete", "is learned")
 """Suffixes after a task name that end it."""
