@@ -77,7 +77,8 @@ class Rewarding(Strategy):
             index=entry["index"], task=truth.task, kind="test" if test else "episode",
             buttons=",".join(f"{b['color']}:{b['state']}" for b in entry["buttons_before"]),
             turns=turns, unaided=(reached and pressed == fewest) if test else None,
-            leading_presses=0, questions=0, answers=0, confidence=entry["posterior_share"],
+            leading_presses=0, questions=0, answers=0, confidence=entry["confidence"],
+            posterior_share=entry["posterior_share"],
             examples=live.learner.examples(truth.task), sim_time_s=round(live.time, 3),
             presses=pressed,
         )
