@@ -10,6 +10,7 @@ lesson for the teacher to complete (refinement), closed again by "Good!".
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -57,7 +58,7 @@ class _Lesson:
     attempt_end: World | None = None
 
 
-class TutelageLearner:
+class TutelageLearner(ABC):
     """Learns tasks from a teacher's dialog and executes them on request: the dialog (lessons,
     refinement, feedback), the reports and the tasks file, shared by the paper's learner and
     the default one, which differ in how an example is learned (:meth:`_learn`, :meth:`_steps`),
@@ -194,9 +195,10 @@ class TutelageLearner:
         """The best hypothesis of a task and its confidence (posterior share)."""
         return self.task(name).best()
 
+    @abstractmethod
     def choose(self, name: str, world: World) -> tuple[Hypothesis, float]:
         """The hypothesis to execute in ``world`` and the confidence Leo acts on."""
-        raise NotImplementedError
+        ...
 
     def summary(self, name: str) -> dict:
         """A task for reports, with its sub-tasks' best hypotheses nested under
@@ -226,9 +228,10 @@ class TutelageLearner:
 
     # -- execution and feedback -----------------------------------------------------------
 
+    @abstractmethod
     def execute(self, name: str, world: World) -> Execution:
         """"Do X": an execution of X's chosen hypothesis, starting in ``world``."""
-        raise NotImplementedError
+        ...
 
     def question(
         self, name: str, world: World, asked: Sequence[Question] = ()
@@ -336,9 +339,10 @@ class TutelageLearner:
             raise TeachingError(f"cannot {what}: no task is being taught (start: 'Let's learn')")
         return self._lessons[-1]
 
+    @abstractmethod
     def _learn(self, name: str, example: Example) -> dict:
         """Learn an example of task ``name``; returns its summary."""
-        raise NotImplementedError
+        ...
 
     def _steps(self, lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
         """The steps of a closed lesson's example, and the (action, object id) pairs the
