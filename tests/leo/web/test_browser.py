@@ -45,14 +45,9 @@ def test_a_person_teaches_buttons_on_in_the_browser(chromium, server, tmp_path):
     from playwright.sync_api import expect, sync_playwright
 
     with sync_playwright() as playwright:
-        browser = playwright.chromium.launch_persistent_context(
-            tmp_path / "profile", executable_path=str(chromium), args=ARGS, headless=True,
-            viewport={"width": WIDTH, "height": HEIGHT})
+        browser = launch(playwright, chromium, tmp_path / "profile")
         try:
-            page = browser.new_page()
-            page.goto(f"http://127.0.0.1:{server.port}/")
-            transcript = page.locator(".leo-transcript")
-            expect(transcript).to_contain_text("trial 1: red:OFF, green:ON", timeout=TURN)
+            page, transcript = open_page(browser, server)
             (tab,) = server.tabs.values()
 
             say(page, tab, "Let's learn buttons-on")
@@ -86,6 +81,24 @@ def test_a_person_teaches_buttons_on_in_the_browser(chromium, server, tmp_path):
         shutil.copy(tmp_path / "serve.png", SCREENSHOT)
 
 
+def launch(playwright, chromium: Path, profile: Path, args: list[str] = ARGS):
+    """Chromium with a fresh profile, headless, at the page's test size."""
+    return playwright.chromium.launch_persistent_context(
+        profile, executable_path=str(chromium), args=args, headless=True,
+        viewport={"width": WIDTH, "height": HEIGHT})
+
+
+def open_page(browser, server: LeoServer):
+    """A tab on the server once its first trial is shown: the page and its transcript."""
+    from playwright.sync_api import expect
+
+    page = browser.new_page()
+    page.goto(f"http://127.0.0.1:{server.port}/")
+    transcript = page.locator(".leo-transcript")
+    expect(transcript).to_contain_text("trial 1: red:OFF, green:ON", timeout=TURN)
+    return page, transcript
+
+
 def say(page, tab, text: str) -> None:
     """Type the words into the page's text box, wait until the server has them, click Say."""
     field = page.locator("div.mantine-Flex-root",
@@ -116,14 +129,9 @@ def test_leos_question_is_in_view_and_the_transcript_grows_as_leo_acts(chromium,
     from playwright.sync_api import expect, sync_playwright
 
     with sync_playwright() as playwright:
-        browser = playwright.chromium.launch_persistent_context(
-            tmp_path / "profile", executable_path=str(chromium), args=ARGS, headless=True,
-            viewport={"width": WIDTH, "height": HEIGHT})
+        browser = launch(playwright, chromium, tmp_path / "profile")
         try:
-            page = browser.new_page()
-            page.goto(f"http://127.0.0.1:{server.port}/")
-            transcript = page.locator(".leo-transcript")
-            expect(transcript).to_contain_text("trial 1: red:OFF, green:ON", timeout=TURN)
+            page, transcript = open_page(browser, server)
             (tab,) = server.tabs.values()
             for text, after in (("Let's learn buttons-on", "[subtle nod]"),
                                 ("Press the red button", "button 0 is ON"),

@@ -13,7 +13,7 @@ from scipy.signal import resample_poly
 from leo.speech.voice import Voice
 from leo.web.server import LeoServer
 
-from .test_browser import ARGS, HEIGHT, TURN, WIDTH, chromium  # noqa: F401 (a fixture)
+from .test_browser import ARGS, TURN, chromium, launch, open_page  # noqa: F401 (a fixture)
 
 VOICE = Voice("festival", "cmu_us_slt_arctic_hts")
 
@@ -52,14 +52,9 @@ def test_words_spoken_into_the_microphone_reach_the_session_as_heard(
     args = [*ARGS, "--use-fake-ui-for-media-stream", "--use-fake-device-for-media-stream",
             f"--use-file-for-fake-audio-capture={spoken}"]
     with sync_playwright() as playwright:
-        browser = playwright.chromium.launch_persistent_context(
-            tmp_path / "profile", executable_path=str(chromium), args=args, headless=True,
-            viewport={"width": WIDTH, "height": HEIGHT})
+        browser = launch(playwright, chromium, tmp_path / "profile", args)
         try:
-            page = browser.new_page()
-            page.goto(f"http://127.0.0.1:{server.port}/")
-            transcript = page.locator(".leo-transcript")
-            expect(transcript).to_contain_text("trial 1: red:OFF, green:ON", timeout=TURN)
+            page, _ = open_page(browser, server)
             (tab,) = server.tabs.values()
             microphone = page.frame_locator("iframe[title=microphone]")
             microphone.locator("#mic").click(timeout=TURN)
