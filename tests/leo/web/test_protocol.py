@@ -55,7 +55,7 @@ def test_long_text_unknown_buttons_and_bad_clicks_change_nothing(server, connect
     ]
     for send, error in refusals:
         send()
-        peer.hears(error, timeout=20)
+        peer.hears(error)
         assert tab.last_error is not None and error in tab.last_error
         assert snapshot(tab) == before
     assert server.tabs and tab.crashed is None
