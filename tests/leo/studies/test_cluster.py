@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections import Counter
 from pathlib import Path
@@ -182,24 +183,30 @@ def test_a_node_killed_mid_study_loses_no_cell(two_nodes, tmp_path) -> None:
     arrivals: Counter = Counter()
     killed: dict = {}
 
-    def kill_when_busy(result: dict) -> None:
-        arrivals[result["session"]["cell"]] += 1
-        if killed or not result["session"]["node"].endswith(second_id):
-            return
-        # a cell has come back from the second node: kill its raylet once it runs the next
+    def kill_once_busy() -> None:
+        """Kill the second node's raylet once a worker of it runs a cell (the driver goes on
+        handing out cells meanwhile: a callback that blocked it could starve the node)."""
         killed["running"] = _wait_for_a_running_cell(raylet.pid)
         killed["stored"] = sum(arrivals.values())
         os.kill(raylet.pid, signal.SIGKILL)
         raylet.wait()
 
+    killer = threading.Thread(target=kill_once_busy, daemon=True)
+
+    def start_killer(result: dict) -> None:
+        arrivals[result["session"]["cell"]] += 1
+        if killer.ident is None and result["session"]["node"].endswith(second_id):
+            killer.start()  # a cell came back from the second node: its workers are warm
+
     ray.init(address=cluster.address, logging_level="error")
     try:
         store = Store(tmp_path / "kill.sqlite")
         summary = run_study(study, store, ray_address=cluster.address, progress=False,
-                            on_result=kill_when_busy)
+                            on_result=start_killer)
     finally:
         ray.shutdown()
-    assert killed["running"], "no cell was running on the second node when it was killed"
+    killer.join(60)
+    assert killed.get("running"), "no cell was running on the second node when it was killed"
     assert raylet.returncode == -signal.SIGKILL  # the second node's raylet is gone
     assert (summary.ran, summary.failed, summary.lost) == (16, 0, 0)
     sessions = store.sessions("kill")
