@@ -5,8 +5,9 @@ standard-library HTTP server on a second local port and shown in the panel as an
 (``allow="microphone"``; localhost is a secure context, so getUserMedia works). A click starts
 recording: the browser's getUserMedia, without its echo cancelling, noise suppression and gain
 control (which the recogniser's model never heard), at the AudioContext's own rate (the server
-resamples it to 16 kHz with SciPy: the browser's resampler loses more of the consonants); every
-4096 samples of 16-bit PCM are posted as they come. A second click ends the utterance, and the
+resamples it to 16 kHz with SciPy: the browser's resampler loses more of the consonants); an
+AudioWorklet collects the samples on the audio thread, and every 4096 of them are posted as
+16-bit PCM as they come. A second click ends the utterance, and the
 server decodes it with one :class:`leo.speech.recognizer.SpeechRecognizer` (made in the
 background when the server starts, shared by the tabs one utterance at a time) over the grammar
 of the tab's known tasks. Words understood go to the session as the teacher's words (the
@@ -42,6 +43,28 @@ SILENT = 2 / 32768
 """Samples at most this loud (one bit of 16) count as digital silence."""
 MAX_CHUNK = 1 << 16
 """The largest piece of audio one post may carry (bytes)."""
+TAP = """class Tap extends AudioWorkletProcessor {
+  constructor() {
+    super(); this.buffer = new Float32Array(4096); this.fill = 0;
+    this.port.onmessage = () => {
+      this.port.postMessage(this.buffer.slice(0, this.fill)); this.fill = 0;
+      this.port.postMessage(null);
+    };
+  }
+  process(inputs) {
+    const samples = inputs[0][0] || [];
+    for (let i = 0; i < samples.length; i++) {
+      this.buffer[this.fill++] = samples[i];
+      if (this.fill === this.buffer.length) {
+        this.port.postMessage(this.buffer.slice()); this.fill = 0;
+      }
+    }
+    return true;
+  }
+}
+registerProcessor("leo-tap", Tap);"""
+"""The audio-thread side of the page's microphone: every 4096 samples, as they were captured.
+(A ScriptProcessorNode, the older way, hands a late page the same buffer twice: words repeat.)"""
 PAGE = """<!doctype html><meta charset="utf-8">
 <style>body{margin:0;font:14px sans-serif;color:#ddd;background:transparent}
 button{font:inherit;padding:4px 12px;border-radius:4px;border:1px solid #888;cursor:pointer}
@@ -49,24 +72,28 @@ button.on{background:#c33;color:#fff}#heard{margin-left:8px}</style>
 <button id="mic">Speak</button><span id="heard"></span>
 <script>
 const button = document.getElementById("mic"), heard = document.getElementById("heard");
-let context = null, stream = null, node = null, posts = [], seq = 0;
+const tap = URL.createObjectURL(new Blob([TAP_SOURCE], {type: "text/javascript"}));
+let context = null, stream = null, node = null, posts = [], seq = 0, flushed = null;
+const send = (samples) => {
+  const pcm = new Int16Array(samples.length);
+  for (let i = 0; i < samples.length; i++)
+    pcm[i] = Math.max(-1, Math.min(1, samples[i])) * 32767;
+  const query = "chunk?seq=" + seq++ + "&rate=" + context.sampleRate;
+  posts.push(fetch(query, {method: "POST", body: pcm.buffer}));
+};
 button.onclick = async () => {
   if (context === null) {
     stream = await navigator.mediaDevices.getUserMedia({audio: {
       echoCancellation: false, noiseSuppression: false, autoGainControl: false}});
     context = new AudioContext();
-    const source = context.createMediaStreamSource(stream);
-    node = context.createScriptProcessor(4096, 1, 1);
-    node.onaudioprocess = (event) => {
-      const samples = event.inputBuffer.getChannelData(0), pcm = new Int16Array(samples.length);
-      for (let i = 0; i < samples.length; i++)
-        pcm[i] = Math.max(-1, Math.min(1, samples[i])) * 32767;
-      const query = "chunk?seq=" + seq++ + "&rate=" + context.sampleRate;
-      posts.push(fetch(query, {method: "POST", body: pcm.buffer}));
-    };
-    source.connect(node); node.connect(context.destination);
+    await context.audioWorklet.addModule(tap);
+    node = new AudioWorkletNode(context, "leo-tap");
+    node.port.onmessage = (event) => event.data === null ? flushed() : send(event.data);
+    context.createMediaStreamSource(stream).connect(node);
+    node.connect(context.destination);
     button.textContent = "Stop"; button.className = "on"; heard.textContent = "listening…";
   } else {
+    await new Promise((resolve) => { flushed = resolve; node.port.postMessage("flush"); });
     node.disconnect(); stream.getTracks().forEach((track) => track.stop());
     await context.close(); context = null;
     await Promise.all(posts); posts = []; seq = 0;
@@ -75,7 +102,7 @@ button.onclick = async () => {
     heard.textContent = (answer.understood ? "heard: " : "not understood: ") + answer.heard;
   }
 };
-</script>"""
+</script>""".replace("TAP_SOURCE", json.dumps(TAP))
 
 
 class _Ears:

@@ -1,7 +1,6 @@
 """The page's microphone in a real browser: Chromium's fake microphone plays a WAV of "Press the
 red button"; the page streams it to the server, which decodes it, shows what it heard and
-hands the words to the session (or gives the hand-to-ear cue). Through Chromium's fake capture
-the words are not yet heard right ("press red at the right end"): docs/speech.md, Limits."""
+hands the words to the session, and Leo presses button 0 (red) in physics."""
 
 import wave
 from pathlib import Path
@@ -41,12 +40,10 @@ def server():
     server.stop()
 
 
-def test_words_spoken_into_the_microphone_reach_the_session_as_heard(
+def test_press_the_red_button_spoken_into_the_microphone_presses_button_0(
         chromium, server, spoken, tmp_path):  # noqa: F811 (chromium: the imported fixture)
-    """A recording of "Press the red button" as the fake microphone: the audio reaches the
-    server, the page shows what was heard, and the session gets those words as the teacher's
-    (or the hand-to-ear cue). Chromium's fake capture alters the audio enough that the words
-    heard are not always the words said, so the press itself is not asserted (docs/speech.md)."""
+    """A recording of "Press the red button" as the fake microphone: the page shows the words
+    heard, the session gets them as the teacher's, and Leo presses the red button, button 0."""
     from playwright.sync_api import expect, sync_playwright
 
     args = [*ARGS, "--use-fake-ui-for-media-stream", "--use-fake-device-for-media-stream",
@@ -59,18 +56,16 @@ def test_words_spoken_into_the_microphone_reach_the_session_as_heard(
             microphone = page.frame_locator("iframe[title=microphone]")
             microphone.locator("#mic").click(timeout=TURN)
             expect(microphone.locator("#heard")).to_have_text("listening…", timeout=TURN)
-            page.wait_for_timeout(3500)
+            page.wait_for_timeout(5000)  # the words end 3 s into the file
             microphone.locator("#mic").click(timeout=TURN)
             heard = microphone.locator("#heard")
             expect(heard).not_to_have_text("hearing…", timeout=2 * TURN)
-            shown = heard.inner_text()
-            assert shown.startswith(("heard: ", "not understood: ")), shown
+            assert heard.inner_text() == "heard: press the red button"
             tab.wait()
-            said = [e.text for e in tab.session.events if e.who == "teacher"]
-            cues = [e.text for e in tab.session.events if e.text == "hand to ear"]
-            if shown.startswith("heard: "):  # the words heard are the teacher's, as typed
-                assert said == [shown.removeprefix("heard: ")]
-            else:
-                assert said == [] and cues == ["hand to ear"]
+            said = [e for e in tab.session.events if e.who == "teacher"]
+            presses = [e.button for e in tab.session.events if e.action == "press"]
+            assert [e.text for e in said] == ["press the red button"]
+            assert said[0].act is not None and presses == [0]
+            assert tab.session.world.is_on(0)
         finally:
             browser.close()
