@@ -73,22 +73,25 @@ button.on{background:#c33;color:#fff}#heard{margin-left:8px}</style>
 <script>
 const button = document.getElementById("mic"), heard = document.getElementById("heard");
 const tap = URL.createObjectURL(new Blob([TAP_SOURCE], {type: "text/javascript"}));
-let context = null, stream = null, node = null, posts = [], seq = 0, flushed = null;
+let context = null, stream = null, node = null, posts = [], seq = 0, captured = 0;
+let flushed = null;
 const send = (samples) => {
   const pcm = new Int16Array(samples.length);
   for (let i = 0; i < samples.length; i++)
     pcm[i] = Math.max(-1, Math.min(1, samples[i])) * 32767;
   const query = "chunk?seq=" + seq++ + "&rate=" + context.sampleRate;
   posts.push(fetch(query, {method: "POST", body: pcm.buffer}));
+  captured += samples.length;
+  heard.textContent = "listening… " + (captured / context.sampleRate).toFixed(1) + " s";
 };
 button.onclick = async () => {
   if (context === null) {
-    stream = await navigator.mediaDevices.getUserMedia({audio: {
-      echoCancellation: false, noiseSuppression: false, autoGainControl: false}});
-    context = new AudioContext();
+    context = new AudioContext();  // ready before the microphone opens: no word is missed
     await context.audioWorklet.addModule(tap);
     node = new AudioWorkletNode(context, "leo-tap");
     node.port.onmessage = (event) => event.data === null ? flushed() : send(event.data);
+    stream = await navigator.mediaDevices.getUserMedia({audio: {
+      echoCancellation: false, noiseSuppression: false, autoGainControl: false}});
     context.createMediaStreamSource(stream).connect(node);
     node.connect(context.destination);
     button.textContent = "Stop"; button.className = "on"; heard.textContent = "listening…";
@@ -96,7 +99,7 @@ button.onclick = async () => {
     await new Promise((resolve) => { flushed = resolve; node.port.postMessage("flush"); });
     node.disconnect(); stream.getTracks().forEach((track) => track.stop());
     await context.close(); context = null;
-    await Promise.all(posts); posts = []; seq = 0;
+    await Promise.all(posts); posts = []; seq = 0; captured = 0;
     button.textContent = "Speak"; button.className = ""; heard.textContent = "hearing…";
     const answer = await (await fetch("end", {method: "POST"})).json();
     heard.textContent = (answer.understood ? "heard: " : "not understood: ") + answer.heard;

@@ -2,6 +2,7 @@
 red button"; the page streams it to the server, which decodes it, shows what it heard and
 hands the words to the session, and Leo presses button 0 (red) in physics."""
 
+import re
 import wave
 from pathlib import Path
 
@@ -15,6 +16,8 @@ from leo.web.server import LeoServer
 from .test_browser import ARGS, TURN, chromium, launch, open_page  # noqa: F401 (a fixture)
 
 VOICE = Voice("festival", "cmu_us_slt_arctic_hts")
+CAPTURED = re.compile(r"listening… ([5-9]|\d\d+)\.\d s")
+"""The page's count once 5 s or more of the microphone's audio went to the server."""
 
 
 @pytest.fixture
@@ -55,8 +58,8 @@ def test_press_the_red_button_spoken_into_the_microphone_presses_button_0(
             (tab,) = server.tabs.values()
             microphone = page.frame_locator("iframe[title=microphone]")
             microphone.locator("#mic").click(timeout=TURN)
-            expect(microphone.locator("#heard")).to_have_text("listening…", timeout=TURN)
-            page.wait_for_timeout(5000)  # the words end 3 s into the file
+            # the words end 3 s into the file; the page counts the seconds it has sent
+            expect(microphone.locator("#heard")).to_have_text(CAPTURED, timeout=TURN)
             microphone.locator("#mic").click(timeout=TURN)
             heard = microphone.locator("#heard")
             expect(heard).not_to_have_text("hearing…", timeout=2 * TURN)
