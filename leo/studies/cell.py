@@ -39,7 +39,8 @@ def identity(cell: Cell) -> dict:
         "learner": condition.learner, "questions": int(condition.questions),
         "teacher": condition.teacher, "fault_rate": condition.fault_rate,
         "speech_failure_rate": condition.speech_failure_rate,
-        "perception": condition.perception, "seed": cell.seed,
+        "perception": condition.perception, "speech": condition.speech,
+        "speech_snr_db": condition.speech_snr_db, "seed": cell.seed,
     }
 
 

@@ -10,6 +10,7 @@ another program's SQLite file is refused and left byte for byte as it was.
 
 from __future__ import annotations
 
+import re
 import sqlite3
 import time
 from collections.abc import Iterable, Sequence
@@ -25,12 +26,15 @@ CREATE TABLE IF NOT EXISTS sessions (
     lesson TEXT NOT NULL,              -- scenario name, or family-seed for a generated lesson
     family TEXT NOT NULL,              -- the goal family; builtin or file for a scenario
     task TEXT,                         -- the task taught
-    condition TEXT NOT NULL,           -- learner[+q]/teacher/f<fault rate>/s<speech rate>
+    condition TEXT NOT NULL,         -- learner[+q]/teacher/f<fault>/s<speech>[/vision][/asr<dB>dB]
     learner TEXT NOT NULL,             -- learner mode
     questions INTEGER NOT NULL,        -- 1 if Leo may ask questions
     teacher TEXT NOT NULL,             -- teacher strategy
     fault_rate REAL NOT NULL,          -- probability that a press fails to light
     speech_failure_rate REAL NOT NULL, -- probability that an utterance is not recognised
+    perception TEXT,                   -- how Leo perceives: state or vision
+    speech TEXT,                       -- how Leo hears: text or asr (synthesised, recognised)
+    speech_snr_db REAL,                -- the room's SNR for asr (NULL: no noise added, or text)
     seed INTEGER NOT NULL,
     mastered INTEGER,                  -- 1: the last attempts succeeded unaided (NULL: no truth)
     turns_to_mastery INTEGER,          -- teacher turns before the attempts that showed mastery
@@ -77,7 +81,8 @@ CREATE TABLE IF NOT EXISTS studies (
 
 SESSION_COLUMNS: tuple[str, ...] = (
     "study", "cell", "lesson", "family", "task", "condition", "learner", "questions", "teacher",
-    "fault_rate", "speech_failure_rate", "seed", "mastered", "turns_to_mastery", "turns",
+    "fault_rate", "speech_failure_rate", "perception", "speech", "speech_snr_db", "seed",
+    "mastered", "turns_to_mastery", "turns",
     "trials", "examples", "leading_presses", "questions_asked", "answers", "sim_time_s",
     "wall_time_s", "failure", "node", "stored_at",
 )
@@ -89,16 +94,21 @@ TRIAL_COLUMNS: tuple[str, ...] = (
 STUDY_COLUMNS: tuple[str, ...] = ("study", "cells", "source", "run_started_at")
 TABLES: dict[str, tuple[str, ...]] = {
     "sessions": SESSION_COLUMNS, "trials": TRIAL_COLUMNS, "studies": STUDY_COLUMNS}
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 """The schema's version, in the file's ``PRAGMA user_version`` (1: before ``node``,
-``stored_at`` and ``studies``, when no version was written)."""
+``stored_at`` and ``studies``, when no version was written; 2: before ``perception``,
+``speech`` and ``speech_snr_db``)."""
 
-ADDED: dict[tuple[str, str], str] = {
-    ("sessions", "node"): "TEXT", ("sessions", "stored_at"): "REAL",
-    ("trials", "presses"): "INTEGER", ("trials", "posterior_share"): "REAL",
+ADDED: dict[int, dict[tuple[str, str], str]] = {
+    2: {("sessions", "node"): "TEXT", ("sessions", "stored_at"): "REAL",
+        ("trials", "presses"): "INTEGER", ("trials", "posterior_share"): "REAL"},
+    3: {("sessions", "perception"): "TEXT", ("sessions", "speech"): "TEXT",
+        ("sessions", "speech_snr_db"): "REAL"},
 }
-"""Columns added to the schema since version 1 (table, column) -> type: a version-1 database
-lacks some of them and the ``studies`` table, and gets them when it is opened."""
+"""The columns (table, column) -> type each schema version added: an older database lacks
+them (version 1 also the ``studies`` table) and gets them when it is opened."""
+SNR = re.compile(r"/asr(-?\d+(?:\.\d+)?)dB")
+"""A condition name's SNR for ``speech = "asr"`` (``leo.studies.study.Condition.name``)."""
 
 
 class StoreError(UsageError):
@@ -162,15 +172,34 @@ class Store:
                              f"({error})") from None
 
     def _upgrade(self) -> None:
-        """A results database of schema version 1 gets the columns of ``ADDED`` (NULL in its
-        old rows) and the ``studies`` table, so a study stored then still resumes."""
+        """A results database of an older schema version gets the columns added since (NULL
+        in its old rows, but for how Leo perceived and heard, which a condition's name tells)
+        and the ``studies`` table, so a study stored then still resumes."""
+        since = max(_version(self._db), 1)
         with self._db:
-            for (table, column), kind in ADDED.items():
-                have = {row[1] for row in self._db.execute(f"PRAGMA table_info({table})")}
-                if column not in have:
-                    self._db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
+            for version in range(since + 1, SCHEMA_VERSION + 1):
+                for (table, column), kind in ADDED[version].items():
+                    have = {row[1] for row in self._db.execute(f"PRAGMA table_info({table})")}
+                    if column not in have:
+                        self._db.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
             self._db.executescript(SCHEMA)
+            if since < 3:
+                self._name_senses()
             self._db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
+
+    def _name_senses(self) -> None:
+        """Fill ``perception``, ``speech`` and ``speech_snr_db`` of rows stored before they
+        had columns, from the condition's name (``/vision``, ``/asr20dB``)."""
+        rows = self._db.execute("SELECT study, cell, condition FROM sessions WHERE perception "
+                                "IS NULL").fetchall()
+        for study, cell, condition in rows:
+            snr = SNR.search(condition)
+            self._db.execute(
+                "UPDATE sessions SET perception = ?, speech = ?, speech_snr_db = ? "
+                "WHERE study = ? AND cell = ?",
+                ("vision" if "/vision" in condition else "state",
+                 "asr" if "/asr" in condition else "text",
+                 float(snr.group(1)) if snr else None, study, cell))
 
     def close(self) -> None:
         self._db.close()
@@ -254,20 +283,21 @@ def check_database(path: Path, option: str = "--db") -> bool:
 
 def _mismatch(tables: dict[str, tuple[str, ...]], version: int) -> str | None:
     """Why a database with ``tables`` (name: columns) and ``version`` is not a results database
-    of this version (or of version 1, which opening upgrades), or None if it is."""
+    of this version (or of an older one, which opening upgrades), or None if it is."""
     foreign = sorted(set(tables) - set(TABLES))
     if foreign:  # names from the file, quoted and escaped (repr) for the terminal
         return f"another program's tables: {', '.join(map(repr, foreign))}"
-    if version not in (0, SCHEMA_VERSION):
+    if version not in (0, *ADDED):
         return f"it says schema version {version}"
+    since = max(version, 1)
+    added = {key for later, columns in ADDED.items() if later > since for key in columns}
     for table, columns in TABLES.items():
         found = tables.get(table)
         if found is None:
-            if version == 0 and table == "studies":
+            if since == 1 and table == "studies":
                 continue  # version 1 had none
             return f"no {table} table"
-        added = {column for (where, column) in ADDED if where == table} if version == 0 else set()
-        missing = ", ".join(c for c in columns if c not in found and c not in added)
+        missing = ", ".join(c for c in columns if c not in found and (table, c) not in added)
         other = ", ".join(repr(c) for c in found if c not in columns)
         if missing or other:
             detail = "; ".join(part for part in (

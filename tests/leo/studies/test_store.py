@@ -92,6 +92,34 @@ def test_a_database_from_before_posterior_share_gets_the_column(tmp_path) -> Non
     assert rows["a"]["posterior_share"] is None and rows["b"]["posterior_share"] == 0.25
 
 
+def test_a_version_2_database_gets_how_leo_perceived_and_heard_from_its_conditions(
+        tmp_path) -> None:
+    path = tmp_path / "v2.sqlite"
+    old = "\n".join(line for line in SCHEMA.splitlines()
+                    if not line.lstrip().startswith(("perception ", "speech ", "speech_snr_db ")))
+    with closing(sqlite3.connect(path)) as db, db:
+        db.executescript(old)
+        db.execute("PRAGMA user_version = 2")
+        for cell, condition in (("a", "default/scripted/f0/s0"),
+                                ("b", "paper/scripted/f0/s0/vision"),
+                                ("c", "default/scripted/f0/s0/asr20dB"),
+                                ("d", "default/scripted/f0/s0/vision/asr-5dB"),
+                                ("e", "default/scripted/f0/s0/asr")):
+            db.execute("INSERT INTO sessions (study, cell, lesson, family, condition, learner, "
+                       "questions, teacher, fault_rate, speech_failure_rate, seed) VALUES "
+                       "('s', ?, 'l', 'f', ?, 'default', 1, 'scripted', 0, 0, 0)",
+                       (cell, condition))
+    store = Store(path)
+    senses = [(r["cell"], r["perception"], r["speech"], r["speech_snr_db"])
+              for r in store.sessions("s")]
+    store.close()
+    assert senses == [("a", "state", "text", None), ("b", "vision", "text", None),
+                      ("c", "state", "asr", 20.0), ("d", "vision", "asr", -5.0),
+                      ("e", "state", "asr", None)]
+    with closing(sqlite3.connect(path)) as db:
+        assert db.execute("PRAGMA user_version").fetchone() == (SCHEMA_VERSION,) == (3,)
+
+
 def _digest(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
