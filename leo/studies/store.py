@@ -26,7 +26,7 @@ CREATE TABLE IF NOT EXISTS sessions (
     lesson TEXT NOT NULL,              -- scenario name, or family-seed for a generated lesson
     family TEXT NOT NULL,              -- the goal family; builtin or file for a scenario
     task TEXT,                         -- the task taught
-    condition TEXT NOT NULL,         -- learner[+q]/teacher/f<fault>/s<speech>[/vision][/asr<dB>dB]
+    condition TEXT NOT NULL,           -- learner[+q]/teacher/f<p>/s<p>[/vision][/asr<snr>dB]
     learner TEXT NOT NULL,             -- learner mode
     questions INTEGER NOT NULL,        -- 1 if Leo may ask questions
     teacher TEXT NOT NULL,             -- teacher strategy
