@@ -1,11 +1,12 @@
 """A learner of your own, in the loop: a most-general-first version-space learner.
 
-Any object with the attributes and methods of ``learning.protocol.Learner`` can be taught by
-Leo's teachers, act in physics and run in a study. This one is of another kind than ours: it
-keeps the *version space* of goals "every object matching CRITERIA ends with state=VALUE" that
-agree with every example (Mitchell's candidate elimination, without a prior), and acts on the
-most general member (the fewest criteria). Its confidence is the share of the version space that
-would do the same thing here. It cannot ask (``asks = False``); it explains (its version space).
+Any object with the attributes and methods of ``learning.learners.protocol.Learner`` can be
+taught by Leo's teachers, act in physics and run in a study. This one is of another kind than
+ours: it keeps the *version space* of goals "every object matching CRITERIA ends with
+state=VALUE" that agree with every example (Mitchell's candidate elimination, without a prior),
+and acts on the most general member (the fewest criteria). Its confidence is the share of the
+version space that would do the same thing here. It cannot ask (``asks = False``); it explains
+(its version space).
 
 Run from the repository's root folder:
 
@@ -25,7 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from learning import Action, GiveUp, TaskFileError, TeachingError
-from learning.question import Question, Reply
+from learning.questions.question import Question, Reply
 
 EXPECTED = "state"
 """The feature a goal is about; every other feature may be a criterion."""

@@ -6,13 +6,13 @@ from __future__ import annotations
 import statistics
 import time
 
-from learning.action import Action
-from learning.evidence import EvidenceTask
-from learning.executable import primitive_step
-from learning.expansion import Example, expand
-from learning.question import propose
-from learning.task import Task
-from learning.world import World
+from learning.hypotheses.expansion import Example, expand
+from learning.questions.asking import propose
+from learning.representation.action import Action
+from learning.representation.executable import primitive_step
+from learning.representation.world import World
+from learning.tasks.evidence import EvidenceTask
+from learning.tasks.task import Task
 
 
 def benchmark_example(k: int) -> Example:

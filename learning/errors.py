@@ -38,7 +38,7 @@ class TaskFileError(LearningError):
 
 
 class BoundsError(LearningError):
-    """A document too large or nested too deep to read (see :mod:`learning.bounds`)."""
+    """A document too large or nested too deep to read (see :mod:`learning.storage.bounds`)."""
 
 
 class NotConvergedError(LearningError):

@@ -250,15 +250,15 @@ def _scenarios(args: argparse.Namespace) -> int:
 
 
 def _qlearning(args: argparse.Namespace) -> int:
-    from learning import qlearning
+    from learning.qlearning import baseline
     from leo.paths import plan_outputs
 
     outputs = plan_outputs({"--json": args.json})
-    result = qlearning.run_table(runs=args.runs, seed=args.seed)
-    print(qlearning.format_table(result))
-    sweep = qlearning.sweep(runs=args.runs, seed=args.seed)
+    result = baseline.run_table(runs=args.runs, seed=args.seed)
+    print(baseline.format_table(result))
+    sweep = baseline.sweep(runs=args.runs, seed=args.seed)
     print()
-    print(qlearning.format_sweep(sweep))
+    print(baseline.format_sweep(sweep))
     if args.json:
         outputs["--json"].write_json({**result, "sweep": sweep})
         print(f"wrote {args.json}")

@@ -3,7 +3,7 @@
 ``--learner NAME|module:factory`` (``leo teach``, ``leo chat``, ``leo serve``, ``leo study
 benchmark``) and a study file's ``learner = [...]`` go through :func:`resolve`: a built-in
 name, or ``package.module:callable`` importable from the current folder or the Python path,
-whose call returns a :class:`~learning.protocol.Learner` (it is given ``seed=`` if it takes
+whose call returns a :class:`~learning.learners.protocol.Learner` (it is given ``seed=`` if it takes
 one). Everything is checked before anything runs: a bad name, a module or attribute that cannot
 be found, a factory that raises or returns something that is not a learner is a
 :class:`LearnerError` (exit 2) with the reason.
@@ -18,7 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from learning.protocol import Learner, missing
+from learning.learners.protocol import Learner, missing
 from leo.arguments import LEARNER_SPEC
 from leo.errors import UsageError
 
@@ -53,13 +53,13 @@ def _paper(seed: int) -> Learner:
 
 
 def _qlearning(seed: int) -> Learner:
-    from learning.qlearner import QLearner
+    from learning.qlearning.qlearner import QLearner
 
     return QLearner(seed)
 
 
 def _qlearning_seeded(seed: int) -> Learner:
-    from learning.qlearner import QLearner
+    from learning.qlearning.qlearner import QLearner
 
     return QLearner(seed, seeded=True)
 

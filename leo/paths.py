@@ -5,9 +5,10 @@
 anything else not a regular file, the same file as another output, a read-only file, or a path
 whose folder cannot be written. Nothing is created or changed by the check (a probe file is made
 and removed in the folder). Each accepted output is an :class:`Output`, whose writes go through
-:mod:`learning.atomic`: a temporary file beside the target, fsync, rename onto the target with
-symbolic links followed, the old file's mode kept (the umask's for a new one). Missing folders
-are created only when the output is written, so a refused or crashed run leaves no trace.
+:mod:`learning.storage.atomic`: a temporary file beside the target, fsync, rename onto the
+target with symbolic links followed, the old file's mode kept (the umask's for a new one).
+Missing folders are created only when the output is written, so a refused or crashed run leaves
+no trace.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
-from learning import atomic
+from learning.storage import atomic
 from leo.errors import UsageError
 
 _SPECIAL = ("/dev/", "/proc/")

@@ -31,7 +31,7 @@ from control import gestures as g
 from control.errors import ControlError
 from learning import Action, Learner
 from learning.errors import LearningError
-from learning.question import Question
+from learning.questions.question import Question
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
 from leo.interaction.asking import Asking, Pending

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from learning.question import CONTRADICTION_QUERY, FEATURE_QUERY, LABEL_QUERY, Question
+from learning.questions.question import CONTRADICTION_QUERY, FEATURE_QUERY, LABEL_QUERY, Question
 from leo.vocabulary.dialog import Answer
 from leo.vocabulary.goal import GoalSpec
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from control import gestures as g
-from learning.question import CONTRADICTION_QUERY, Question, Reply
+from learning.questions.question import CONTRADICTION_QUERY, Question, Reply
 from leo.vocabulary.dialog import Answer
 from leo.vocabulary.transcript import Event, Kind, Who
 

@@ -22,8 +22,8 @@ import mujoco
 from control.dynamics import Dynamics
 from description import LEO_XML
 from learning import DefaultLearner
-from learning.protocol import Learner
-from learning.question import MAX_QUESTIONS
+from learning.learners.protocol import Learner
+from learning.questions.asking import MAX_QUESTIONS
 from leo.interaction.agent import Agent
 from leo.interaction.checks import (  # noqa: F401  (MAX_TEXT, LiveSessionError: kept here too)
     MAX_TEXT,

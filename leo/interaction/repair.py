@@ -14,7 +14,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable, Mapping
 
-from learning.protocol import Learner
+from learning.learners.protocol import Learner
 from leo.vocabulary.dialog import (
     Answer,
     BeginTask,

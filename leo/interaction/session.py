@@ -11,7 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from learning import DefaultLearner
-from learning.protocol import Learner
+from learning.learners.protocol import Learner
 from leo.interaction.hearing import Ear, give_ears
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher

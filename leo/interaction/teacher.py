@@ -28,7 +28,7 @@ from leo.vocabulary.transcript import Event
 from leo.vocabulary.utterance import Utterance
 
 if TYPE_CHECKING:
-    from learning.question import Question
+    from learning.questions.question import Question
 
 _REST_QUAT = np.array([np.cos(np.pi / 4), 0.0, np.sin(np.pi / 4), 0.0])  # arm hangs down
 

@@ -18,8 +18,8 @@ from importlib import resources
 from os import PathLike
 from pathlib import Path
 
-from learning.bounds import read_bounded
 from learning.errors import BoundsError
+from learning.storage.bounds import read_bounded
 from leo.scenarios.checker import ScenarioChecker
 from leo.scenarios.errors import ScenarioError
 from leo.scenarios.locator import FieldPath

@@ -14,8 +14,8 @@ import tomllib
 from collections.abc import Iterable
 from typing import Any, NoReturn
 
-from learning.bounds import MAX_DEPTH, parse_bounded
 from learning.errors import BoundsError
+from learning.storage.bounds import MAX_DEPTH, parse_bounded
 from leo.scenarios.errors import ScenarioError
 from leo.scenarios.locator import FieldPath, TomlLocator
 from leo.vocabulary.buttons import STATES

@@ -14,8 +14,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from learning import World
-from learning.protocol import Learner
-from learning.question import Question
+from learning.learners.protocol import Learner
+from learning.questions.question import Question
 from leo import learners
 from leo.scenarios.generator import Truth
 from leo.scenarios.scenario import Scenario

@@ -17,8 +17,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from learning.bounds import parse_bounded, read_bounded
 from learning.errors import BoundsError
+from learning.storage.bounds import parse_bounded, read_bounded
 from leo.errors import UsageError
 from leo.paths import check_input, plan_outputs
 from leo.vocabulary.transcript import HypothesisSummary

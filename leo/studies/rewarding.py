@@ -11,7 +11,7 @@ masters the task if it reaches the goal in the fewest presses. What the teacher 
 
 from __future__ import annotations
 
-from learning.qlearner import QLearner
+from learning.qlearning.qlearner import QLearner
 from leo.interaction.live import LiveSession
 from leo.studies.teachers import Strategy, TrialRecord
 from leo.vocabulary.buttons import ButtonSpec

@@ -40,8 +40,8 @@ from os import PathLike
 from pathlib import Path
 from typing import Any
 
-from learning.bounds import read_bounded
 from learning.errors import BoundsError
+from learning.storage.bounds import read_bounded
 from leo.learners import LearnerError, check_spec
 from leo.scenarios.checker import SNR_RANGE
 from leo.scenarios.errors import ScenarioError

@@ -18,7 +18,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import ClassVar
 
-from learning.question import DEMONSTRATION_QUERY, FEATURE_QUERY, LABEL_QUERY, Question
+from learning.questions.question import DEMONSTRATION_QUERY, FEATURE_QUERY, LABEL_QUERY, Question
 from leo.interaction.answers import feature_answer, goal_answer
 from leo.interaction.live import LiveSession
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher, Teacher, TeacherView

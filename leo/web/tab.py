@@ -29,7 +29,7 @@ import numpy as np
 import viser
 
 from learning.errors import LearningError
-from learning.protocol import Learner
+from learning.learners.protocol import Learner
 from leo.arguments import buttons_list
 from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES

@@ -1,6 +1,6 @@
 from learning.bench import benchmark_example
-from learning.expansion import expand
-from learning.task import Task
+from learning.hypotheses.expansion import expand
+from learning.tasks.task import Task
 
 
 def test_benchmark_example_has_a_cgb_of_k_features():

@@ -1,9 +1,9 @@
 import pytest
 
-from learning.choice import choose, posterior, weights
-from learning.executable import AbstractAction
-from learning.expansion import generalized
-from learning.goal import GoalBelief
+from learning.hypotheses.choice import choose, posterior, weights
+from learning.hypotheses.expansion import generalized
+from learning.representation.executable import AbstractAction
+from learning.representation.goal import GoalBelief
 
 
 def press_until(belief: GoalBelief):

@@ -4,10 +4,10 @@ hypothesis that would do it again in that world, and Leo does not do it again th
 import pytest
 
 from learning import Action, TaskLearner
-from learning.executable import primitive_step
-from learning.expansion import Example
-from learning.goal import GoalKind
-from learning.literal import literal
+from learning.hypotheses.expansion import Example
+from learning.hypotheses.literal import literal
+from learning.representation.executable import primitive_step
+from learning.representation.goal import GoalKind
 
 
 def undo_what_leo_did(leo, world, press, run, task="on"):
@@ -114,7 +114,7 @@ def test_nothing_undone_nothing_changed(buttons, press, teach, run, mode):
 def test_a_refused_press_is_never_chosen_in_that_world(buttons, teach, run):
     """However much mass pressing green has, after "No" to "Should I press the green button
     too?" in this world, green is left alone here (and pressed on another table)."""
-    from learning.question import Reply
+    from learning.questions.question import Reply
 
     leo = TaskLearner()
     teach(leo, "on", buttons("red:OFF", "green:ON", prefix="a"), ["a0"])

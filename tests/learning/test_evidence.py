@@ -4,8 +4,8 @@ what it would do (item 2), layouts it has not seen and contradictions."""
 import pytest
 
 from learning import Action, TaskLearner
-from learning.evidence import EvidenceTask
-from learning.space import DONE, NOWHERE
+from learning.hypotheses.space import DONE, NOWHERE
+from learning.tasks.evidence import EvidenceTask
 
 
 def generalized_goal(learner, name, world):

@@ -1,8 +1,8 @@
 import pytest
 
 from learning import Action
-from learning.executable import AbstractAction, SubtaskStep, describe, primitive_step
-from learning.goal import GoalKind
+from learning.representation.executable import AbstractAction, SubtaskStep, describe, primitive_step
+from learning.representation.goal import GoalKind
 
 
 def test_primitive_step_keeps_target_features_and_inferred_goal(buttons, press):

@@ -1,10 +1,15 @@
 import pytest
 
 from learning import Action, ExecutionError, label
-from learning.executable import AbstractAction, PrimitiveStep, SubtaskStep, primitive_step
-from learning.execution import Execution
-from learning.goal import Goal, GoalBelief
-from learning.hypothesis import Hypothesis
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.learners.execution import Execution
+from learning.representation.executable import (
+    AbstractAction,
+    PrimitiveStep,
+    SubtaskStep,
+    primitive_step,
+)
+from learning.representation.goal import Goal, GoalBelief
 
 
 def on_goal(**criteria) -> Goal:

@@ -1,7 +1,7 @@
 from learning import Action
-from learning.executable import PrimitiveStep, SubtaskStep, primitive_step
-from learning.expansion import Example, expand, generalized_action
-from learning.goal import GoalKind
+from learning.hypotheses.expansion import Example, expand, generalized_action
+from learning.representation.executable import PrimitiveStep, SubtaskStep, primitive_step
+from learning.representation.goal import GoalKind
 
 
 def pressed(world, press, *targets):

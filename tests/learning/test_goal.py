@@ -1,4 +1,4 @@
-from learning.goal import (
+from learning.representation.goal import (
     Goal,
     GoalBelief,
     GoalKind,

@@ -1,7 +1,7 @@
 from learning import Action
-from learning.executable import AbstractAction, SubtaskStep, primitive_step
-from learning.goal import Goal, GoalBelief
-from learning.hypothesis import Hypothesis
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.representation.executable import AbstractAction, SubtaskStep, primitive_step
+from learning.representation.goal import Goal, GoalBelief
 
 ANY_ON = GoalBelief(frozenset({("type", "button")}), frozenset({("state", "ON")}))
 

@@ -9,8 +9,10 @@ from learning import (
     UnknownTaskError,
     label,
 )
-from learning.learner import MAX_NESTING, DefaultLearner, PaperLearner, TutelageLearner
-from learning.question import Question
+from learning.learners.default import DefaultLearner
+from learning.learners.paper import PaperLearner
+from learning.learners.tutelage import MAX_NESTING, TutelageLearner
+from learning.questions.question import Question
 
 
 def goal_of(learner, name):

@@ -10,8 +10,9 @@ import time
 
 import pytest
 
-from learning import Action, TaskFileError, TaskLearner, TeachingError, atomic
-from learning.persistence import FORMAT, VERSION, load_tasks, validate
+from learning import Action, TaskFileError, TaskLearner, TeachingError
+from learning.storage import atomic
+from learning.storage.persistence import FORMAT, VERSION, load_tasks, validate
 
 
 def teach_all(leo, buttons, teach, run):

@@ -3,8 +3,8 @@
 import pytest
 
 from learning import TaskLearner
-from learning.protocol import Learner, missing
-from learning.qlearner import QLearner
+from learning.learners.protocol import Learner, missing
+from learning.qlearning.qlearner import QLearner
 
 
 @pytest.mark.parametrize(("make", "name", "asks", "explains", "explores"), [

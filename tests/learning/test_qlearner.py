@@ -4,8 +4,15 @@ import numpy as np
 import pytest
 
 from learning.errors import TaskFileError, TeachingError
-from learning.qlearner import QLearner, buttons_of, configuration, optimal_for, state_of
-from learning.qlearning import ALPHA, CONFIGURATIONS, GAMMA, INITIAL_Q, is_optimal, run_table
+from learning.qlearning.baseline import (
+    ALPHA,
+    CONFIGURATIONS,
+    GAMMA,
+    INITIAL_Q,
+    is_optimal,
+    run_table,
+)
+from learning.qlearning.qlearner import QLearner, buttons_of, configuration, optimal_for, state_of
 
 
 def world(state: int, buttons: int) -> dict:

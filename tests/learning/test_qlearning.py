@@ -3,8 +3,8 @@ import re
 import numpy as np
 import pytest
 
-from learning import qlearning
-from learning.qlearning import (
+from learning.qlearning import baseline
+from learning.qlearning.baseline import (
     ALPHA,
     GAMMA,
     PAPER,
@@ -75,7 +75,7 @@ def test_learned_policy_is_optimal_and_counts_actions():
 
 
 def test_sweep_reports_pairs_that_do_not_converge(monkeypatch):
-    monkeypatch.setattr(qlearning, "MAX_TRIALS", 200)
+    monkeypatch.setattr(baseline, "MAX_TRIALS", 200)
     results = sweep(alphas=(0.5,), gammas=(0.5, 0.95), runs=5)
     assert results[0]["configurations"] is not None
     assert results[1]["configurations"] is None
@@ -93,7 +93,7 @@ def test_format_table_puts_ours_beside_the_paper(table):
 
 
 def test_the_sweep_table_keeps_its_columns_when_a_pair_does_not_converge(monkeypatch):
-    monkeypatch.setattr(qlearning, "MAX_TRIALS", 200)
+    monkeypatch.setattr(baseline, "MAX_TRIALS", 200)
     results = sweep(alphas=(0.5,), gammas=(0.5, 0.95), runs=5)
     lines = format_sweep(results).splitlines()
     table, notes = lines[:3], lines[3:]

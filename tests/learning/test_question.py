@@ -4,8 +4,10 @@ most confident, taken as evidence, never again once answered, at most two per tr
 import pytest
 
 from learning import TaskLearner
-from learning.question import MAX_QUESTIONS, Question, Reply, describe, evidence
-from learning.space import FeatureEvidence, LabelEvidence
+from learning.hypotheses.space import FeatureEvidence, LabelEvidence
+from learning.questions.answers import evidence
+from learning.questions.asking import MAX_QUESTIONS, describe
+from learning.questions.question import Question, Reply
 
 
 def fig2_trial_1(buttons, teach):

@@ -1,7 +1,7 @@
 from learning import Action
-from learning.executable import primitive_step
-from learning.expansion import Example, expand
-from learning.task import Task
+from learning.hypotheses.expansion import Example, expand
+from learning.representation.executable import primitive_step
+from learning.tasks.task import Task
 
 
 def example(buttons, press, specs, targets, prefix="button"):

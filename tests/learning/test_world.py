@@ -1,6 +1,6 @@
 import pytest
 
-from learning.world import Change, changes, features, has, label, resolve, snapshot
+from learning.representation.world import Change, changes, features, has, label, resolve, snapshot
 
 RED = {"type": "button", "color": "red", "state": "OFF"}
 

@@ -6,12 +6,12 @@ from pathlib import Path
 import pytest
 
 from learning import DefaultLearner, PaperLearner
-from learning.qlearner import QLearner
+from learning.qlearning.qlearner import QLearner
 from leo.cli import main
 from leo.learners import BUILTIN, LearnerError, build, resolve
 
 FACTORIES = """\
-from learning.qlearner import QLearner
+from learning.qlearning.qlearner import QLearner
 
 def seeded(seed):
     return QLearner(seed)

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from learning.qlearner import QLearner
+from learning.qlearning.qlearner import QLearner
 
 DATA = Path(__file__).parent / "data"
 

@@ -1,6 +1,6 @@
 """A teacher's answers from the ground truth: dialog acts, said in words Leo parses back."""
 
-from learning.question import Question
+from learning.questions.question import Question
 from leo.interaction.answers import goal_answer
 from leo.vocabulary.dialog import Answer, parse, phrase
 from leo.vocabulary.goal import GoalSpec

@@ -213,7 +213,7 @@ def test_beliefs_give_the_confidence_leo_then_acts_on_beside_the_posterior_share
 def test_a_learner_that_explores_presses_on_through_the_teachers_silence() -> None:
     """The Q-learner: "Do X" of a task never taught is one press, each silent turn another,
     "Good!" the reward; it shows no hypotheses, and the web panel says what it acts on."""
-    from learning.qlearner import QLearner
+    from learning.qlearning.qlearner import QLearner
     from leo.web.panel import hypothesis_bars
 
     learner = QLearner(0)

@@ -84,7 +84,7 @@ def test_the_teacher_leads_leo_to_undo_a_button_it_should_have_left_alone() -> N
 
 
 def test_teachers_answer_leos_questions() -> None:
-    from learning.question import Question
+    from learning.questions.question import Question
 
     world = (("button0", frozenset({("type", "button"), ("color", "green"), ("state", "OFF")})),)
     question = Question("t", "label", "Should I press the green button?", (), "press", "button0",

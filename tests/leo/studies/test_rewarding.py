@@ -5,7 +5,7 @@ import random
 import pytest
 
 from learning import TaskLearner
-from learning.qlearner import QLearner
+from learning.qlearning.qlearner import QLearner
 from leo.interaction.live import LiveSession
 from leo.studies.rewarding import Rewarding, RewardingError
 from leo.studies.study import load_study

@@ -2,7 +2,7 @@
 
 import random
 
-from learning.question import Question
+from learning.questions.question import Question
 from leo.interaction.teacher import TeacherView
 from leo.scenarios.format import ButtonSpec, GoalSpec
 from leo.scenarios.generator import Layout, Truth

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from learning.hypothesis import Hypothesis
+from learning.hypotheses.hypothesis import Hypothesis
 
 TENTATIVE_BELOW = 0.5
 

@@ -1,13 +1,13 @@
 """A task learned by the default learner: its examples and answers as evidence (issue 9).
 
-Beyond the paper's task (:mod:`learning.task`):
+Beyond the paper's task (:mod:`learning.tasks.task`):
 
 * An example is consistent with a generalized hypothesis only if every object it changed meets
   the criteria and came to show the expectation (the paper's coverage) *and* the goal holds in
   the example's end state: an object the criteria select that ended without the expectation,
   while the teacher said the task was done, counts against the hypothesis.
 * Where no generalized hypothesis survives an example, its literal hypothesis
-  (:func:`learning.literal.literal`) stands for it.
+  (:func:`learning.hypotheses.literal.literal`) stands for it.
 * The teacher's answers to questions are evidence too, kept with the task.
 * The confidence Leo acts on in a world is the posterior mass of the hypotheses that would do
   the same thing there (:meth:`EvidenceTask.choice`).
@@ -19,12 +19,11 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 
-from learning.choice import TENTATIVE_BELOW
-from learning.expansion import Example, expand
-from learning.goal import Goal, GoalBelief
-from learning.hypothesis import Hypothesis
-from learning.literal import literal
-from learning.space import (
+from learning.hypotheses.choice import TENTATIVE_BELOW
+from learning.hypotheses.expansion import Example, expand
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.hypotheses.literal import literal
+from learning.hypotheses.space import (
     DONE,
     NOWHERE,
     Answer,
@@ -39,7 +38,8 @@ from learning.space import (
     literal_specificity,
     specificity,
 )
-from learning.world import World, changes, features
+from learning.representation.goal import Goal, GoalBelief
+from learning.representation.world import World, changes, features
 
 REAL_MASS = 0.1
 """The posterior share a behaviour needs to count as a real alternative (to act on, or to ask
@@ -258,7 +258,7 @@ class EvidenceTask:
         return 0
 
     def summary(self) -> dict:
-        """The task for reports, with the keys of :meth:`learning.task.Task.summary`."""
+        """The task for reports, with the keys of :meth:`learning.tasks.task.Task.summary`."""
         best, share = self.best()
         atoms = self.atoms()
         return {

@@ -8,8 +8,8 @@ actions or sub-tasks, or nothing in common to expect) the example yields one hyp
 steps as recorded, with the goal observed.
 
 A CGB of k features stands for up to 2^k hypotheses, so an :class:`Expansion` keeps the GTA and
-the CGB and lets the task (:meth:`learning.task.Task.add_example`) build only the hypotheses it
-does not have yet.
+the CGB and lets the task (:meth:`learning.tasks.task.Task.add_example`) build only the
+hypotheses it does not have yet.
 """
 
 from __future__ import annotations
@@ -17,10 +17,17 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from learning.executable import AbstractAction, PrimitiveStep, SubtaskStep
-from learning.goal import Goal, GoalBelief, GoalKind, combinations, common_goal_belief, infer_goal
-from learning.hypothesis import Hypothesis
-from learning.world import World
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.representation.executable import AbstractAction, PrimitiveStep, SubtaskStep
+from learning.representation.goal import (
+    Goal,
+    GoalBelief,
+    GoalKind,
+    combinations,
+    common_goal_belief,
+    infer_goal,
+)
+from learning.representation.world import World
 
 
 @dataclass(frozen=True)

@@ -10,11 +10,11 @@ to a new layout; place is used only where it was needed to tell the object apart
 
 from __future__ import annotations
 
-from learning.executable import PrimitiveStep, SubtaskStep
-from learning.expansion import Example
-from learning.goal import Goal, GoalBelief, GoalKind
-from learning.hypothesis import Hypothesis
-from learning.world import LABEL, Features, ObjectBelief, World, changes, has
+from learning.hypotheses.expansion import Example
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.representation.executable import PrimitiveStep, SubtaskStep
+from learning.representation.goal import Goal, GoalBelief, GoalKind
+from learning.representation.world import LABEL, Features, ObjectBelief, World, changes, has
 
 LOCATION = "location"
 

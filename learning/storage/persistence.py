@@ -2,8 +2,8 @@
 
 The file holds a format name and version, the name of the learner that last wrote it
 (``"learner": "default"`` or ``"paper"``; files written before the learners became two classes
-have none), then every task. A paper task (:class:`~learning.learner.PaperLearner`) has its
-example count and its hypotheses (executables, goal, coverage) in the order they were first
+have none), then every task. A paper task (:class:`~learning.learners.paper.PaperLearner`) has
+its example count and its hypotheses (executables, goal, coverage) in the order they were first
 seen, which the choice relies on to break ties. A default-learner task (version 2,
 ``"learner": "default"``) has its examples (start and end worlds, steps), the teacher's answers
 to its questions and the questions it asked: the default learner sums its hypotheses from
@@ -17,8 +17,8 @@ has). A bad file is refused with a :class:`~learning.errors.TaskFileError` namin
 JSON path of the bad value (``$.tasks[2].hypotheses[0].coverage``) and the reason.
 
 Saving (:func:`save_tasks`) takes a file lock beside the file, re-reads it, merges by task name
-and writes atomically (:mod:`learning.atomic`): tasks another writer saved meanwhile are kept,
-and a task both changed gets both writers' examples (the file's counts plus what this writer
+and writes atomically (:mod:`learning.storage.atomic`): tasks another writer saved meanwhile are
+kept, and a task both changed gets both writers' examples (the file's counts plus what this writer
 added since it last read the file). Two sessions teaching into one file therefore lose nothing.
 """
 
@@ -34,17 +34,22 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from learning import atomic
-from learning.bounds import parse_bounded, read_bounded
 from learning.errors import BoundsError, TaskFileError
-from learning.evidence import EvidenceTask
-from learning.executable import AbstractAction, Executable, PrimitiveStep, SubtaskStep
-from learning.expansion import Example
-from learning.goal import Goal, GoalBelief, GoalKind
-from learning.hypothesis import Hypothesis
-from learning.space import Answer, FeatureEvidence, LabelEvidence
-from learning.task import Task
-from learning.world import Features
+from learning.hypotheses.expansion import Example
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.hypotheses.space import Answer, FeatureEvidence, LabelEvidence
+from learning.representation.executable import (
+    AbstractAction,
+    Executable,
+    PrimitiveStep,
+    SubtaskStep,
+)
+from learning.representation.goal import Goal, GoalBelief, GoalKind
+from learning.representation.world import Features
+from learning.storage import atomic
+from learning.storage.bounds import parse_bounded, read_bounded
+from learning.tasks.evidence import EvidenceTask
+from learning.tasks.task import Task
 
 FORMAT = "leo-learning-tasks"
 VERSION = 2

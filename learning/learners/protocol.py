@@ -1,11 +1,12 @@
 """The learner protocol: the one thing the live session, the agent and the studies call.
 
 A learner is taught through a dialog and acts in worlds of object beliefs (``{object id:
-{feature: value}}``, :mod:`learning.world`); the robot carries out the primitive actions it
-hands out. Any class with these attributes and methods is a :class:`Learner` (a structural
-``typing.Protocol``: no base class to inherit). The paper's learner, the default learner
-(:mod:`learning.learner`) and the Q-learner (:mod:`learning.qlearner`) are three; a user's own
-is named ``module:factory`` on the command line and in study files.
+{feature: value}}``, :mod:`learning.representation.world`); the robot carries out the primitive
+actions it hands out. Any class with these attributes and methods is a :class:`Learner` (a
+structural ``typing.Protocol``: no base class to inherit). The paper's learner
+(:mod:`learning.learners.paper`), the default learner (:mod:`learning.learners.default`) and the
+Q-learner (:mod:`learning.qlearning.qlearner`) are three; a user's own is named
+``module:factory`` on the command line and in study files.
 
 Capabilities. A learner says what it can do, and the front ends adapt:
 
@@ -25,10 +26,10 @@ from collections.abc import Collection, Mapping, Sequence
 from pathlib import Path
 from typing import Protocol, runtime_checkable
 
-from learning.action import Action
-from learning.execution import GiveUp
-from learning.question import Question, Reply
-from learning.world import World
+from learning.learners.execution import GiveUp
+from learning.questions.question import Question, Reply
+from learning.representation.action import Action
+from learning.representation.world import World
 
 
 @runtime_checkable

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from itertools import combinations as subsets
 
-from learning.world import Features, ObjectBelief, World, changes, has, resolve
+from learning.representation.world import Features, ObjectBelief, World, changes, has, resolve
 
 
 class GoalKind(StrEnum):

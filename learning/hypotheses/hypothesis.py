@@ -1,16 +1,22 @@
 """Task hypotheses (paper, section IV-A): executables and a goal.
 
 A task keeps many hypotheses about what it is, each with the count of examples consistent with
-it (see :mod:`learning.task`); the best one is used for execution.
+it (see :mod:`learning.tasks.task`); the best one is used for execution.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from learning.executable import AbstractAction, Executable, PrimitiveStep, SubtaskStep, describe
-from learning.goal import Goal, GoalKind
-from learning.world import World
+from learning.representation.executable import (
+    AbstractAction,
+    Executable,
+    PrimitiveStep,
+    SubtaskStep,
+    describe,
+)
+from learning.representation.goal import Goal, GoalKind
+from learning.representation.world import World
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,4 +1,4 @@
-"""Questions the default learner asks when its hypotheses disagree (Cakmak & Thomaz 2012).
+"""Which question the default learner asks when its hypotheses disagree (Cakmak & Thomaz 2012).
 
 Before it acts, the learner looks at what the hypotheses that carry real posterior mass
 (``REAL_MASS``) would do in the current world. If they agree, it does not ask. If they disagree,
@@ -11,26 +11,27 @@ do here:
 * after two examples that no hypothesis explains together, "Should I forget the earlier
   example?": which one holds.
 
-A question is known by what it asks (:func:`question_key`: its kind, task, object and feature,
-not how many examples there were): once answered it is never asked again (the task keeps it, in the
-tasks file too); unanswered, it may come again in a later trial but not in the same one. At most
-``MAX_QUESTIONS`` are asked per trial (the caller passes the trial's questions).
-
-An answer becomes evidence in one place, :func:`evidence`, whoever gave it (the teacher in
-``leo chat``, a scenario's scripted ``answers``, the automatic teacher): "only the red ones" says
-that the colour matters and is red, whatever the question was; to a label query it is a yes
-for a red object and a no for any other, to "Does the place matter?" also a no.
+Once answered a question is never asked again; unanswered, it may come again in a later trial
+but not in the same one. At most ``MAX_QUESTIONS`` are asked per trial (the caller passes the
+trial's questions).
 """
 
 from __future__ import annotations
 
 from collections.abc import Collection
-from dataclasses import dataclass
 
-from learning.evidence import REAL_MASS, Choice, EvidenceTask
-from learning.literal import distinguishing
-from learning.space import DONE, EPSILON, NOWHERE, Atom, FeatureEvidence, LabelEvidence
-from learning.world import LABEL, FeatureValue, World, features
+from learning.hypotheses.literal import distinguishing
+from learning.hypotheses.space import DONE, EPSILON, NOWHERE, Atom
+from learning.questions.question import (
+    CONTRADICTION_QUERY,
+    DEMONSTRATION_QUERY,
+    FEATURE_QUERY,
+    LABEL_QUERY,
+    Question,
+    question_key,
+)
+from learning.representation.world import LABEL, World, features
+from learning.tasks.evidence import REAL_MASS, Choice, EvidenceTask
 
 MAX_QUESTIONS = 2
 """Questions per trial, at most."""
@@ -39,61 +40,6 @@ GAIN = 0.05
 
 VARYING = frozenset({"state"})
 """Features that change as the robot acts, so they do not name an object in a question."""
-
-LABEL_QUERY = "label"
-FEATURE_QUERY = "feature"
-DEMONSTRATION_QUERY = "demonstration"
-CONTRADICTION_QUERY = "contradiction"
-
-
-@dataclass(frozen=True)
-class Question:
-    """One question about a task: its kind, its words, and what it is about.
-
-    ``action`` and ``target`` (an object id of the world it was asked in) for a label query,
-    ``feature`` (a feature name) for a feature query; ``world`` is the world it was asked in
-    (for a contradiction: the end of the latest example); ``key`` is its :func:`question_key`.
-    """
-
-    task: str
-    kind: str
-    text: str
-    key: tuple
-    action: str | None = None
-    target: str | None = None
-    feature: str | None = None
-    world: tuple = ()
-    too: bool = False
-    """A label query about an object beyond what the robot plans to act on ("... too?")."""
-
-    def worded(self, acted: bool) -> str:
-        """The words to ask with: "too" only once the robot has acted in this world (before
-        anything was done, "Should I press the green button?")."""
-        return self.text if acted or not self.too else self.text.removesuffix(" too?") + "?"
-
-    @property
-    def subject(self) -> dict[str, FeatureValue] | None:
-        """The features of the object a label query is about."""
-        return dict(dict(self.world)[self.target]) if self.target is not None else None
-
-
-@dataclass(frozen=True)
-class Reply:
-    """The teacher's answer, as the dialog read it: yes or no (``agree``), and/or that a feature
-    matters or not (``feature``, ``matters``), and/or "only the <value> ones" (``only``)."""
-
-    agree: bool | None = None
-    feature: str | None = None
-    matters: bool | None = None
-    only: tuple[str, FeatureValue] | None = None
-
-
-def question_key(
-    kind: str, task: str, subject: object = None, feature: str | None = None
-) -> tuple:
-    """What makes two questions the same question: its kind, task, object (for a label query:
-    the action and the features that set the object apart) and feature."""
-    return (kind, task, subject, feature)
 
 
 def propose(
@@ -131,35 +77,6 @@ def propose(
     gain, question = max(candidates, key=lambda c: c[0])
     return question if gain >= choice.confidence + GAIN else None
 
-
-def evidence(question: Question, reply: Reply) -> list[LabelEvidence | FeatureEvidence]:
-    """What an answer to a question says about the task's hypotheses: the one mapping from a
-    teacher's answer to evidence. "Only the <value> ones" (``only``) is "the feature matters and
-    its value is <value>" to any question, and decides a label query by the object's own value
-    (a "no" before it is the teacher's "not like that", not "the feature does not matter");
-    asked whether another feature matters, it also says that one does not."""
-    if reply.only is not None:
-        name, value = reply.only
-        found: list[LabelEvidence | FeatureEvidence] = [FeatureEvidence(name, True, value)]
-        if question.kind == LABEL_QUERY:
-            found.append(_label(question, (question.subject or {}).get(name) == value))
-        if question.kind == FEATURE_QUERY and question.feature != name:
-            found.append(FeatureEvidence(question.feature, False))  # "just the red ones"
-        return found
-    found = []
-    if question.kind == LABEL_QUERY and reply.agree is not None:
-        found.append(_label(question, reply.agree))
-    if question.kind == FEATURE_QUERY and reply.agree is not None and reply.feature is None:
-        found.append(FeatureEvidence(question.feature, reply.agree))
-    if reply.feature is not None and reply.matters is not None:
-        found.append(FeatureEvidence(reply.feature, reply.matters))
-    return found
-
-
-def _label(question: Question, pending: bool) -> LabelEvidence:
-    """A label query's answer: whether its object is one to act on, in the world asked in."""
-    subject = dict(question.world)[question.target]
-    return LabelEvidence(question.action, subject, question.world, question.target, pending)
 
 
 def _expected_confidence(atoms: tuple[Atom, ...], agrees) -> float:
@@ -249,17 +166,3 @@ def describe(world: World, target: str) -> str:
         words.append("in the middle" if place == "middle" else f"on the {place}")
     others = [f"{v}" for k, v in sorted(identity.items()) if k not in ("color", "location")]
     return " ".join(words + (["with " + ", ".join(others)] if others else []))
-
-
-def resolve_contradiction(task: EvidenceTask, latest_holds: bool) -> list[int]:
-    """The examples to keep after "Should I forget the earlier example?": yes (the latest
-    holds) keeps it and the earlier ones it can be explained together with; no drops it."""
-    last = task.examples - 1
-    if not latest_holds:
-        return list(range(last))
-    keep = []
-    for index, example in enumerate(task.history[:last]):
-        pair = EvidenceTask(task.name, [example, task.history[last]])
-        if not pair.contradiction:
-            keep.append(index)
-    return [*keep, last]

@@ -1,11 +1,13 @@
-"""The task learner: the teaching dialog, execution and feedback around the learned tasks.
+"""The tutelage dialog both task learners share: lessons, execution and feedback, the tasks file.
 
 Teaching is a stack of lessons. "Let's learn X" opens one (inside another it becomes a sub-task
 of it); the actions and sub-tasks the teacher leads the robot through are recorded into it; "X
-is done" closes it into an example of X, expanded into hypotheses and merged by coverage. "Do
-X" executes the best hypothesis; "Good!" turns the attempt into a new example (paper, IV-D:
-every completed execution is expanded like a taught one), "Not quite" reopens the attempt as a
-lesson for the teacher to complete (refinement), closed again by "Good!".
+is done" closes it into an example of X, which the learner learns (:meth:`TutelageLearner._learn`:
+the paper's learner expands it into hypotheses merged by coverage, :mod:`learning.learners.paper`;
+the default one keeps it as evidence, :mod:`learning.learners.default`). "Do X" executes the
+chosen hypothesis; "Good!" turns the attempt into a new example (paper, IV-D: every completed
+execution is expanded like a taught one), "Not quite" reopens the attempt as a lesson for the
+teacher to complete (refinement), closed again by "Good!".
 """
 
 from __future__ import annotations
@@ -17,25 +19,18 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import ClassVar
 
-from learning import atomic, persistence
-from learning.action import Action
 from learning.errors import TaskFileError, TeachingError, UnknownTaskError
-from learning.evidence import EvidenceTask
-from learning.executable import PrimitiveStep, SubtaskStep, primitive_step
-from learning.execution import MAX_ATTEMPTS, Execution
-from learning.expansion import Example, expand
-from learning.hypothesis import Hypothesis
-from learning.question import (
-    CONTRADICTION_QUERY,
-    Question,
-    Reply,
-    evidence,
-    propose,
-    resolve_contradiction,
-)
-from learning.space import LabelEvidence
-from learning.task import Task
-from learning.world import World, features, snapshot
+from learning.hypotheses.expansion import Example
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.hypotheses.space import LabelEvidence
+from learning.learners.execution import MAX_ATTEMPTS, Execution
+from learning.questions.question import Question, Reply
+from learning.representation.action import Action
+from learning.representation.executable import PrimitiveStep, SubtaskStep, primitive_step
+from learning.representation.world import World, features, snapshot
+from learning.storage import atomic, persistence
+from learning.tasks.evidence import EvidenceTask
+from learning.tasks.task import Task
 
 MAX_NESTING = 64
 """How deep lessons may nest ("Let's learn X" inside the lesson of Y, ...), and how deep a
@@ -43,7 +38,7 @@ summary lists sub-tasks within sub-tasks."""
 
 
 @dataclass
-class _Lesson:
+class Lesson:
     """A task being taught (or refined): where it started, what was done (and on which object
     id), the latest world; for a refinement, how many of the steps were Leo's own attempt and
     the world that attempt left."""
@@ -64,7 +59,7 @@ class TutelageLearner(ABC):
     the default one, which differ in how an example is learned (:meth:`_learn`, :meth:`_steps`),
     what is chosen in a world (:meth:`choose`), how it is executed (:meth:`execute`) and
     whether it asks (:meth:`question`, :meth:`answer`). Both follow
-    :class:`~learning.protocol.Learner`.
+    :class:`~learning.learners.protocol.Learner`.
     """
 
     name: ClassVar[str]
@@ -83,7 +78,7 @@ class TutelageLearner(ABC):
             if not isinstance(task, self.task_type):
                 raise TeachingError(f"task {task.name!r} was learned by the {_learned(task)} "
                                     f"learner; this one is the {self.name} learner")
-        self._lessons: list[_Lesson] = []
+        self._lessons: list[Lesson] = []
         self._attempt: Execution | None = None
         self.max_attempts = max_attempts
         self._base_path: Path | None = None
@@ -123,7 +118,7 @@ class TutelageLearner(ABC):
                                 "deep; finish one first ('X is done')")
         self._attempt = None
         start = snapshot(world)
-        self._lessons.append(_Lesson(name, start, [], start))
+        self._lessons.append(Lesson(name, start, [], start))
 
     def abandon(self) -> list[str]:
         """Drop every open lesson (a trial or session ends with "Let's learn X" never closed by
@@ -267,7 +262,7 @@ class TutelageLearner(ABC):
         attempt, self._attempt = self._attempt, None
         if world is not None:
             attempt.observe(world)
-        self._lessons.append(_Lesson(
+        self._lessons.append(Lesson(
             attempt.task, attempt.start, list(attempt.steps), attempt.world, True,
             list(attempt.targets), len(attempt.steps), attempt.world,
         ))
@@ -334,7 +329,7 @@ class TutelageLearner(ABC):
 
     # -- helpers --------------------------------------------------------------------------
 
-    def _open_lesson(self, what: str) -> _Lesson:
+    def _open_lesson(self, what: str) -> Lesson:
         if not self._lessons:
             raise TeachingError(f"cannot {what}: no task is being taught (start: 'Let's learn')")
         return self._lessons[-1]
@@ -344,165 +339,15 @@ class TutelageLearner(ABC):
         """Learn an example of task ``name``; returns its summary."""
         ...
 
-    def _steps(self, lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
+    def _steps(self, lesson: Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
         """The steps of a closed lesson's example, and the (action, object id) pairs the
         teacher undid in a refinement (evidence against doing them again there)."""
         return lesson.steps, []
 
 
-class PaperLearner(TutelageLearner):
-    """Section IV as written: coverage of the changed objects, the posterior share as the
-    confidence, no questions."""
-
-    name = "paper"
-    task_type = Task
-    asks = False
-
-    def choose(self, name: str, world: World) -> tuple[Hypothesis, float]:
-        """The best hypothesis and its posterior share, whatever the world."""
-        return self.task(name).best()
-
-    def execute(self, name: str, world: World) -> Execution:
-        """"Do X": the best hypothesis, its sub-tasks' best hypotheses."""
-        hypothesis, confidence = self.choose(name, world)
-        self._attempt = Execution(
-            name, hypothesis, confidence, world, lambda sub: self.best(sub)[0],
-            self.max_attempts,
-        )
-        return self._attempt
-
-    def _learn(self, name: str, example: Example) -> dict:
-        self._tasks.setdefault(name, Task(name)).add_example(expand(example))
-        return self.summary(name)
-
-
-class DefaultLearner(TutelageLearner):
-    """The default learner: takes the whole end state of an example as evidence, falls back to
-    the literal hypothesis, acts on the behaviour with the most posterior mass in the current
-    world (that mass is its confidence), never lets a hypothesis that selects nothing here pass
-    as done, notices contradictions, asks questions (:meth:`question`, :meth:`answer`), and
-    takes what the teacher undid in a refinement as evidence."""
-
-    name = "default"
-    task_type = EvidenceTask
-    asks = True
-
-    def choose(self, name: str, world: World) -> tuple[Hypothesis, float]:
-        """The likeliest member of the behaviour with the most posterior mass here, and that
-        mass."""
-        choice = self.task(name).choice(world)
-        return choice.hypothesis, choice.confidence
-
-    def execute(self, name: str, world: World) -> Execution:
-        """"Do X": a strict execution (a hypothesis that selects nothing here is not done),
-        each sub-task chosen in the world as it is when it starts."""
-        hypothesis, confidence = self.choose(name, world)
-
-        def subtask(sub: str) -> Hypothesis:
-            return self.choose(sub, execution.world)[0]
-
-        execution = Execution(
-            name, hypothesis, confidence, world, subtask, self.max_attempts, strict=True
-        )
-        self._attempt = execution
-        return execution
-
-    def question(
-        self, name: str, world: World, asked: Sequence[Question] = ()
-    ) -> Question | None:
-        """The question to ask about task ``name`` before acting in ``world`` (``asked``: the
-        questions asked in this trial already, answered or not), or None: when the hypotheses
-        that carry real mass agree here, past the cap, or when the question
-        was answered before (in any trial) or asked in this one."""
-        if not self.knows(name):
-            return None
-        return propose(self._tasks[name], world, [q.key for q in asked])
-
-    def answer(self, question: Question, reply: Reply | None) -> dict:
-        """The teacher's reply to a question (None: no answer came), taken as evidence and
-        kept with the task, with the question (it is never asked again); returns the task's
-        summary. "Only the red ones" is evidence about the colour, whatever the question."""
-        task = self.task(question.task)
-        if reply is None:
-            return self.summary(question.task)
-        if question.kind == CONTRADICTION_QUERY and reply.only is None:
-            if reply.agree is not None:
-                task.forget(resolve_contradiction(task, latest_holds=reply.agree))
-        else:
-            for item in evidence(question, reply):
-                task.add_answer(item)
-        task.note_asked(question.key)
-        return self.summary(question.task)
-
-    def _learn(self, name: str, example: Example) -> dict:
-        self._tasks.setdefault(name, EvidenceTask(name)).add_example(example)
-        return self.summary(name)
-
-    def _steps(self, lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
-        return _corrected(lesson, end) if lesson.refinement else (lesson.steps, [])
-
-
-LEARNERS: dict[str, type[TutelageLearner]] = {"default": DefaultLearner, "paper": PaperLearner}
-"""The two tutelage learners by name."""
-MODES = tuple(LEARNERS)
-
-
-class TaskLearner:
-    """The tutelage learners by name, as scripts written before the two classes call them:
-    ``TaskLearner()`` is a :class:`DefaultLearner`, ``TaskLearner(mode="paper")`` a
-    :class:`PaperLearner`, and ``TaskLearner.load(path, mode=...)`` loads into one."""
-
-    def __new__(cls, tasks: Iterable[Task | EvidenceTask] = (),
-                max_attempts: int = MAX_ATTEMPTS, mode: str = "default") -> TutelageLearner:
-        return _learner_class(mode)(tasks, max_attempts)
-
-    @staticmethod
-    def load(path: Path | str, max_attempts: int = MAX_ATTEMPTS,
-             primitives: Collection[str] | None = None,
-             mode: str = "default") -> TutelageLearner:
-        return _learner_class(mode).load(path, max_attempts, primitives)
-
-
-def _learner_class(mode: str) -> type[TutelageLearner]:
-    if mode not in LEARNERS:
-        raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
-    return LEARNERS[mode]
-
-
 def _learned(task: Task | EvidenceTask) -> str:
     """The name of the learner that learned a task."""
     return "paper" if isinstance(task, Task) else "default"
-
-
-def _corrected(lesson: _Lesson, end: World) -> tuple[list, list[tuple[str, str]]]:
-    """A refinement's steps without the ones the teacher undid, and what was undone.
-
-    An object Leo changed in its attempt that the teacher led back to how it was at the start
-    ("Not quite", then "Press this" on the button Leo should have left alone) was undone: Leo's
-    step on it and the teacher's step that undid it both leave the example, which keeps only
-    what the task is (an attempt that did nothing right ends as an example in which nothing
-    was done), and the pair (action, object id) is returned to count against every hypothesis
-    that would do it again in that world."""
-    steps, targets = list(lesson.steps), list(lesson.targets)
-    changed_by_leo = lesson.attempt_end or lesson.start
-    attempted = lesson.attempted
-    undone: list[tuple[str, str]] = []
-    for index in reversed(range(attempted)):
-        target = targets[index]
-        if target is None or target not in end or target not in lesson.start:
-            continue
-        started, left = features(lesson.start[target]), features(changed_by_leo[target])
-        if started == left or features(end[target]) != started:
-            continue
-        led = next((i for i in range(attempted, len(steps))
-                    if targets[i] == target and steps[i].action == steps[index].action), None)
-        if led is None:
-            continue
-        undone.append((steps[index].action, target))
-        for i in (led, index):
-            del steps[i], targets[i]
-        attempted -= 1
-    return steps, list(dict.fromkeys(undone))
 
 
 def _undone(action: str, target: str, world: World) -> LabelEvidence:

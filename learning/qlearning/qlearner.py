@@ -1,14 +1,15 @@
 """The paper's Q-learning baseline (section V-B, Table II) as a learner in the loop.
 
-:mod:`learning.qlearning` runs Table II on an abstract toggle model; this is the same learner
-behind the :class:`~learning.protocol.Learner` protocol, so the robot presses real buttons for
-it. The state is the ON/OFF configuration of the objects that have a ``state`` feature (in the
-order of their ids: the slots from the robot's left), the actions are presses, and the reward is
-the teacher's "Good!" (+1, the episode ends); every other transition is worth nothing. "Do X"
-starts (or continues) an episode: the learner presses once, greedily on its Q-table with ties
-broken at random (the .5 initialisation does the exploring), and pauses; while the teacher says
-nothing the robot goes on, one press at a time (``explores``). A transition is settled when the
-next one starts or the reward comes, so the reward lands on the press that reached the goal.
+:mod:`learning.qlearning.baseline` runs Table II on an abstract toggle model; this is the same
+learner behind the :class:`~learning.learners.protocol.Learner` protocol, so the robot presses
+real buttons for it. The state is the ON/OFF configuration of the objects that have a ``state``
+feature (in the order of their ids: the slots from the robot's left), the actions are presses,
+and the reward is the teacher's "Good!" (+1, the episode ends); every other transition is worth
+nothing. "Do X" starts (or continues) an episode: the learner presses once, greedily on its
+Q-table with ties broken at random (the .5 initialisation does the exploring), and pauses; while
+the teacher says nothing the robot goes on, one press at a time (``explores``). A transition is
+settled when the next one starts or the reward comes, so the reward lands on the press that
+reached the goal.
 
 Taught lessons are used too: the presses of a demonstration are settled in order, the last with
 the reward of its "X is done". ``seeded=True`` is Table II's third configuration: a three-button
@@ -26,13 +27,13 @@ from types import MappingProxyType
 
 import numpy as np
 
-from learning import atomic
-from learning.action import Action
 from learning.errors import TaskFileError, TeachingError, UnknownTaskError
-from learning.execution import GiveUp
-from learning.qlearning import ALPHA, GAMMA, initial_table, learn, seeded_table
-from learning.question import Question, Reply
-from learning.world import World
+from learning.learners.execution import GiveUp
+from learning.qlearning.baseline import ALPHA, GAMMA, initial_table, learn, seeded_table
+from learning.questions.question import Question, Reply
+from learning.representation.action import Action
+from learning.representation.world import World
+from learning.storage import atomic
 
 FORMAT = "leo-qlearning-tables"
 VERSION = 1
@@ -136,7 +137,7 @@ class QLearner:
     Args:
         seed: Seeds the tie-breaking among equal Q-values (and the seeding's two-button run).
         seeded: Start a three-button table from a two-button one (Table II's third column).
-        alpha, gamma: The learning rate and discount (:mod:`learning.qlearning`'s).
+        alpha, gamma: The learning rate and discount (:mod:`learning.qlearning.baseline`'s).
     """
 
     name = "qlearning"

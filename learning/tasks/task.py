@@ -5,12 +5,12 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 
-from learning.choice import TENTATIVE_BELOW, choose, posterior
-from learning.executable import AbstractAction
-from learning.expansion import Expansion, generalized
-from learning.goal import GoalBelief, combinations
-from learning.hypothesis import Hypothesis
-from learning.world import Features
+from learning.hypotheses.choice import TENTATIVE_BELOW, choose, posterior
+from learning.hypotheses.expansion import Expansion, generalized
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.representation.executable import AbstractAction
+from learning.representation.goal import GoalBelief, combinations
+from learning.representation.world import Features
 
 
 @dataclass

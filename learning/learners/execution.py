@@ -16,21 +16,21 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from learning.action import Action
-from learning.choice import TENTATIVE_BELOW
 from learning.errors import ExecutionError
-from learning.executable import (
+from learning.hypotheses.choice import TENTATIVE_BELOW
+from learning.hypotheses.expansion import Example
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.hypotheses.space import find
+from learning.representation.action import Action
+from learning.representation.executable import (
     AbstractAction,
     Executable,
     PrimitiveStep,
     SubtaskStep,
     primitive_step,
 )
-from learning.expansion import Example
-from learning.goal import Goal, GoalKind
-from learning.hypothesis import Hypothesis
-from learning.space import find
-from learning.world import World, resolve, snapshot
+from learning.representation.goal import Goal, GoalKind
+from learning.representation.world import World, resolve, snapshot
 
 MAX_ATTEMPTS = 3
 

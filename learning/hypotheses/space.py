@@ -27,11 +27,11 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from itertools import product
 
-from learning.executable import AbstractAction, PrimitiveStep, SubtaskStep
-from learning.expansion import generalized
-from learning.goal import GoalBelief, GoalKind
-from learning.hypothesis import Hypothesis
-from learning.world import Feature, Features, World, features, has
+from learning.hypotheses.expansion import generalized
+from learning.hypotheses.hypothesis import Hypothesis
+from learning.representation.executable import AbstractAction, PrimitiveStep, SubtaskStep
+from learning.representation.goal import GoalBelief, GoalKind
+from learning.representation.world import Feature, Features, World, features, has
 
 EPSILON = 0.02
 """Odds that one example or answer of the teacher's is a slip (counts against a hypothesis)."""

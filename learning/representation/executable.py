@@ -8,9 +8,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from learning.action import Action
-from learning.goal import Goal, infer_goal
-from learning.world import Features, World, features
+from learning.representation.action import Action
+from learning.representation.goal import Goal, infer_goal
+from learning.representation.world import Features, World, features
 
 
 @dataclass(frozen=True)
