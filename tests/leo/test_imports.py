@@ -1,6 +1,7 @@
-"""The house drawn from its imports: floors of leo/ that only look down, no import cycles, and
-the layer rules (learning/ imports nothing of mujoco, control or leo; control/ nothing of leo or
-learning). Read with ast over the files, so it holds for imports inside functions too."""
+"""The house drawn from its imports: floors of leo/ and of learning/ that only look down, no
+import cycles, and the layer rules (learning/ imports nothing of mujoco, control or leo; control/
+nothing of leo or learning). Read with ast over the files, so it holds for imports inside
+functions too."""
 
 import ast
 from pathlib import Path
@@ -18,6 +19,18 @@ FLOORS = (
     ("leo.cli", "leo.docs", "leo.testing"),
 )
 """The floors of leo/, lowest first: a module imports only from its floor and those below."""
+LEARNING_FLOORS = (
+    ("learning.errors",),
+    ("learning.representation",),
+    ("learning.hypotheses",),
+    ("learning.tasks",),
+    ("learning.questions", "learning.storage"),
+    ("learning.learners", "learning.qlearning"),
+    ("learning", "learning.bench"),
+)
+"""The rooms of learning/, lowest first; ``learning`` itself (its ``__init__``, the public names)
+is on the top floor, since it gathers names from every room."""
+PACKAGES = {"leo": FLOORS, "learning": LEARNING_FLOORS}
 MAX_LINES = 510
 """The longest a module of leo/ may be (about 500 lines: one concept per module)."""
 
@@ -50,26 +63,39 @@ def _graph(package: str) -> dict[str, set[str]]:
             for name, path in modules.items()}
 
 
-def _floor(module: str) -> int:
+def _floor(module: str, floors: tuple[tuple[str, ...], ...] = FLOORS) -> int:
     best = None
-    for level, prefixes in enumerate(FLOORS):
+    for level, prefixes in enumerate(floors):
         for prefix in prefixes:
             if (module == prefix or module.startswith(prefix + ".")) and (
                     best is None or len(prefix) > len(best[1])):
                 best = (level, prefix)
-    assert best is not None, f"{module} is on no floor of FLOORS"
+    assert best is not None, f"{module} is on no floor"
     return best[0]
 
 
-def test_no_import_runs_back_up_a_floor_of_leo() -> None:
-    upward = [f"{module} (floor {_floor(module)}) -> {target} (floor {_floor(target)})"
-              for module, targets in _graph("leo").items() for target in sorted(targets)
-              if _floor(target) > _floor(module)]
+@pytest.mark.parametrize("package", PACKAGES)
+def test_no_import_runs_back_up_a_floor(package: str) -> None:
+    floors = PACKAGES[package]
+    upward = [f"{module} (floor {_floor(module, floors)}) -> {target} "
+              f"(floor {_floor(target, floors)})"
+              for module, targets in _graph(package).items() for target in sorted(targets)
+              if _floor(target, floors) > _floor(module, floors)]
     assert upward == []
 
 
-def test_no_modules_of_leo_import_each_other_in_a_cycle() -> None:
-    graph = _graph("leo")
+def test_every_module_of_learning_is_in_a_room() -> None:
+    """Only the package's own ``__init__`` sits on the floor of the bare ``learning`` prefix: a
+    new module is given a room (or named beside ``bench``) on purpose."""
+    rooms = {prefix for floor in LEARNING_FLOORS for prefix in floor} - {"learning"}
+    homeless = [module for module in _modules("learning") if module != "learning"
+                and not any(module == room or module.startswith(room + ".") for room in rooms)]
+    assert homeless == []
+
+
+@pytest.mark.parametrize("package", PACKAGES)
+def test_no_modules_import_each_other_in_a_cycle(package: str) -> None:
+    graph = _graph(package)
     cycles = []
     done: set[str] = set()
 
@@ -111,3 +137,9 @@ def test_the_graph_sees_the_imports_it_judges() -> None:
     assert "leo.vocabulary.dialog" in graph["leo.scenarios.checker"]
     assert "leo.interaction.expression" in graph["leo.interaction.agent"]  # from pkg import mod
     assert _floor("leo.interaction.live") == 3 and _floor("leo.vocabulary.goal") == 0
+    graph = _graph("learning")
+    assert "learning.storage.atomic" in graph["learning.learners.tutelage"]  # from pkg import mod
+    assert "learning.tasks.evidence" in graph["learning.questions.asking"]
+    assert _floor("learning.learners.default", LEARNING_FLOORS) == 5
+    assert _floor("learning.representation.world", LEARNING_FLOORS) == 1
+    assert _floor("learning", LEARNING_FLOORS) == 6
