@@ -78,7 +78,6 @@ def propose(
     return question if gain >= choice.confidence + GAIN else None
 
 
-
 def _expected_confidence(atoms: tuple[Atom, ...], agrees) -> float:
     """The confidence expected after the answer: each answer's probability (its share of the
     mass) times the confidence it would leave."""

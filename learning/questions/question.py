@@ -1,6 +1,6 @@
 """A question the default learner asks about a task, and the teacher's reply to it.
 
-Four kinds (Cakmak & Thomaz 2012, and one of our own): a label query, "Should I press the green
+Four kinds: a label query, "Should I press the green
 button (too)?"; a feature query, "Does the colour matter?"; a demonstration query, "Can you
 show me?"; and after two examples that no hypothesis explains together, "Should I forget the
 earlier example?". A question is known by what it asks (:func:`question_key`: its kind, task,
@@ -19,7 +19,6 @@ LABEL_QUERY = "label"
 FEATURE_QUERY = "feature"
 DEMONSTRATION_QUERY = "demonstration"
 CONTRADICTION_QUERY = "contradiction"
-
 
 
 @dataclass(frozen=True)
