@@ -48,12 +48,15 @@ from leo.vocabulary.dialog import (
     BeginTask,
     CanYou,
     DialogAct,
+    DoAgain,
     DoTask,
     EndTask,
     Good,
     Label,
     LookAt,
+    LookAtMe,
     NotQuite,
+    ParseError,
     PointAt,
     Press,
     Recognizer,
@@ -108,6 +111,7 @@ class Agent(Asking, Hearing):
         self._pending: Pending | None = None
         self._heard = ""
         self._attempted: str | None = None  # the task last attempted (explorers go on with it)
+        self._last_task: str | None = None  # the task last done or taught ("do it again")
 
     # -- the trial's world --------------------------------------------------------------
 
@@ -139,7 +143,8 @@ class Agent(Asking, Hearing):
         self.suggestions = []
         for _ in range(1 if repair else MAX_REPEATS):
             try:
-                act = self._listen(utterance, heard if heard is not None else utterance.text)
+                act = self._again(self._listen(utterance, heard if heard is not None
+                                               else utterance.text), utterance.text)
             except UtteranceError as error:
                 self.note(f"did not understand {error.utterance!r}: {error.reason}")
                 self._hand_to_ear()
@@ -167,6 +172,17 @@ class Agent(Asking, Hearing):
                          "tries; let's go on.")
         self._teacher.rest()
         self._looking.arm_rests()
+
+    def _again(self, act: DialogAct, text: str) -> DialogAct:
+        """ "Do it again" (asked or told) as the task Leo last did or was taught; with none (or
+        only the one being taught) the words are not understood: Leo asks which task."""
+        inner = act.act if isinstance(act, CanYou) else act
+        if not isinstance(inner, DoAgain):
+            return act
+        task = self._last_task
+        if task is None or task == self.learner.teaching:
+            raise ParseError(text, "there is no task to do again: say which, 'Do TASK'")
+        return CanYou(DoTask(task)) if isinstance(act, CanYou) else DoTask(task)
 
     def say(self, text: str) -> None:
         """Leo speaks (a short report, e.g. that it gave up on a button)."""
@@ -246,6 +262,7 @@ class Agent(Asking, Hearing):
         elif isinstance(act, EndTask):
             task = act.task or self.learner.teaching  # a bare "Done": the lesson being taught
             self.learner.end(self.beliefs(), act.task)
+            self._last_task = task
             self.cue("subtle nod", g.nod(self._model, self._qpos, "subtle"), self._ears_back())
             self._ask_about_contradiction(task)
         elif isinstance(act, DoTask):
@@ -258,6 +275,8 @@ class Agent(Asking, Hearing):
             self._not_quite()
         elif isinstance(act, Good):
             self._good()
+        elif isinstance(act, LookAtMe):  # attention: Leo's gaze on the teacher's face
+            self.make_eye_contact()
         else:
             self._command(act)
 
@@ -289,6 +308,8 @@ class Agent(Asking, Hearing):
         if isinstance(inner, DoTask):
             able = self.learner.knows(inner.task) or self.learner.explores
             reason = f"I don't know {inner.task} yet."
+        elif isinstance(inner, LookAtMe):
+            able, reason = True, ""
         else:
             able = self._resolve(inner.referent) is not None
             reason = f"I don't see {inner.referent.describe()}."
@@ -311,7 +332,7 @@ class Agent(Asking, Hearing):
                 self._ask(task, question, then_execute=True)
                 return
         execution = self.learner.execute(task, self.beliefs())
-        self._attempted = task
+        self._attempted = self._last_task = task
         if teaching is None:
             self.confidence = execution.confidence
         acted_on = HypothesisSummary.of(execution.hypothesis.describe())
@@ -402,9 +423,16 @@ class Agent(Asking, Hearing):
         return g.look_at(self._model, self._qpos, target, hold=0.6)
 
     def _resolve(self, referent: Referent) -> int | None:
+        """The button a referent names: the pointed one for "this"; for a count ("the second
+        red one") the one at that place among those that match, from Leo's left; else the
+        pointed one if it matches, else the first match from Leo's left."""
         if referent.deictic:
             return self._perception.pointed_button()
         matches = [button_of(i) for i, b in self.beliefs().items() if referent.matches(b)]
+        if referent.ordinal is not None:
+            matches.sort(key=lambda button: -float(self._perception.cap_top(button)[1]))
+            index = referent.ordinal - (1 if referent.ordinal > 0 else -len(matches))
+            return matches[index] if 0 <= index < len(matches) else None
         pointed = self._perception.pointed_button()
         if pointed in matches:
             return pointed

@@ -10,22 +10,51 @@ Everyday phrasings ("turn on the blue button", "show me buttons-on", "nice!") ar
 rewritten into the grammar's canonical words by :mod:`leo.vocabulary.phrasing`; a negation
 ("don't press the red button") is a :class:`Refrain`, never an action.
 
-Task names are single words of letters, digits and hyphens (``buttons-on``) and are normalised to
+Task names are words of letters, digits and hyphens (``buttons-on``; up to five words said
+apart are joined by hyphens: "turn everything on" is ``turn-everything-on``), normalised to
 lower case; labels (``button A``) are normalised to upper case. A referent that says "this" or
-"that" is deictic: perception resolves it from the teacher's pointing ray, not from the words.
+"that" is deictic: perception resolves it from the teacher's pointing ray, not from the words;
+one that counts ("the second button") is resolved against the table in view. The acts
+themselves are :mod:`leo.vocabulary.acts`.
 """
 
 from __future__ import annotations
 
 import random
 import re
-from collections.abc import Mapping
-from dataclasses import dataclass
 
 from leo.errors import LeoError
+from leo.vocabulary.acts import (
+    ORDINALS,
+    Answer,
+    BeginTask,
+    CanYou,
+    DialogAct,
+    DoAgain,
+    DoTask,
+    EndTask,
+    Good,
+    Label,
+    LookAt,
+    LookAtMe,
+    NotQuite,
+    PointAt,
+    Press,
+    Referent,
+    Refrain,
+    Request,
+    phrase,
+)
 from leo.vocabulary.buttons import COLORS
-from leo.vocabulary.features import LOCATIONS, SPOKEN_FEATURES, feature_word
-from leo.vocabulary.phrasing import NOT_LABELS, canonical, negated
+from leo.vocabulary.features import LOCATIONS, SPOKEN_FEATURES
+from leo.vocabulary.phrasing import NOT_LABELS, TASK_STOP, canonical, negated
+
+__all__ = [
+    "COLORS", "LOCATIONS", "TASK_NAME", "Answer", "BeginTask", "CanYou", "DialogAct", "DoAgain",
+    "DoTask", "EndTask", "Good", "Label", "LookAt", "LookAtMe", "NotQuite", "ParseError",
+    "PointAt", "Press", "RecognitionError", "Recognizer", "Referent", "Refrain", "Request",
+    "UtteranceError", "parse", "phrase",
+]
 
 TASK_NAME = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*")
 """A task name (after lower-casing): letters, digits and inner hyphens."""
@@ -33,9 +62,17 @@ TASK_NAME = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*")
 _LOCATION_WORDS = {**{word: word for word in LOCATIONS}, "center": "middle", "centre": "middle"}
 _ARTICLES = frozenset({"the", "a"})
 _DEICTIC = frozenset({"this", "that"})
-_NOUNS = frozenset({"button", "one"})
-_LEADING_FILLERS = frozenset({"ok", "okay", "now", "so", "and", "then", "please", "leo"})
-_TRAILING_FILLERS = frozenset({"please", "now", "leo"})
+_NOUNS = frozenset({"button", "one", "light"})
+_ORDINALS = {**{word: n for n, word in enumerate(ORDINALS, 1)},
+             **{f"{n}{end}": n for n, end in enumerate(("st", "nd", "rd", "th", "th"), 1)},
+             "leftmost": 1, "left-most": 1, "rightmost": -1, "right-most": -1, "last": -1,
+             "penultimate": -2}
+"""Counting words -> the count from Leo's left (from its right when negative)."""
+MAX_TASK_WORDS = 5
+"""The most words a task name said apart may have ("turn everything on")."""
+_LEADING_FILLERS = frozenset({"ok", "okay", "now", "so", "and", "then", "please", "leo", "hey",
+                              "hi", "um", "uh", "erm", "alright", "oh"})
+_TRAILING_FILLERS = frozenset({"please", "now", "leo", "thanks", "ok", "okay"})
 _DONE_WORDS = frozenset({"done", "finished", "complete"})
 _GOOD = frozenset(
     {
@@ -49,10 +86,14 @@ _GOOD = frozenset(
     }
 )
 _NOT_QUITE_TAILS = frozenset({(), ("right",), ("yet",), ("it",)})
-_GRAMMAR_WORDS = _DEICTIC | _NOUNS | set(COLORS) | set(_LOCATION_WORDS) | {"task", "is", "it", "on"}
-_RESERVED_TASKS = _GRAMMAR_WORDS | _ARTICLES | {"again", "me", "something", "more", "that"}
+_GRAMMAR_WORDS = (_DEICTIC | _NOUNS | set(COLORS) | set(_LOCATION_WORDS) | set(_ORDINALS)
+                  | {"task", "is", "it", "on"})
+_RESERVED_TASKS = _GRAMMAR_WORDS | _ARTICLES | {"again", "me", "something", "more", "that",
+                                                "same"}
 _RESERVED_LABELS = _GRAMMAR_WORDS | {"the"} | NOT_LABELS  # "a" is fine: "button A"
-_BUTTON_WORDS = frozenset(COLORS) | frozenset(_LOCATION_WORDS)
+_BUTTON_WORDS = frozenset(COLORS) | frozenset(_LOCATION_WORDS) | frozenset(_ORDINALS)
+_REFERENT_START = _ARTICLES | _DEICTIC | _BUTTON_WORDS | {"button"}
+"""First words of a button named alone ("the red one", "red button", "that one on the left")."""
 
 
 class UtteranceError(LeoError):
@@ -72,131 +113,6 @@ class RecognitionError(UtteranceError):
     """The (simulated) speech recogniser failed to hear the words at all."""
 
 
-@dataclass(frozen=True)
-class Referent:
-    """An object as the teacher names it; ``deictic`` ("this", "that") defers to the pointing."""
-
-    color: str | None = None
-    label: str | None = None
-    location: str | None = None
-    deictic: bool = False
-
-    def matches(self, belief: Mapping[str, str]) -> bool:
-        """Whether an object belief has every feature named here (deixis is not a feature)."""
-        named = {"color": self.color, "label": self.label, "location": self.location}
-        return all(belief.get(key) == value for key, value in named.items() if value is not None)
-
-    def describe(self) -> str:
-        """The canonical words for this referent, e.g. "the red button", "button A", "this"."""
-        if self.label is not None and not (self.deictic or self.color or self.location):
-            return f"button {self.label}"
-        modifiers = [word for word in (self.location, self.color) if word is not None]
-        if self.deictic and not modifiers and self.label is None:
-            return "this"
-        words = ["this" if self.deictic else "the", *modifiers, "button"]
-        if self.label is not None:
-            words.append(self.label)
-        return " ".join(words)
-
-
-@dataclass(frozen=True)
-class BeginTask:
-    """ "Let's learn X": start (or add an example to) task X."""
-
-    task: str
-
-
-@dataclass(frozen=True)
-class EndTask:
-    """ "X is done" / "Task X is done": the demonstration of X is complete; a bare "Done"
-    (``task`` None) ends the lesson being taught, whatever its name."""
-
-    task: str | None = None
-
-
-@dataclass(frozen=True)
-class DoTask:
-    """ "Do X" / "Do task X": perform the known task X."""
-
-    task: str
-
-
-@dataclass(frozen=True)
-class NotQuite:
-    """ "Not quite": the task is not achieved; Leo expects to be led through the rest."""
-
-
-@dataclass(frozen=True)
-class Good:
-    """ "Good!": positive feedback; the task is complete."""
-
-
-@dataclass(frozen=True)
-class Press:
-    """ "Press the red button": the primitive press action."""
-
-    referent: Referent
-
-
-@dataclass(frozen=True)
-class LookAt:
-    """ "Look at the blue button": the primitive gaze action."""
-
-    referent: Referent
-
-
-@dataclass(frozen=True)
-class PointAt:
-    """ "Point at the green button": the primitive pointing action."""
-
-    referent: Referent
-
-
-@dataclass(frozen=True)
-class Label:
-    """ "This is button A": give the pointed-at object the label ``name``."""
-
-    name: str
-    referent: Referent
-
-
-@dataclass(frozen=True)
-class Answer:
-    """An answer to one of Leo's questions: "yes" (``agree``), "no", "the colour matters"
-    (``feature``, ``matters``), "no, only the red ones" (``only``: a feature name and value)."""
-
-    agree: bool | None = None
-    feature: str | None = None
-    matters: bool | None = None
-    only: tuple[str, str] | None = None
-
-
-@dataclass(frozen=True)
-class Refrain:
-    """ "Don't press the red button": a negation, never an action; Leo acknowledges it.
-    ``words`` are the words negated, in canonical form where the grammar knows them."""
-
-    words: str
-
-
-Request = Press | LookAt | PointAt | DoTask
-"""What "Can you ...?" may ask about."""
-
-
-@dataclass(frozen=True)
-class CanYou:
-    """ "Can you X?": answered by doing X, or by a nod or a shake."""
-
-    act: Request
-
-
-DialogAct = (
-    BeginTask | EndTask | DoTask | CanYou | NotQuite | Good | Press | LookAt | PointAt | Label
-    | Answer | Refrain
-)
-"""Every dialog act :func:`parse` can return."""
-
-
 class _GrammarError(LeoError):
     """Internal: the words do not parse, for ``reason``."""
 
@@ -214,37 +130,6 @@ def parse(text: str) -> DialogAct:
         return _act(words)
     except _GrammarError as error:
         raise ParseError(text, error.reason) from None
-
-
-def phrase(act: DialogAct) -> str:
-    """Canonical words for an act, such that ``parse(phrase(act)) == act``."""
-    match act:
-        case BeginTask(task):
-            return f"Let's learn {task}"
-        case EndTask(task):
-            return "Done" if task is None else f"{task} is done"
-        case DoTask(task):
-            return f"Do {task}"
-        case CanYou(inner):
-            words = phrase(inner)
-            return f"Can you {words[0].lower()}{words[1:]}?"
-        case NotQuite():
-            return "Not quite"
-        case Good():
-            return "Good!"
-        case Press(referent):
-            return f"Press {referent.describe()}"
-        case LookAt(referent):
-            return f"Look at {referent.describe()}"
-        case PointAt(referent):
-            return f"Point at {referent.describe()}"
-        case Label(name, _):
-            return f"This is button {name}"
-        case Answer(agree, feature, matters, only):
-            return _answer_words(agree, feature, matters, only)
-        case Refrain(words):
-            return f"Don't {words}"
-    raise TypeError(f"not a dialog act: {act!r}")
 
 
 class Recognizer:
@@ -280,8 +165,10 @@ def _words(text: str) -> list[str]:
     joined = [word for word in joined if word != "please"]  # never meaningful, anywhere
     while joined and joined[0] in _LEADING_FILLERS:
         joined.pop(0)
-    while joined and joined[-1] in _TRAILING_FILLERS:
+    while len(joined) > 1 and joined[-1] in _TRAILING_FILLERS:
         joined.pop()
+    if len(joined) > 2 and joined[-2:] == ["thank", "you"]:
+        joined = joined[:-2]
     return joined
 
 
@@ -293,6 +180,8 @@ def _act(words: list[str]) -> DialogAct:
     words = canonical(words, _BUTTON_WORDS)
     if words == ["done"]:
         return EndTask()
+    if words in (["do", "it", "again"], ["look", "at", "me"]):
+        return DoAgain() if words[0] == "do" else LookAtMe()
     head, rest = words[0], words[1:]
     if words[:2] == ["lets", "learn"] or words[:3] == ["let", "us", "learn"]:
         return BeginTask(_task(words[3:] if head == "let" else words[2:]))
@@ -316,9 +205,22 @@ def _act(words: list[str]) -> DialogAct:
             raise _GrammarError(f"expected '{head} at ...'")
         referent = _referent(rest[1:])
         return LookAt(referent) if head == "look" else PointAt(referent)
-    if head in _DEICTIC:
+    if head in _DEICTIC and "is" in rest:
         return _label(rest)
+    if head in _REFERENT_START:
+        return _bare(words)
     raise _GrammarError(f"no phrase starts with {head!r}")
+
+
+def _bare(words: list[str]) -> Press:
+    """A button named alone ("the red one", "that red button", "red", "the second one") is a
+    press; "this" alone (what to do with it?) and "the red" (cut off?) are not understood."""
+    referent = _referent(words)
+    if referent == Referent(deictic=True):
+        raise _GrammarError("press, look at or point at this? say what to do with it")
+    if words[0] in _ARTICLES and not _NOUNS & set(words) and referent.location is None:
+        raise _GrammarError(f"the {words[-1]} what? say 'the {words[-1]} button'")
+    return Press(referent)
 
 
 def _refrained(words: list[str]) -> str:
@@ -334,19 +236,30 @@ def _refrained(words: list[str]) -> str:
 
 
 def _task(words: list[str]) -> str:
-    """A task name from "[the] [task] NAME"."""
+    """A task name from "[the] [task] NAME"; a name said in up to five words is joined by
+    hyphens ("turn everything on" -> turn-everything-on) unless its words name a button or
+    hold a word no name may ("it", "again", "and", ...: :data:`TASK_STOP`)."""
     if words[:1] == ["the"]:
         words = words[1:]
     if words[:1] == ["task"]:
         words = words[1:]
-    if len(words) != 1:
-        raise _GrammarError(
-            "a task name is one word of letters, digits and hyphens, like buttons-on"
-        )
-    name = words[0]
-    if name in _RESERVED_TASKS:
-        raise _GrammarError(f"{name!r} cannot be a task name")
-    return name
+    if len(words) == 1:
+        if words[0] in _RESERVED_TASKS:
+            raise _GrammarError(f"{words[0]!r} cannot be a task name")
+        return words[0]
+    if 1 < len(words) <= MAX_TASK_WORDS and not TASK_STOP & set(words) and not _names_button(
+            words):
+        return "-".join(words)
+    raise _GrammarError("a task name is one word of letters, digits and hyphens, like "
+                        "buttons-on, or up to five words without 'it', 'to', 'and' ...")
+
+
+def _names_button(words: list[str]) -> bool:
+    try:
+        _referent(words)
+    except _GrammarError:
+        return False
+    return True
 
 
 def _request(words: list[str]) -> Request:
@@ -356,7 +269,7 @@ def _request(words: list[str]) -> Request:
     if len(words) == 1 and words[0] not in ("press", "push", "look", "point", "do"):
         return DoTask(_task(words))
     act = _act(words)
-    if not isinstance(act, Press | LookAt | PointAt | DoTask):
+    if not isinstance(act, Press | LookAt | PointAt | DoTask | DoAgain | LookAtMe):
         raise _GrammarError("'Can you ...?' asks for an action or a task")
     return act
 
@@ -392,12 +305,16 @@ def _label_name(word: str) -> str:
 
 
 def _referent(words: list[str]) -> Referent:
-    """An object reference: "this", "the red button", "button A", "the button on the left"."""
+    """An object reference: "this", "the red button", "button A", "the button on the left",
+    "the second red one", "the one second from the right", "the last button"."""
     if not words:
         raise _GrammarError("which one? the object is missing")
     deictic = words[0] in _DEICTIC
     if deictic or words[0] in _ARTICLES:
         words = words[1:]
+    words, ordinal = _ordinal(words)
+    if deictic and ordinal is not None:
+        raise _GrammarError("point at it or count it, not both")
     words, location = _location_suffix(words)
     color = label = None
     noun = None
@@ -414,9 +331,36 @@ def _referent(words: list[str]) -> Referent:
             noun = word
         else:
             raise _GrammarError(f"{word!r} is not a colour, place or label of an object")
-    if not (deictic or color or label or location):
+    if not (deictic or color or label or location or ordinal):
         raise _GrammarError("which one? name a colour, a place or a label, or point and say 'this'")
-    return Referent(color=color, label=label, location=location, deictic=deictic)
+    return Referent(color, label, location, deictic, ordinal)
+
+
+def _ordinal(words: list[str]) -> tuple[list[str], int | None]:
+    """Split off a count: "second", "2nd", "leftmost", "last", "second (to) last", "next to
+    last", "third from the right" (a count from the left is the default)."""
+    side = 1
+    if "from" in words:
+        index = words.index("from")
+        place = [w for w in words[index + 1:] if w not in ("the", "side", "end")]
+        if place not in (["left"], ["right"]):
+            raise _GrammarError("expected 'from the left' or 'from the right'")
+        words, side = words[:index], 1 if place == ["left"] else -1
+    words = [w for w in words if w != "to"] if "last" in words else words
+    counts = [i for i, w in enumerate(words) if w in _ORDINALS or w == "next"]
+    if not counts:
+        return words, None
+    first = counts[0]
+    pair = words[first:first + 2]
+    if len(pair) == 2 and pair[1] == "last" and pair[0] != "last":
+        ordinal = -(2 if pair[0] == "next" else _ORDINALS[pair[0]])
+        return words[:first] + words[first + 2:], ordinal
+    if words[first] == "next" or len(counts) > 1:
+        raise _GrammarError("which one? count them as first, second, ... or last")
+    ordinal = _ORDINALS[words[first]]
+    if words[first] not in ("leftmost", "left-most", "rightmost", "right-most", "last"):
+        ordinal *= side
+    return words[:first] + words[first + 1:], ordinal
 
 
 def _location_suffix(words: list[str]) -> tuple[list[str], str | None]:
@@ -440,6 +384,10 @@ _YES_TAILS = frozenset({(), ("please",), ("that", "too"), ("that", "one", "too")
                         ("it", "does"), ("press", "it"), ("do", "it"), ("forget", "it")})
 _NO_TAILS = frozenset({(), ("thanks",), ("not", "that", "one"), ("it", "doesnt"),
                        ("it", "does", "not"), ("dont",), ("keep", "it")})
+_YES_FILLERS = _YES | {"of", "course", "definitely", "absolutely", "ok", "okay", "indeed", "go",
+                       "ahead", "thanks", "thank", "you"}
+_NO_FILLERS = _NO | {"thanks", "thank", "you", "way", "sorry", "not", "really"}
+"""Words a bare yes or no may carry ("yeah, sure", "yes of course", "no thank you")."""
 
 
 def _answer(words: list[str]) -> Answer | None:
@@ -449,6 +397,8 @@ def _answer(words: list[str]) -> Answer | None:
     agree = True if head in _YES else False if head in _NO else None
     tail = rest if agree is not None else tuple(words)
     if agree is not None and tail in (_YES_TAILS if agree else _NO_TAILS):
+        return Answer(agree=agree)
+    if agree is not None and set(tail) <= (_YES_FILLERS if agree else _NO_FILLERS):
         return Answer(agree=agree)
     if tail == ("that", "too"):
         return Answer(agree=True)
@@ -465,11 +415,15 @@ def _only(words: list[str]) -> tuple[str, str] | None:
     """ "only the red ones", "just the red buttons", "only red" -> ("color", "red")."""
     if words[:1] not in (["only"], ["just"]):
         return None
-    words = [w for w in words[1:] if w not in ("the", "ones", "one", "buttons", "button")]
-    if len(words) == 1 and words[0] in COLORS:
-        return ("color", words[0])
-    if len(words) == 1 and words[0] in _LOCATION_WORDS:
-        return ("location", _LOCATION_WORDS[words[0]])
+    words = [{"ones": "one", "buttons": "button"}.get(w, w) for w in words[1:]]
+    try:
+        referent = _referent(words)
+    except _GrammarError:
+        return None
+    if referent == Referent(color=referent.color) and referent.color:
+        return ("color", referent.color)
+    if referent == Referent(location=referent.location) and referent.location:
+        return ("location", referent.location)
     return None
 
 
@@ -486,15 +440,3 @@ def _feature_matters(words: list[str]) -> tuple[str, bool] | None:
                 ("isnt", "important")):
         return feature, False
     return None
-
-
-def _answer_words(agree, feature, matters, only) -> str:
-    """Canonical words for an answer."""
-    words = [] if agree is None else ["yes" if agree else "no"]
-    if only is not None:
-        value = only[1]
-        words.append(f"only the {value} ones" if only[0] == "color" else f"only the {value} one")
-    elif feature is not None:
-        matter = "matters" if matters else "doesn't matter"
-        words.append(f"the {feature_word(feature)} {matter}")
-    return ", ".join(words).capitalize()

@@ -57,7 +57,13 @@ NOT_QUITE_FILLERS = frozenset({
     "a", "bit", "little", "pretty", "keep", "going", "good", "correct",
 })
 """Words a not-quite may carry besides its own."""
-NOT_QUITE: frozenset[Words] = _phrases("keep going", "not like that", "not there yet")
+NOT_QUITE: frozenset[Words] = _phrases(
+    "keep going", "not like that", "not there yet", "not that one", "not this one",
+    "not that button", "not this button", "no not this one", "thats the wrong one",
+    "that is the wrong one", "the wrong one", "wrong one", "not the right one",
+    "thats not the one", "that is not the one", "not the one",
+)
+"""Other phrases that are "Not quite" as a whole: "not that one" corrects a press."""
 """Other phrases that are "Not quite" as a whole."""
 
 LEAD_IN = frozenset({
@@ -76,7 +82,8 @@ TASK_INTRO = (
     "a task called", "a task named", "a new task", "new task", "something called",
     "something new called", "something named", "a new one called", "one called",
     "a thing called", "something new", "the new task", "how to do", "how to", "the task",
-    "task", "about", "with", "with the task", "on",
+    "task", "about", "with", "with the task", "on", "a new task called how to",
+    "a task called how to",
 )
 """Words between a lesson's verb and the task name, dropped ("a new task called X")."""
 
@@ -102,6 +109,16 @@ END_LEAD_IN = frozenset({"ok", "okay", "and", "so", "now", "all", "right", "alri
 """Words that may come before "X is done" ("that's it, buttons-on is done")."""
 NOT_TASKS = frozenset({"it", "that", "this", "we", "i", "you", "me", "all", "right", "good"})
 """Words that are never the task of "X is done" here ("that's done" is not a task ending)."""
+TASK_STOP = frozenset({
+    "i", "im", "we", "were", "you", "youre", "it", "its", "this", "that", "thats", "me", "my",
+    "your", "and", "or", "not", "dont", "no", "yes", "again", "one", "ones", "is", "are",
+    "was", "think", "lesson", "done", "to",
+})
+"""Words no task name said in several words may hold ("it", "and": "press it and ...")."""
+LESSON = _phrases("youre", "you are", "were", "we are", "im", "i am", "the task", "this task",
+                  "the lesson", "this lesson", "lesson", "the demonstration", "our lesson",
+                  "todays lesson", "the task is", "the lesson is")
+"""Said before "is done" or after "done with", these end the lesson being taught: "Done"."""
 
 DO_VERBS = _phrases("do", "show me", "show me how to", "show me how to do", "show me how you do",
                     "try", "perform", "run", "see you do", "you do", "do it", "your turn",
@@ -151,6 +168,35 @@ NOT_LABELS = frozenset({"done", "finished", "complete", "right", "wrong", "corre
 LABEL_MIDDLE = ("button", "the button")
 """Words allowed between a label prefix and the name ("call this one button B")."""
 
+GERUNDS = {"pressing": "press", "pushing": "push", "hitting": "hit", "tapping": "tap",
+           "touching": "touch", "clicking": "click", "turning": "turn", "switching": "switch",
+           "looking": "look", "pointing": "point", "doing": "do", "showing": "show"}
+"""Verbs said as "-ing" ("try pressing", "would you mind turning on ..."): the verb."""
+POLITE_ASK = ("would you", "will you", "would you mind", "could you maybe", "can you maybe",
+              "would you be able to", "could you be able to", "are you able to",
+              "do you think you could", "do you think you can", "i wonder if you could",
+              "can you go ahead and", "could you go ahead and", "can you try to",
+              "could you try to", "can you try", "could you try", "would you like to")
+"""Requests put as a question: canonical "can you" ("would you press ...?")."""
+AGAIN = _phrases(
+    "do it again", "do that again", "do this again", "again", "once more", "one more time",
+    "do it once more", "do it one more time", "do that once more", "do that one more time",
+    "repeat", "repeat that", "repeat it", "same again", "do the same", "do the same again",
+    "do the same thing", "do the same thing again", "do it over", "go again", "again for me",
+    "do it again for me", "show me again", "show me that again", "show me once more",
+    "see that again", "see it again", "let me see that again", "let me see it again",
+    "show me one more time", "do that one again", "do the last one again", "same thing again",
+    "do that for me again", "do it all again", "let me see you do it again",
+)
+"""After lead-in words, these are "Do it again": the task Leo last did or was taught."""
+ATTEND = _phrases(
+    "look at me", "eyes on me", "eyes here", "eyes up here", "look this way", "look up",
+    "watch me", "pay attention", "pay attention to me", "attention please", "look at my face",
+    "look me in the eye", "look me in the eyes", "face me", "turn to me", "look over at me",
+    "look towards me", "look toward me", "can you see me", "over here look at me",
+)
+"""After lead-in words, these are "Look at me": Leo turns its gaze to the teacher's face."""
+
 NEGATIONS = ("dont", "do not", "never", "no dont", "no do not", "dont you", "you shouldnt",
              "do not ever", "dont ever", "stop", "no stop")
 """Prefixes that negate what follows: never an action."""
@@ -162,7 +208,13 @@ HALT = _phrases("stop", "stop it", "wait", "hold on", "no stop", "stop that", "d
 def canonical(words: Sequence[str], button_words: frozenset[str]) -> list[str]:
     """The grammar's words for an everyday phrasing (the words unchanged if no rule applies);
     ``button_words`` are the colours and places that make "show me ..." name a button."""
-    words = tuple(words)
+    words = tuple(GERUNDS.get(word, word) for word in words)
+    polite = _after(words, POLITE_ASK)
+    if polite:
+        return ["can", "you", *polite]
+    for phrases, meant in ((AGAIN, ("do", "it", "again")), (ATTEND, ("look", "at", "me"))):
+        if _lead_in_then(words, phrases):
+            return list(meant)
     if _is_praise(words):
         return ["good"]
     if _is_not_quite(words):
@@ -218,8 +270,10 @@ def _begin(words: Words) -> Words | None:
 
 def _end(words: Words) -> Words | None:
     rest = _after(words, END_PREFIX)
-    if rest is not None and len(rest) == 1 and rest[0] not in NOT_TASKS:
-        return (rest[0], "is", "done")
+    if rest in LESSON:
+        return ("done",)
+    if rest is not None and _could_name(rest):
+        return (*rest, "is", "done")
     for suffix in sorted(END_SUFFIX, key=lambda s: len(s.split()), reverse=True):
         tail = tuple(suffix.split())
         head = words[: len(words) - len(tail)]
@@ -227,13 +281,23 @@ def _end(words: Words) -> Words | None:
             continue
         while len(head) > 1 and head[0] in END_LEAD_IN:
             head = head[1:]
+        if head in LESSON:
+            return ("done",)
         if head[:2] == ("the", "task"):
             head = head[2:]
         elif head[:1] == ("task",):
             head = head[1:]
-        if len(head) == 1 and head[0] not in NOT_TASKS:
-            return (head[0], "is", "done")
+        if _could_name(head):
+            return (*head, "is", "done")
     return None
+
+
+def _could_name(words: Words) -> bool:
+    """Whether the words may name a task: a word not in :data:`NOT_TASKS`, or up to five
+    without a word of :data:`TASK_STOP` (the grammar checks the name itself)."""
+    if len(words) == 1:
+        return words[0] not in NOT_TASKS
+    return 1 < len(words) <= 5 and not TASK_STOP & set(words)
 
 
 def _label(words: Words) -> Words | None:
@@ -265,6 +329,8 @@ def _command(words: Words, button_words: frozenset[str]) -> Words | None:
         return (*canonical_verb, *_object(rest))
     if len(words) > 2 and words[0] in SPLIT_VERBS and words[-1] in PRESS_PARTICLES:
         return ("press", *_object(words[1:-1]))
+    if len(words) > 3 and words[0] == "give" and words[-2:-1] == ("a",) and words[-1] in PRESS:
+        return ("press", *_object(words[1:-2]))  # "give the red button a push"
     return None
 
 
@@ -281,13 +347,28 @@ def _do(words: Words) -> Words | None:
 
 
 def _object(words: Words) -> Words:
-    """A command's object: "it" is "this" (the teacher points at it); "too", "again" dropped."""
+    """A command's object: "it" is "this" (the teacher points at it); "too", "again" dropped,
+    and a button ruled out after it ("the green one, not the red one")."""
+    for cut in ("not", "instead"):
+        if cut in words[1:]:
+            words = words[: words.index(cut, 1)]
+            words = words[:-1] if words[-1:] in (("but",), ("and",)) else words
     while len(words) > 1:
         trimmed = _before(words, COMMAND_SUFFIX)
         if trimmed is None:
             break
         words = trimmed
     return ("this", *words[1:]) if words[:1] == ("it",) else words
+
+
+def _lead_in_then(words: Words, phrases: frozenset[Words]) -> bool:
+    """Whether the words are one of ``phrases`` after lead-in words only ("now do it again")."""
+    for start in range(len(words)):
+        if words[start:] in phrases:
+            return True
+        if words[start] not in LEAD_IN:
+            return False
+    return False
 
 
 def _after_lead_in(words: Words, verbs: frozenset[Words]) -> Words | None:
