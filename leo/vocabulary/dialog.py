@@ -63,6 +63,13 @@ _LOCATION_WORDS = {**{word: word for word in LOCATIONS}, "center": "middle", "ce
 _ARTICLES = frozenset({"the", "a"})
 _DEICTIC = frozenset({"this", "that"})
 _NOUNS = frozenset({"button", "one", "light"})
+_HANDED = {"left-hand": "left", "right-hand": "right", "lefthand": "left", "righthand": "right"}
+"""The "right hand one" is the right one: "hand" after a side is dropped."""
+_EXTREMES = ("all the way on the", "all the way to the", "all the way at the", "furthest to the",
+             "farthest to the", "furthest on the", "farthest on the", "furthest", "farthest",
+             "all the way")
+"""Words before "left"/"right" that make it the end of the row: "the one furthest to the
+right" is the last."""
 _ORDINALS = {**{word: n for n, word in enumerate(ORDINALS, 1)},
              **{f"{n}{end}": n for n, end in enumerate(("st", "nd", "rd", "th", "th"), 1)},
              "leftmost": 1, "left-most": 1, "rightmost": -1, "right-most": -1, "last": -1,
@@ -90,7 +97,7 @@ _GRAMMAR_WORDS = (_DEICTIC | _NOUNS | set(COLORS) | set(_LOCATION_WORDS) | set(_
                   | {"task", "is", "it", "on"})
 _RESERVED_TASKS = _GRAMMAR_WORDS | _ARTICLES | {"again", "me", "something", "more", "that",
                                                 "same"}
-_RESERVED_LABELS = _GRAMMAR_WORDS | {"the"} | NOT_LABELS  # "a" is fine: "button A"
+_RESERVED_LABELS = _GRAMMAR_WORDS | {"the", "here", "there"} | NOT_LABELS  # "button A" is fine
 _BUTTON_WORDS = frozenset(COLORS) | frozenset(_LOCATION_WORDS) | frozenset(_ORDINALS)
 _REFERENT_START = _ARTICLES | _DEICTIC | _BUTTON_WORDS | {"button"}
 """First words of a button named alone ("the red one", "red button", "that one on the left")."""
@@ -160,8 +167,8 @@ def _words(text: str) -> list[str]:
     for word in words:
         if joined and joined[-1] == "far" and word in ("left", "right"):
             joined[-1] = f"far-{word}"
-        else:
-            joined.append(word)
+        elif not (joined and joined[-1] in ("left", "right") and word == "hand"):
+            joined.append(_HANDED.get(word, word))
     joined = [word for word in joined if word != "please"]  # never meaningful, anywhere
     while joined and joined[0] in _LEADING_FILLERS:
         joined.pop(0)
@@ -312,7 +319,10 @@ def _referent(words: list[str]) -> Referent:
     deictic = words[0] in _DEICTIC
     if deictic or words[0] in _ARTICLES:
         words = words[1:]
-    words, ordinal = _ordinal(words)
+    words = [w for w in words if w != "very" and not (deictic and w in ("here", "there"))]
+    words, ordinal = _extreme(words)
+    if ordinal is None:
+        words, ordinal = _ordinal(words)
     if deictic and ordinal is not None:
         raise _GrammarError("point at it or count it, not both")
     words, location = _location_suffix(words)
@@ -334,6 +344,18 @@ def _referent(words: list[str]) -> Referent:
     if not (deictic or color or label or location or ordinal):
         raise _GrammarError("which one? name a colour, a place or a label, or point and say 'this'")
     return Referent(color, label, location, deictic, ordinal)
+
+
+def _extreme(words: list[str]) -> tuple[list[str], int | None]:
+    """Split off "furthest to the right", "all the way on the left": the last, the first."""
+    for start in range(len(words)):
+        for extreme in _EXTREMES:
+            said = extreme.split()
+            side = words[start + len(said):start + len(said) + 1]
+            if words[start:start + len(said)] == said and side in (["left"], ["right"]):
+                rest = words[:start] + words[start + len(said) + 1:]
+                return rest, 1 if side == ["left"] else -1
+    return words, None
 
 
 def _ordinal(words: list[str]) -> tuple[list[str], int | None]:

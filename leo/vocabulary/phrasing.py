@@ -86,6 +86,8 @@ TASK_INTRO = (
     "a task called how to",
 )
 """Words between a lesson's verb and the task name, dropped ("a new task called X")."""
+BEGIN_SUFFIX = ("today", "now", "next", "then", "together", "with me", "first")
+"""Words after a lesson's task name that do not change it ("let's learn X today")."""
 
 END_PREFIX = (
     "were done with", "we are done with", "were finished with", "we are finished with",
@@ -104,9 +106,10 @@ END_BARE = _phrases("done", "all done", "finished", "were done", "we are done", 
                     "im finished", "done now", "ok done", "and done", "the end", "lesson over",
                     "thats the end", "end of lesson", "that was it")
 """Said as a whole, these end the lesson being taught: canonical "done"."""
-END_LEAD_IN = frozenset({"ok", "okay", "and", "so", "now", "all", "right", "alright", "good",
-                         "great", "thats", "that", "it", "is", "then", "well", "there"})
-"""Words that may come before "X is done" ("that's it, buttons-on is done")."""
+END_LEAD_IN = ("ok", "okay", "and", "so", "now", "all right", "alright", "right", "good",
+               "great", "thats", "that", "it", "is", "then", "well", "there", "thats it")
+"""Words that may come before "X is done" or "done with X" ("that's it, buttons-on is done";
+"all" is not one: "all on is done" ends all-on)."""
 NOT_TASKS = frozenset({"it", "that", "this", "we", "i", "you", "me", "all", "right", "good"})
 """Words that are never the task of "X is done" here ("that's done" is not a task ending)."""
 TASK_STOP = frozenset({
@@ -125,7 +128,7 @@ DO_VERBS = _phrases("do", "show me", "show me how to", "show me how to do", "sho
                     "your turn to do", "see")
 """A task request's verbs after a lead-in: canonical "do"."""
 DO_SUFFIX = ("again", "once more", "now", "for me", "on your own", "yourself", "by yourself",
-             "one more time", "again for me")
+             "one more time", "again for me", "today", "then", "next", "please")
 """Words after "do X" that do not change it."""
 
 PRESS = ("press", "push", "hit", "tap", "click", "press down", "push down", "turn on",
@@ -265,22 +268,22 @@ def _begin(words: Words) -> Words | None:
     if not rest:
         return None
     intro = _after(rest, TASK_INTRO)
-    return ("lets", "learn", *(intro if intro else rest))
+    return ("lets", "learn", *_trimmed(intro if intro else rest, BEGIN_SUFFIX))
 
 
 def _end(words: Words) -> Words | None:
-    rest = _after(words, END_PREFIX)
-    if rest in LESSON:
-        return ("done",)
-    if rest is not None and _could_name(rest):
-        return (*rest, "is", "done")
+    for said in (words, _without_end_lead_in(words)):
+        rest = _after(said, END_PREFIX)
+        if rest in LESSON:
+            return ("done",)
+        if rest is not None and _could_name(rest):
+            return (*rest, "is", "done")
     for suffix in sorted(END_SUFFIX, key=lambda s: len(s.split()), reverse=True):
         tail = tuple(suffix.split())
         head = words[: len(words) - len(tail)]
         if not head or words[len(head):] != tail:
             continue
-        while len(head) > 1 and head[0] in END_LEAD_IN:
-            head = head[1:]
+        head = _without_end_lead_in(head)
         if head in LESSON:
             return ("done",)
         if head[:2] == ("the", "task"):
@@ -290,6 +293,12 @@ def _end(words: Words) -> Words | None:
         if _could_name(head):
             return (*head, "is", "done")
     return None
+
+
+def _without_end_lead_in(words: Words) -> Words:
+    while len(words) > 1 and (rest := _after(words, END_LEAD_IN)):
+        words = rest
+    return words
 
 
 def _could_name(words: Words) -> bool:
@@ -318,6 +327,8 @@ def _command(words: Words, button_words: frozenset[str]) -> Words | None:
     start = 0
     while start < len(words) - 1 and words[start] in COMMAND_LEAD_IN:
         start += 1
+    if start and words[start - 1] == "you" and words[start] in ("can", "could", "may"):
+        start += 1  # "you can press the red one now"
     words = words[start:]
     for verbs, canonical_verb in ((PRESS, ("press",)), (LOOK, ("look", "at")),
                                   (POINT, ("point", "at"))):
@@ -338,12 +349,19 @@ def _do(words: Words) -> Words | None:
     rest = _after_lead_in(words, DO_VERBS)
     if not rest:
         return None
-    while len(rest) > 1:
-        trimmed = _before(rest, DO_SUFFIX)
+    if rest[0] == "do" and len(rest) > 1:  # "your turn, do X"
+        rest = rest[1:]
+    return ("do", *_trimmed(rest, DO_SUFFIX))
+
+
+def _trimmed(words: Words, suffixes: Sequence[str]) -> Words:
+    """The words without any of ``suffixes`` at their end, keeping one word at least."""
+    while len(words) > 1:
+        trimmed = _before(words, suffixes)
         if trimmed is None:
             break
-        rest = trimmed
-    return ("do", *rest)
+        words = trimmed
+    return words
 
 
 def _object(words: Words) -> Words:
