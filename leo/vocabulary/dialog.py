@@ -47,7 +47,15 @@ from leo.vocabulary.acts import (
 )
 from leo.vocabulary.buttons import COLORS
 from leo.vocabulary.features import LOCATIONS, SPOKEN_FEATURES
-from leo.vocabulary.phrasing import NOT_LABELS, TASK_STOP, canonical, negated
+from leo.vocabulary.phrasing import (
+    COMMAND_SUFFIX,
+    NOT_LABELS,
+    NOT_QUITE_WORDS,
+    PRAISE_WORDS,
+    TASK_STOP,
+    canonical,
+    negated,
+)
 
 __all__ = [
     "COLORS", "LOCATIONS", "TASK_NAME", "Answer", "BeginTask", "CanYou", "DialogAct", "DoAgain",
@@ -63,6 +71,11 @@ _LOCATION_WORDS = {**{word: word for word in LOCATIONS}, "center": "middle", "ce
 _ARTICLES = frozenset({"the", "a"})
 _DEICTIC = frozenset({"this", "that"})
 _NOUNS = frozenset({"button", "one", "light"})
+_SHORT = {"u": "you", "ur": "your", "pls": "please", "plz": "please", "thx": "thanks",
+          "ty": "thanks", "yea": "yeah", "ya": "yeah"}
+"""Words as people text them: the words."""
+_NUMBERS = frozenset({"two", "three", "four", "five", "six", "zero"}) | frozenset("0123456789")
+"""Numbers are no labels: "button three" may mean the third; say "the third button"."""
 _HANDED = {"left-hand": "left", "right-hand": "right", "lefthand": "left", "righthand": "right"}
 """The "right hand one" is the right one: "hand" after a side is dropped."""
 _EXTREMES = ("all the way on the", "all the way to the", "all the way at the", "furthest to the",
@@ -95,9 +108,12 @@ _GOOD = frozenset(
 _NOT_QUITE_TAILS = frozenset({(), ("right",), ("yet",), ("it",)})
 _GRAMMAR_WORDS = (_DEICTIC | _NOUNS | set(COLORS) | set(_LOCATION_WORDS) | set(_ORDINALS)
                   | {"task", "is", "it", "on"})
-_RESERVED_TASKS = _GRAMMAR_WORDS | _ARTICLES | {"again", "me", "something", "more", "that",
-                                                "same"}
-_RESERVED_LABELS = _GRAMMAR_WORDS | {"the", "here", "there"} | NOT_LABELS  # "button A" is fine
+_RESERVED_TASKS = (_GRAMMAR_WORDS | _ARTICLES | PRAISE_WORDS | NOT_QUITE_WORDS
+                   | {"again", "me", "something", "more", "that", "same", "thing", "stuff",
+                      "everything", "all", "dont", "never", "done"})
+"""Words no task is named (feedback words among them: "nice is done" would read as praise)."""
+_RESERVED_LABELS = (_GRAMMAR_WORDS | {"the", "here", "there"} | NOT_LABELS  # "button A" is fine
+                    | _NUMBERS | set(COMMAND_SUFFIX) | _TRAILING_FILLERS | {"again"})
 _BUTTON_WORDS = frozenset(COLORS) | frozenset(_LOCATION_WORDS) | frozenset(_ORDINALS)
 _REFERENT_START = _ARTICLES | _DEICTIC | _BUTTON_WORDS | {"button"}
 """First words of a button named alone ("the red one", "red button", "that one on the left")."""
@@ -164,9 +180,11 @@ def _words(text: str) -> list[str]:
     text = text.lower().replace("'", "").replace("\u2019", "")
     words = re.findall(r"[a-z0-9]+(?:-[a-z0-9]+)*", text)
     joined: list[str] = []
-    for word in words:
+    for word in (_SHORT.get(word, word) for word in words):
         if joined and joined[-1] == "far" and word in ("left", "right"):
             joined[-1] = f"far-{word}"
+        elif joined and joined[-1] in ("left", "right") and word == "most":
+            joined[-1] = f"{joined[-1]}most"
         elif not (joined and joined[-1] in ("left", "right") and word == "hand"):
             joined.append(_HANDED.get(word, word))
     joined = [word for word in joined if word != "please"]  # never meaningful, anywhere
@@ -320,6 +338,10 @@ def _referent(words: list[str]) -> Referent:
     if deictic or words[0] in _ARTICLES:
         words = words[1:]
     words = [w for w in words if w != "very" and not (deictic and w in ("here", "there"))]
+    for which in (["that", "is"], ["thats"], ["which", "is"]):  # "the button that is red"
+        at = next((i for i in range(len(words)) if words[i:i + len(which)] == which), None)
+        if at is not None and at > 0:
+            words = words[:at] + words[at + len(which):]
     words, ordinal = _extreme(words)
     if ordinal is None:
         words, ordinal = _ordinal(words)
@@ -329,14 +351,14 @@ def _referent(words: list[str]) -> Referent:
     color = label = None
     noun = None
     for word in words:
-        if noun == "button" and label is None:
-            label = _label_name(word)
-        elif noun is not None:
-            raise _GrammarError(f"unexpected {word!r} after {noun!r}")
-        elif word in COLORS and color is None:
+        if word in COLORS and color is None:
             color = word
         elif word in _LOCATION_WORDS and location is None:
             location = _LOCATION_WORDS[word]
+        elif noun == "button" and label is None:
+            label = _label_name(word)
+        elif noun is not None:
+            raise _GrammarError(f"unexpected {word!r} after {noun!r}")
         elif word in _NOUNS:
             noun = word
         else:
@@ -400,7 +422,8 @@ def _location_suffix(words: list[str]) -> tuple[list[str], str | None]:
     return words, None
 
 
-_YES = frozenset({"yes", "yeah", "yep", "yup", "sure", "correct", "exactly"})
+_YES = frozenset({"yes", "yeah", "yep", "yup", "sure", "correct", "exactly", "certainly",
+                  "definitely", "absolutely"})
 _NO = frozenset({"no", "nope", "nah"})
 _YES_TAILS = frozenset({(), ("please",), ("that", "too"), ("that", "one", "too"), ("too",),
                         ("it", "does"), ("press", "it"), ("do", "it"), ("forget", "it")})
@@ -415,6 +438,8 @@ _NO_FILLERS = _NO | {"thanks", "thank", "you", "way", "sorry", "not", "really"}
 def _answer(words: list[str]) -> Answer | None:
     """ "yes", "yes, that too", "no", "no, only the red ones", "the colour matters", "the
     colour doesn't matter" and close variants; None if the words are no answer."""
+    if words[:2] == ["of", "course"]:
+        words = ["yes", *words[2:]]
     head, rest = words[0], tuple(words[1:])
     agree = True if head in _YES else False if head in _NO else None
     tail = rest if agree is not None else tuple(words)

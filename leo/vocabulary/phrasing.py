@@ -75,7 +75,8 @@ LEAD_IN = frozenset({
 """Words that may come before the verb of a task phrase ("I'd like to teach you X", "it's
 time to learn X", "now it's your turn to do X")."""
 BEGIN_VERBS = _phrases("learn", "teach you", "show you", "start", "new task", "next task",
-                       "a new task")
+                       "a new task", "start learn", "start to learn", "begin", "begin learn",
+                       "begin to learn", "start teach you", "begin teach you")
 """A task lesson's verbs after a lead-in: canonical "lets learn"."""
 TASK_INTRO = (
     "a new task called", "a new task named", "the task called", "the task named",
@@ -99,6 +100,7 @@ END_PREFIX = (
 """Prefixes that end the task named after them: canonical "X is done" ("that is X" stays a
 label: "That is A")."""
 END_SUFFIX = ("is done", "is finished", "is complete", "is completed", "is over", "is all done",
+              "all done", "all finished",
               "is done now", "is finished now", "done", "finished", "complete", "is learned")
 """Suffixes after a task name that end it."""
 END_BARE = _phrases("done", "all done", "finished", "were done", "we are done", "im done",
@@ -173,7 +175,8 @@ LABEL_MIDDLE = ("button", "the button")
 
 GERUNDS = {"pressing": "press", "pushing": "push", "hitting": "hit", "tapping": "tap",
            "touching": "touch", "clicking": "click", "turning": "turn", "switching": "switch",
-           "looking": "look", "pointing": "point", "doing": "do", "showing": "show"}
+           "looking": "look", "pointing": "point", "doing": "do", "showing": "show",
+           "learning": "learn", "teaching": "teach"}
 """Verbs said as "-ing" ("try pressing", "would you mind turning on ..."): the verb."""
 POLITE_ASK = ("would you", "will you", "would you mind", "could you maybe", "can you maybe",
               "would you be able to", "could you be able to", "are you able to",

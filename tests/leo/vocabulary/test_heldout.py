@@ -13,6 +13,7 @@ DATA = Path(__file__).parent / "data"
 SETS = {
     "first": (DATA / "heldout-phrasings.toml", 150),
     "second": (DATA / "heldout-phrasings-2.toml", 80),
+    "third": (DATA / "heldout-phrasings-3.toml", 80),
 }
 """Each set and the least number of phrasings it must hold."""
 UNDERSTOOD = 0.9
