@@ -2,8 +2,9 @@
 
 Buttons (:mod:`~leo.vocabulary.buttons`), the features and their words
 (:mod:`~leo.vocabulary.features`), the ground-truth goal and how a table is judged
-(:mod:`~leo.vocabulary.goal`), the teacher's words as dialog acts
-(:mod:`~leo.vocabulary.dialog`), an utterance (:mod:`~leo.vocabulary.utterance`) and the
+(:mod:`~leo.vocabulary.goal`), the dialog acts (:mod:`~leo.vocabulary.acts`), the teacher's
+words as dialog acts (:mod:`~leo.vocabulary.dialog`, after the everyday phrasings of
+:mod:`~leo.vocabulary.phrasing`), an utterance (:mod:`~leo.vocabulary.utterance`) and the
 transcript's events (:mod:`~leo.vocabulary.transcript`). The scene's names of a button's parts
 come from ``description.scene.button_part``, since ``control/`` needs them too.
 """
