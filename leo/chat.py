@@ -36,7 +36,7 @@ from leo.arguments import (
 from leo.errors import LeoError
 from leo.interaction.agent import PRIMITIVES
 from leo.interaction.live import LiveSession
-from leo.learners import BUILTIN, build
+from leo.learners import BUILTIN, build, start_from
 from leo.paths import Output, plan_outputs
 from leo.sim.video import VideoRecorder
 from leo.vocabulary.buttons import ButtonSpec
@@ -350,8 +350,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     chat = subparsers.add_parser("chat", help="teach Leo yourself, typing in a terminal")
     chat.add_argument("--buttons", type=BUTTONS, default="red:OFF,green:ON",
                       help=f"the first trial's buttons, {BUTTONS} (default: red:OFF,green:ON)")
-    chat.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
-                      "merged back into it (locked, atomically) on :save, :quit and exit")
+    chat.add_argument("--tasks", help="learned tasks: loaded from this JSON (created for this "
+                      "--learner if missing: another learner's run on it is refused), merged "
+                      "back into it (locked, atomically) on :save, :quit and exit")
     chat.add_argument("--seed", type=SEED, default=0, help=f"seed, {SEED} (default: 0)")
     chat.add_argument("--learner", type=LEARNER, default="default",
                       help=f"the learner to teach, {LEARNER} (default: default)")
@@ -372,8 +373,8 @@ def run(args: argparse.Namespace) -> int:
                            inputs={"--tasks": args.tasks}, suffixes={"--video": ".mp4"})
     tasks = outputs.get("--tasks")
     learner = build(args.learner, args.seed)
-    if tasks is not None and tasks.target.exists():
-        learner.restore(tasks.target, primitives=set(PRIMITIVES.values()))
+    if tasks is not None:
+        start_from(learner, tasks.target, set(PRIMITIVES.values()))
     _take_signals()
     _line_editing()
     with ExitStack() as stack:

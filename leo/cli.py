@@ -106,7 +106,7 @@ def _image_suffix(option: str, path: str) -> str:
 def _teach(args: argparse.Namespace) -> int:
     from leo.interaction.agent import PRIMITIVES
     from leo.interaction.session import Session
-    from leo.learners import build
+    from leo.learners import build, start_from
     from leo.paths import plan_outputs
     from leo.sim.video import VideoRecorder
 
@@ -119,8 +119,8 @@ def _teach(args: argparse.Namespace) -> int:
     )
     tasks = outputs.get("--tasks")
     learner = build(args.learner, args.seed if args.seed is not None else scenario.seed)
-    if tasks is not None and tasks.target.exists():
-        learner.restore(tasks.target, primitives=set(PRIMITIVES.values()))
+    if tasks is not None:
+        start_from(learner, tasks.target, set(PRIMITIVES.values()))
     with ExitStack() as stack:
         video = None
         if "--video" in outputs:
@@ -326,8 +326,9 @@ def build_parser(chosen: str | None = None) -> argparse.ArgumentParser:
     teach.add_argument("--fps", type=FPS, default=30,
                        help=f"video frames per second of sim time, {FPS} (default: 30)")
     teach.add_argument("--report", help="write the JSON report here")
-    teach.add_argument("--tasks", help="learned tasks: loaded from this JSON if it exists, "
-                       "merged back into it (locked, atomically) at the end")
+    teach.add_argument("--tasks", help="learned tasks: loaded from this JSON (created for this "
+                       "--learner if missing: another learner's run on it is refused), merged "
+                       "back into it (locked, atomically) at the end")
     teach.add_argument("--learner", type=LEARNER, default="default",
                        help=f"the learner: ours (default), the paper's 2004 one, Q-learning in "
                        f"the loop, or your own: {LEARNER}")

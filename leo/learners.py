@@ -14,7 +14,7 @@ from __future__ import annotations
 import importlib
 import inspect
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -142,3 +142,23 @@ def _takes_seed(factory: Callable) -> bool:
     except (TypeError, ValueError):
         return False
     return "seed" in parameters or any(p.kind is p.VAR_KEYWORD for p in parameters.values())
+
+
+def start_from(learner: Learner, path: Path, primitives: Collection[str]) -> None:
+    """Start ``learner`` from the tasks file ``path`` before a run that saves into it
+    (``primitives``: the robot's action names, the only ones the file may use).
+
+    A tutelage learner claims the file (``TutelageLearner.claim``: a new file is created empty
+    as its own), so a file of the other learner's, or one another learner's run has just
+    claimed, is refused here, before anything runs, and not when the run saves; any other
+    learner restores the file if it exists.
+
+    Raises:
+        TaskFileError: naming the file and the reason (exit 2).
+    """
+    from learning.learners.tutelage import TutelageLearner
+
+    if isinstance(learner, TutelageLearner):
+        learner.claim(path, primitives)
+    elif path.exists():
+        learner.restore(path, primitives)

@@ -312,14 +312,29 @@ class TutelageLearner(ABC):
         robot's action names, if the file must use only those), learned by a learner of this
         class; a later ``save`` to the same file merges with what others saved meanwhile."""
         target = atomic.resolve(path)
-        tasks = persistence.load_tasks(target, primitives)
-        for task in tasks:
+        self._take(target, persistence.read_tasks(target, primitives))
+
+    def claim(self, path: Path | str, primitives: Collection[str] | None = None) -> None:
+        """As :meth:`restore` before a run that will save into ``path``, and a file that does
+        not exist yet is created empty as this learner's: another learner's run that starts on
+        it before this one saves is then refused at its start, not after it ran."""
+        target = atomic.resolve(path)
+        self._take(target, persistence.claim_tasks(target, self.name, primitives))
+
+    def _take(self, target: Path, file: persistence.TaskFile) -> None:
+        """Learn the tasks of a file read from ``target``, if this learner wrote them."""
+        for task in file.tasks:
             if not isinstance(task, self.task_type):
                 raise TaskFileError(
                     target, f"task {task.name!r} was learned by the {_learned(task)} learner, "
                     f"not the {self.name} one (use the same --learner)"
                 )
-        self._tasks.update((task.name, task) for task in tasks)
+        if file.learner not in (None, self.name):
+            raise TaskFileError(
+                target, f"$.learner: the file is the {file.learner} learner's (no tasks yet: "
+                f"a {file.learner}-learner session may be teaching into it), not the "
+                f"{self.name} one's (use --learner {file.learner}, or another file)")
+        self._tasks.update((task.name, task) for task in file.tasks)
         self._remember(target)
 
     def _remember(self, path: Path) -> None:

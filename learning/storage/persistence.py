@@ -16,6 +16,10 @@ shaped as the learner makes them, sub-tasks that name a task of the file, primit
 has). A bad file is refused with a :class:`~learning.errors.TaskFileError` naming the file, the
 JSON path of the bad value (``$.tasks[2].hypotheses[0].coverage``) and the reason.
 
+A run claims its file before it starts (:func:`claim_tasks`): under the file's lock it reads the
+file, or creates it empty with its learner's name, so that another learner's run starting on the
+same new file is refused at its start rather than when it saves.
+
 Saving (:func:`save_tasks`) takes a file lock beside the file, re-reads it, merges by task name
 and writes atomically (:mod:`learning.storage.atomic`): tasks another writer saved meanwhile are
 kept, and a task both changed gets both writers' examples (the file's counts plus what this writer
@@ -396,6 +400,44 @@ def _list(item: object) -> object:
 # -- loading --------------------------------------------------------------------------------
 
 
+@dataclass(frozen=True)
+class TaskFile:
+    """What a task file holds: the learner that last wrote it (None in a version 1 file) and
+    its tasks."""
+
+    learner: str | None
+    tasks: list[Task | EvidenceTask]
+
+
+def claim_tasks(
+    path: Path | str, learner: str, primitives: Collection[str] | None = None
+) -> TaskFile:
+    """The file at ``path`` read under its lock, or, if there is none, created empty as
+    ``learner``'s (``$.learner``), so that a run of another learner that starts on it later is
+    refused before it runs (by the caller, on the :class:`TaskFile` returned).
+
+    Raises:
+        TaskFileError: the file is refused as by :func:`load_tasks`, or cannot be locked or
+            written.
+    """
+    import filelock
+
+    target = atomic.resolve(path)
+    try:
+        with filelock.FileLock(target.parent / f".{target.name}.lock", timeout=LOCK_TIMEOUT,
+                               poll_interval=0.01):
+            if target.exists():
+                return read_tasks(target, primitives)
+            text = json.dumps(_document([], learner), indent=1) + "\n"
+            atomic.write_bytes(target, text.encode("utf-8"))
+    except filelock.Timeout:
+        raise TaskFileError(
+            target, f"locked by another writer for more than {LOCK_TIMEOUT:g} s") from None
+    except OSError as error:
+        raise TaskFileError(target, f"cannot write: {error.strerror or error}") from error
+    return TaskFile(learner, [])
+
+
 def load_tasks(
     path: Path | str, primitives: Collection[str] | None = None
 ) -> list[Task | EvidenceTask]:
@@ -404,6 +446,11 @@ def load_tasks(
     Raises:
         TaskFileError: naming the file, the JSON path of the bad value and the reason.
     """
+    return read_tasks(path, primitives).tasks
+
+
+def read_tasks(path: Path | str, primitives: Collection[str] | None = None) -> TaskFile:
+    """The learner and the tasks of the file at ``path``, validated as by :func:`load_tasks`."""
     path = Path(path)
     try:
         text = read_bounded(path).decode("utf-8")
@@ -424,7 +471,7 @@ def load_tasks(
     problem = validate(document, primitives)
     if problem is not None:
         raise TaskFileError(path, problem)
-    return [_task_in(task) for task in document["tasks"]]
+    return TaskFile(document.get("learner"), [_task_in(task) for task in document["tasks"]])
 
 
 def _decode(text: str) -> Any:

@@ -58,10 +58,10 @@ def _task_name(text: str) -> str:
 
 
 def _tasks_in(path: str) -> set[str]:
-    from learning import TaskLearner
     from learning.errors import TaskFileError
+    from learning.storage.persistence import load_tasks
 
-    try:
-        return set(TaskLearner.load(check_input("--tasks", path)).tasks)
+    try:  # either learner's file: only the names are heard
+        return {task.name for task in load_tasks(check_input("--tasks", path))}
     except TaskFileError as error:
         raise UsageError(f"--tasks {path}: {error}") from None

@@ -39,8 +39,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                        help="address to listen on (default: 127.0.0.1, this machine only)")
     serve.add_argument("--port", type=PORT, default=8000,
                        help=f"port, {PORT} (0: any free port; default: 8000)")
-    serve.add_argument("--tasks", help="learned tasks: every session starts from this JSON if it "
-                       "exists and merges what it learns back into it (locked, atomically)")
+    serve.add_argument("--tasks", help="learned tasks: every session starts from this JSON "
+                       "(created for this --learner if missing) and merges what it learns back "
+                       "into it (locked, atomically)")
     serve.add_argument("--perception", type=PERCEPTION, default="state",
                        help=f"{PERCEPTION_HELP}: {PERCEPTION} (default: state)")
     serve.add_argument("--learner", type=LEARNER, default="default",
@@ -51,7 +52,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Check the arguments, then serve until Ctrl-C, SIGTERM or SIGHUP."""
     from leo.interaction.agent import PRIMITIVES
-    from leo.learners import build
+    from leo.learners import build, start_from
     from leo.web.server import STOP_WAIT, LeoServer
 
     check_port(args.host, args.port)
@@ -59,8 +60,7 @@ def run(args: argparse.Namespace) -> int:
     tasks = None
     if args.tasks is not None:
         tasks = plan_outputs({"--tasks": args.tasks}, inputs={"--tasks": args.tasks})["--tasks"]
-        if tasks.target.exists():
-            learner.restore(tasks.target, primitives=set(PRIMITIVES.values()))
+        start_from(learner, tasks.target, set(PRIMITIVES.values()))
     if not is_loopback(args.host):
         print(f"\n  WARNING: leo serve listens on {args.host}, not only on this machine: anyone "
               "who can reach it\n  can teach Leo here and save into the task file. "

@@ -1,6 +1,7 @@
 """The `leo` command under deep, oversized and foreign inputs: each is refused in one line with
 exit 2 before anything runs, never with a traceback, and no file is touched."""
 
+import hashlib
 import json
 import signal
 import subprocess
@@ -120,3 +121,72 @@ def test_the_other_learner_saving_first_into_a_new_file_leaves_it_loadable(
     assert "a task file keeps the tasks of one learner" in err
     assert tasks.read_bytes() == paper.read_bytes()
     assert TaskLearner.load(tasks, mode="paper").tasks
+
+
+LEO = [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())"]
+"""The `leo` command in a process of its own."""
+
+
+def _digest(path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+@pytest.fixture(scope="module")
+def taught_files(tmp_path_factory) -> dict:
+    """A tasks file of each learner, each holding the task of the just-do-it lesson."""
+    folder = tmp_path_factory.mktemp("taught")
+    files = {}
+    for learner in ("default", "paper"):
+        files[learner] = folder / f"{learner}.json"
+        assert main(["teach", "just-do-it", "--quiet", "--learner", learner,
+                     "--tasks", str(files[learner])]) == 0
+    return files
+
+
+@pytest.mark.parametrize("command", ["teach", "chat", "serve"])
+@pytest.mark.parametrize(("owner", "learner"), [("paper", "default"), ("default", "paper")])
+def test_a_tasks_file_of_the_other_learner_is_refused_before_anything_runs(
+        tmp_path, taught_files, command, owner, learner):
+    tasks = tmp_path / "tasks.json"
+    tasks.write_bytes(taught_files[owner].read_bytes())
+    before = _digest(tasks)
+    report = tmp_path / "report.json"
+    extra = {"teach": ["just-do-it", "--report", str(report)], "chat": ["--fast"],
+             "serve": ["--port", "0"]}[command]
+    done = subprocess.run([*LEO, command, *extra, "--learner", learner, "--tasks", str(tasks)],
+                          input=":quit\n", capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2
+    assert done.stderr == (f"leo {command}: {tasks}: task 'show-blue' was learned by the "
+                           f"{owner} learner, not the {learner} one (use the same --learner)\n")
+    assert done.stdout == ""  # no transcript, no banner, no address: nothing ran
+    assert _digest(tasks) == before and not report.exists()
+
+
+def test_a_run_of_the_other_learner_on_a_new_file_is_refused_at_its_start(tmp_path):
+    """A paper run starts on a new tasks file and claims it; a default run on the same file
+    while the first teaches is refused before it runs; the first saves its task."""
+    tasks = tmp_path / "tasks.json"
+    first = subprocess.Popen([*LEO, "teach", "fig2-buttons-on", "--learner", "paper",
+                              "--tasks", str(tasks)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        line = first.stdout.readline()  # the first line of the transcript: it runs
+        assert "teacher" in line or "system" in line, line
+        claimed = _digest(tasks)
+        report = tmp_path / "report.json"
+        second = subprocess.run([*LEO, "teach", "just-do-it", "--report", str(report),
+                                 "--tasks", str(tasks)], capture_output=True, text=True,
+                                timeout=120)
+        assert first.poll() is None  # the second was refused while the first still ran
+        out, err = first.communicate(timeout=300)
+    finally:
+        first.kill()
+    assert second.returncode == 2 and second.stdout == "" and not report.exists()
+    assert second.stderr == (
+        f"leo teach: {tasks}: $.learner: the file is the paper learner's (no tasks yet: a "
+        "paper-learner session may be teaching into it), not the default one's (use "
+        "--learner paper, or another file)\n")
+    assert json.loads(tasks.read_text()) != {} and claimed != _digest(tasks)
+    assert first.returncode == 0, err
+    assert f"learned tasks: {tasks} (1 task)" in out
+    assert TaskLearner.load(tasks, mode="paper").task("buttons-on").examples == 4

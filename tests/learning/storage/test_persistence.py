@@ -537,3 +537,18 @@ def test_a_file_of_both_learners_tasks_is_refused_naming_the_odd_one(tmp_path, b
              + documents["default"]["tasks"]}
     assert validate(mixed) == ("$.tasks[1]: a default-learner task in a file of paper-learner "
                                "tasks ($.tasks[0]); a task file keeps the tasks of one learner")
+
+
+def test_a_claim_creates_the_file_for_its_learner_and_the_other_learner_is_refused(tmp_path):
+    path = tmp_path / "tasks.json"
+    TaskLearner(mode="paper").claim(path)
+    claimed = path.read_bytes()
+    assert json.loads(claimed) == {"format": FORMAT, "version": VERSION, "learner": "paper",
+                                   "tasks": []}
+    for refused in (TaskLearner().claim, TaskLearner().restore):
+        with pytest.raises(TaskFileError, match=r"\$\.learner: the file is the paper learner's"):
+            refused(path)
+    assert path.read_bytes() == claimed
+    again = TaskLearner(mode="paper")
+    again.claim(path)  # the same learner's: read, not written
+    assert path.read_bytes() == claimed and not again.tasks

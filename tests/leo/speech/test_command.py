@@ -40,3 +40,16 @@ def test_a_bad_file_exits_2_naming_it(tmp_path: Path, capsys: pytest.CaptureFixt
     assert main(["hear", str(wav)]) == 2
     err = capsys.readouterr().err
     assert str(wav) in err and reason in err
+
+
+@pytest.mark.parametrize("learner", ["default", "paper"])
+def test_the_task_names_of_either_learners_file_are_heard(tmp_path: Path, capsys,
+                                                          learner: str) -> None:
+    tasks = tmp_path / "tasks.json"
+    assert main(["teach", "fig2-buttons-on", "--quiet", "--learner", learner,
+                 "--tasks", str(tasks)]) == 0
+    wav = tmp_path / "do.wav"
+    write_wav(VOICE.speak("Do buttons-on").padded(0.3, 0.3), wav)
+    capsys.readouterr()
+    assert main(["hear", str(wav), "--tasks", str(tasks)]) == 0
+    assert "act: Do buttons-on" in capsys.readouterr().out
