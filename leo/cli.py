@@ -105,10 +105,8 @@ def _image_suffix(option: str, path: str) -> str:
 
 def _teach(args: argparse.Namespace) -> int:
     from leo.interaction.agent import PRIMITIVES
-    from leo.interaction.session import Session
     from leo.learners import build, start_from
     from leo.paths import plan_outputs
-    from leo.sim.video import VideoRecorder
 
     scenario = load_scenario(args.scenario)
     source = args.scenario if Path(args.scenario).exists() else None
@@ -121,26 +119,21 @@ def _teach(args: argparse.Namespace) -> int:
     learner = build(args.learner, args.seed if args.seed is not None else scenario.seed)
     if tasks is not None:
         start_from(learner, tasks.target, set(PRIMITIVES.values()))
-    with ExitStack() as stack:
-        video = None
-        if "--video" in outputs:
-            temporary = stack.enter_context(outputs["--video"].staged())
-            progress = sys.stderr.isatty() and not args.quiet
-            video = VideoRecorder(temporary, args.camera, args.size, args.fps, progress=progress)
-            stack.callback(video.close)
-        show = video.print if video else _say
-        log = (lambda line: None) if args.quiet else (lambda line: show(printable(line)))
-        ear = _ear(scenario, args.seed, learner) if args.speech == "asr" else None
-        session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner,
-                          perception=args.perception, ear=ear)
-        try:
-            with _signals_interrupt():
-                report = session.run()
-        except BaseException:  # a crash, Ctrl-C, kill: what was learned so far is still kept
-            if tasks is not None and learner.tasks:
-                print(printable(f"leo teach: stopped; learned tasks: "
-                                f"{learner.save(tasks.target)}"), file=sys.stderr)
-            raise
+    try:
+        with _signals_stop():
+            try:
+                report, video = _run_session(args, scenario, outputs, learner)
+            except BaseException as error:  # a crash, a stop: what was learned is still kept
+                kept = (f"learned tasks: {learner.save(tasks.target)}"
+                        if tasks is not None and learner.tasks else None)
+                if isinstance(error, KeyboardInterrupt):
+                    raise Stopped(_stop_number(error), kept) from None
+                if kept is not None:
+                    print(printable(f"leo teach: stopped; {kept}"), file=sys.stderr)
+                raise
+    except Stopped as stop:  # no report, no video: the run did not end
+        print(printable(f"leo teach: {stop}"), file=sys.stderr)
+        return STOPPED + stop.number
     if "--report" in outputs:
         outputs["--report"].write_json(report)
     if tasks is not None:
@@ -155,24 +148,76 @@ def _teach(args: argparse.Namespace) -> int:
     return _goal_check(report) if args.goal_check else 0
 
 
+def _run_session(args: argparse.Namespace, scenario, outputs: dict, learner) -> tuple:
+    """Run the lesson with its video, if one is asked for; the report and the recorder."""
+    from leo.interaction.session import Session
+    from leo.sim.video import VideoRecorder
+
+    with ExitStack() as stack:
+        video = None
+        if "--video" in outputs:
+            temporary = stack.enter_context(outputs["--video"].staged())
+            progress = sys.stderr.isatty() and not args.quiet
+            video = VideoRecorder(temporary, args.camera, args.size, args.fps, progress=progress)
+            stack.callback(video.close)
+        show = video.print if video else _say
+        log = (lambda line: None) if args.quiet else (lambda line: show(printable(line)))
+        ear = _ear(scenario, args.seed, learner) if args.speech == "asr" else None
+        session = Session(scenario, seed=args.seed, video=video, log=log, learner=learner,
+                          perception=args.perception, ear=ear)
+        return session.run(), video
+
+
+STOPPED = 128
+"""A run stopped by a signal exits with this plus the signal's number (Ctrl-C: 130)."""
+STOPS = {signal.SIGINT: "Ctrl-C (SIGINT)", signal.SIGTERM: "kill (SIGTERM)",
+         signal.SIGHUP: "the terminal closed (SIGHUP)"}
+"""The signals that stop a run, saving what was learned, and how they are named."""
+
+
+class Stopped(BaseException):
+    """A run stopped by a signal, after it saved what was learned (``kept``: what it says of
+    that, None if there was nothing to save)."""
+
+    def __init__(self, number: int, kept: str | None) -> None:
+        super().__init__(f"stopped by {STOPS.get(number, signal.Signals(number).name)}; "
+                         f"{kept or 'nothing learned to save'}")
+        self.number = number
+
+
+class _Stop(KeyboardInterrupt):
+    """A stopping signal arrived (a KeyboardInterrupt, so that code which cleans up after
+    Ctrl-C does so after SIGTERM and SIGHUP too)."""
+
+    def __init__(self, number: int) -> None:
+        super().__init__(f"{signal.Signals(number).name} received")
+        self.number = number
+
+
+def _stop_number(interrupt: KeyboardInterrupt) -> int:
+    """The signal that stopped a run (a bare KeyboardInterrupt: Ctrl-C)."""
+    return interrupt.number if isinstance(interrupt, _Stop) else signal.SIGINT
+
+
 @contextmanager
-def _signals_interrupt() -> Iterator[None]:
-    """While a session runs, SIGTERM (``kill``) and SIGHUP (the terminal closed) stop it as
-    Ctrl-C does, so what was learned is saved; the handlers before are put back after."""
+def _signals_stop() -> Iterator[None]:
+    """While a session runs, Ctrl-C (SIGINT), ``kill`` (SIGTERM) and a closed terminal
+    (SIGHUP) stop it alike, so what was learned is saved, also when the parent process left
+    SIGINT ignored or blocked; after the first, all three are ignored until the block ends (a
+    second must not cut the saving short); the handlers before are put back after."""
     def interrupt(number: int, frame: object) -> None:
-        for other in STOPS:  # once: a second signal must not cut the saving short
+        for other in STOPS:
             signal.signal(other, signal.SIG_IGN)
-        raise KeyboardInterrupt(f"{signal.Signals(number).name} received")
+        raise _Stop(number)
 
     previous = {number: signal.signal(number, interrupt) for number in STOPS}
+    blocked = signal.pthread_sigmask(signal.SIG_UNBLOCK, set(STOPS)) & set(STOPS)
     try:
         yield
     finally:
         for number, handler in previous.items():
             signal.signal(number, handler)
-
-
-STOPS = (signal.SIGTERM, signal.SIGHUP)
+        signal.pthread_sigmask(signal.SIG_BLOCK, blocked)
 
 
 def _ear(scenario, seed: int | None, learner) -> "Ear":

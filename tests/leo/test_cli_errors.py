@@ -132,9 +132,9 @@ def test_1_a_session_that_stops_midway_keeps_what_was_learned(
         raise KeyboardInterrupt
 
     monkeypatch.setattr(Session, "run", run_then_interrupt)
-    with pytest.raises(KeyboardInterrupt):
-        main(["teach", str(lesson), "--tasks", str(tasks), "--quiet"])
-    assert "stopped; learned tasks:" in capsys.readouterr().err
+    assert main(["teach", str(lesson), "--tasks", str(tasks), "--quiet"]) == 130
+    assert capsys.readouterr().err == (f"leo teach: stopped by Ctrl-C (SIGINT); learned tasks: "
+                                       f"{tasks} (1 task)\n")
     assert list(TaskLearner.load(tasks).tasks) == ["yellow-on"]
 
 

@@ -15,6 +15,9 @@ from leo import chat
 from leo.cli import main
 from leo.vocabulary.transcript import printable
 
+LEO = [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())"]
+"""The `leo` command in a process of its own."""
+
 
 def refused(capsys, argv: list[str], error: str) -> None:
     assert main(argv) == 2
@@ -72,23 +75,32 @@ def test_printable_escapes_only_what_a_terminal_acts_on(text, shown):
     assert printable(text) == shown
 
 
-@pytest.mark.parametrize("stop", [signal.SIGTERM, signal.SIGHUP])
-def test_kill_or_a_hang_up_of_leo_teach_saves_what_was_learned(tmp_path, stop):
+@pytest.mark.parametrize(("stop", "named"), [
+    (signal.SIGINT, "Ctrl-C (SIGINT)"), (signal.SIGTERM, "kill (SIGTERM)"),
+    (signal.SIGHUP, "the terminal closed (SIGHUP)"),
+])
+def test_ctrl_c_kill_or_a_hang_up_of_leo_teach_stop_it_cleanly_saving_what_was_learned(
+        tmp_path, stop, named):
+    """Sent mid-session (trial 2 of 4 started, trial 1 taught buttons-on): exit 128 + the
+    signal's number (Ctrl-C: 130), one line on stderr, no traceback, no report, and the tasks
+    file holds the one example taught."""
     tasks = tmp_path / "tasks.json"
+    report = tmp_path / "report.json"
     process = subprocess.Popen(
-        [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())",
-         "teach", "fig2-buttons-on", "--tasks", str(tasks)],
+        [*LEO, "teach", "fig2-buttons-on", "--tasks", str(tasks), "--report", str(report)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         for line in process.stdout:
             if "trial 2:" in line:  # trial 1 taught buttons-on
                 break
         process.send_signal(stop)
-        _, err = process.communicate(timeout=120)
+        out, err = process.communicate(timeout=120)
     finally:
         process.kill()
-    assert f"KeyboardInterrupt: {stop.name} received" in err
-    assert "leo teach: stopped; learned tasks:" in err
+    assert process.returncode == 128 + stop == {2: 130, 15: 143, 1: 129}[stop]
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err
+    assert err == f"leo teach: stopped by {named}; learned tasks: {tasks} (1 task)\n"
+    assert "sim " not in out and "report:" not in out and not report.exists()
     assert TaskLearner.load(tasks).task("buttons-on").examples == 1
 
 
@@ -121,10 +133,6 @@ def test_the_other_learner_saving_first_into_a_new_file_leaves_it_loadable(
     assert "a task file keeps the tasks of one learner" in err
     assert tasks.read_bytes() == paper.read_bytes()
     assert TaskLearner.load(tasks, mode="paper").tasks
-
-
-LEO = [sys.executable, "-c", "import sys; from leo.cli import main; sys.exit(main())"]
-"""The `leo` command in a process of its own."""
 
 
 def _digest(path) -> str:
