@@ -64,6 +64,7 @@ Type what the teacher says, e.g.
   Let's learn buttons-on        Press the red button        buttons-on is done
   Do buttons-on                 Good!                        Not quite
   @2 Press this                 (say it while pointing at button 2; buttons count from 0)
+  @1 No, this one               (after Leo acted: not what it did, button 1 instead)
 Commands:
   :buttons red:OFF,green:OFF,blue:ON   a new trial with these buttons (no list: show them)
   :tasks                               what Leo knows, with confidences

@@ -68,6 +68,8 @@ TURNS = {
     "just-the-red-ones": ((1, 1, 1, 1, 2), (1, 1, 0, 0, 2)),
     "undo-a-press": ((2, 2, 0, 1, 3), (4, 5, 0, 0, None)),
     "undo-by-pointing": ((2, 2, 1, 1, 3), (1, 1, 0, 0, 2)),
+    "no-this-one": ((2, 1, 0, 1, 3), (2, 1, 0, 0, 3)),  # paper: alone in trial 3 by doing
+    # nothing ("red AND left" selects nothing), and led again in trial 4
     "already-done": ((1, 2, 0, 0, 2), (1, 2, 0, 0, 2)),
     "already-done-auto": ((1, 1, 1, 1, 2), (1, 1, 0, 0, 2)),
     "no-question-twice": ((2, 5, 1, 2, 3), (4, 9, 0, 0, None)),
@@ -146,6 +148,28 @@ def test_an_undone_press_is_not_made_again(run, lesson) -> None:
 def test_the_paper_learner_presses_the_undone_button_again(run) -> None:
     result = run("undo-a-press", "paper")
     assert acts(result, 3) == [0, 0]  # green again, and the teacher undoes it again
+
+
+def test_no_this_one_pointing_at_red_is_a_correction_that_sticks(run) -> None:
+    """Leo presses green (the one on the left); "No, this one", pointing at red: Leo looks at
+    red, nothing changes state, and on the same table it presses nothing and says so, on a new
+    one it presses only red. The paper's learner presses nothing on that table from the start
+    ("red AND left" selects nothing there), and is led to red on the new one."""
+    result = run("no-this-one")
+    assert acts(result, 2) == [0] and result["trials"][1]["confidence"] == pytest.approx(0.45,
+                                                                                         abs=0.01)
+    after = [b["state"] for b in result["trials"][1]["buttons_after"]]
+    assert after == ["ON", "ON"]  # Leo's press of green; the correction changed nothing
+    trial = events(result, 2)
+    said_at = next(i for i, e in enumerate(trial) if e["text"] == "No, this one")
+    cues = [e["text"] for e in trial[said_at + 1:] if e["kind"] == "cue"]
+    assert cues[:3] == ["perks ears", "looks at object", "subtle nod"]
+    assert "not press the green button" in said(result, 2, kind="note")
+    assert acts(result, 3) == [] and said(result, 3) == ["red-on is already done"]
+    assert acts(result, 4) == [2] and result["trials"][3]["goal_achieved"]
+    paper = run("no-this-one", "paper")
+    assert acts(paper, 2) == acts(paper, 3) == [] and said(paper, 3) == []
+    assert "Not quite" in said(paper, 4, "teacher") and acts(paper, 4) == [2]
 
 
 @pytest.mark.parametrize("lesson", ["already-done", "already-done-auto"])

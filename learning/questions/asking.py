@@ -99,7 +99,6 @@ def _label_queries(task: EvidenceTask, choice: Choice, world: World) -> list:
         {pair for b in choice.behaviours if isinstance(b, frozenset) for pair in b}, key=str
     )
     found = []
-    frozen = _frozen(world)
     for action, target in targets:
         if target is None or target not in world:
             continue
@@ -109,14 +108,23 @@ def _label_queries(task: EvidenceTask, choice: Choice, world: World) -> list:
 
         planned = isinstance(choice.behaviour, frozenset)
         too = planned and (action, target) not in choice.behaviour and choice.behaviour != DONE
-        words = describe(world, target)
-        text = f"Should I {action} {words}{' too' if too else ''}?"
-        key = question_key(LABEL_QUERY, task.name,
-                           (action, tuple(sorted(_identity(world, target).items()))))
-        question = Question(task.name, LABEL_QUERY, text, key, action, target, world=frozen,
-                            too=too)
+        question = label_query(task.name, action, target, world, too)
         found.append((_expected_confidence(choice.atoms, acts), question))
     return found
+
+
+def label_query(name: str, action: str, target: str, world: World,
+                too: bool = False) -> Question:
+    """The label query "Should I <action> <target> (too)?" about task ``name`` in ``world``.
+
+    Also the question a teacher answers unasked when they correct what the robot did: "No,
+    this one" (pointing at another object) after it pressed the green button is "no" to
+    "Should I press the green button?" in the world it pressed it in, taken as evidence by
+    :func:`~learning.questions.answers.evidence` like any answer."""
+    words = describe(world, target)
+    text = f"Should I {action} {words}{' too' if too else ''}?"
+    key = question_key(LABEL_QUERY, name, (action, tuple(sorted(_identity(world, target).items()))))
+    return Question(name, LABEL_QUERY, text, key, action, target, world=_frozen(world), too=too)
 
 
 def _feature_queries(task: EvidenceTask, choice: Choice, world: World) -> list:

@@ -18,6 +18,7 @@ completion of demonstration    perks ears, leans forward           solicits feed
 "Do task X"                    performs X                          demonstrates hypothesis for X
 "Do task X", X already holds   nods, says "X is already done"      tells done from not understood
 task done; "Not quite"         subtle nod                          confirms, expects refinement
+task done; "No, this one"      looks at it, subtle nod             as "Not quite"; not the others
 task done; "Good!"             nods                                confirms task hypothesis
 turn-taking                    makes / breaks eye contact          frames turns
 =============================  ==================================  =============================
@@ -35,6 +36,7 @@ from learning.questions.question import Question
 from leo.interaction import expression
 from leo.interaction.actions import ActionRecord, did_not_light
 from leo.interaction.asking import Asking, Pending
+from leo.interaction.correction import Attempt, Correcting
 from leo.interaction.expression import HAND_TO_EAR_LEAN  # noqa: F401  (kept for one release)
 from leo.interaction.hearing import Hearing
 from leo.interaction.looking import Looking, eyes
@@ -52,6 +54,7 @@ from leo.vocabulary.dialog import (
     DoTask,
     EndTask,
     Good,
+    Instead,
     Label,
     LookAt,
     LookAtMe,
@@ -74,7 +77,7 @@ MAX_REPEATS = 5
 """How often the teacher repeats an utterance Leo did not understand before moving on."""
 PRIMITIVES = {Press: "press", LookAt: "look", PointAt: "point"}
 
-class Agent(Asking, Hearing):
+class Agent(Asking, Correcting, Hearing):
     """Leo: hears the teacher, answers with Table I's cues, acts, and learns.
 
     Args:
@@ -127,6 +130,7 @@ class Agent(Asking, Hearing):
         self.confidence = None
         self.questions, self._asked = [], []
         self._pending = None
+        self._attempt = None
         if not g.is_upright(self._model, self._qpos):  # a trial starts from home
             self._body.perform([self._upright()])
 
@@ -242,12 +246,13 @@ class Agent(Asking, Hearing):
             self.say(f"All right, I won't {act.words}.")
 
     def _answer(self, act: DialogAct) -> None:
-        if not isinstance(act, Good | NotQuite | Answer) and not g.is_upright(self._model,
-                                                                               self._qpos):
+        if not isinstance(act, Good | NotQuite | Instead | Answer) and not g.is_upright(
+                self._model, self._qpos):
             # The teacher moved on from a request without feedback: Leo straightens up first.
             self.feedback_pending = False
             self._body.perform([self._upright()])
         pending, self._pending = self._pending, None
+        act = self._as_answer(act, pending.question if pending is not None else None)
         if pending is not None and isinstance(act, Answer):
             self._take_answer(pending, act)
             return
@@ -273,6 +278,8 @@ class Agent(Asking, Hearing):
             self._label(act)
         elif isinstance(act, NotQuite):
             self._not_quite()
+        elif isinstance(act, Instead):
+            self._instead(act)
         elif isinstance(act, Good):
             self._good()
         elif isinstance(act, LookAtMe):  # attention: Leo's gaze on the teacher's face
@@ -335,6 +342,7 @@ class Agent(Asking, Hearing):
         self._attempted = self._last_task = task
         if teaching is None:
             self.confidence = execution.confidence
+            self._attempt = Attempt(task, self.beliefs(), len(self.actions))
         acted_on = HypothesisSummary.of(execution.hypothesis.describe())
         self.note(f"{task}: [{acted_on.executable}] until {acted_on.goal_words()}, "
                   f"confidence {execution.confidence:.2f}", hypothesis=acted_on)

@@ -12,6 +12,7 @@ from leo.vocabulary.dialog import (  # noqa: F401
     DoTask,
     EndTask,
     Good,
+    Instead,
     Label,
     LookAt,
     NotQuite,

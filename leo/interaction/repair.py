@@ -22,6 +22,7 @@ from leo.vocabulary.dialog import (
     DoTask,
     EndTask,
     Good,
+    Instead,
     Label,
     LookAt,
     NotQuite,
@@ -50,7 +51,8 @@ def candidates(beliefs: Mapping[str, Mapping[str, str]], tasks: Iterable[str],
                       Referent(location=belief.get("location"))]
         if belief.get("label"):
             referents.append(Referent(label=belief["label"]))
-    acts: list = [Good(), NotQuite(), Label("A", Referent(deictic=True))]
+    acts: list = [Good(), NotQuite(), Instead(Referent(deictic=True)),
+                  Label("A", Referent(deictic=True))]
     for referent in dict.fromkeys(r for r in referents if r != Referent()):
         acts += [Press(referent), LookAt(referent), PointAt(referent)]
     for task in sorted(set(tasks)):

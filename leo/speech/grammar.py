@@ -66,8 +66,8 @@ def _rules(vocabulary: Vocabulary) -> dict[str, str]:
         "said": "[<lead>] <act> [<trail>]",
         "lead": "ok | okay | now | so | and | then | please | leo",
         "trail": "please | now | leo",
-        "act": "<begin> | <end> | <do> | <can> | <good> | <notquite> | <command> | <label> | "
-               "<answer>",
+        "act": "<begin> | <end> | <do> | <can> | <good> | <notquite> | <instead> | <command> "
+               "| <label> | <answer>",
         "task": _alternatives(tasks),
         "named": "[the task] <task>",
         "begin": "(let's | let us) learn <named>",
@@ -76,6 +76,7 @@ def _rules(vocabulary: Vocabulary) -> dict[str, str]:
         "can": "(can | could) you (<task> | <do> | <command>)",
         "good": "good [job | work] | very good | well done | great [job]",
         "notquite": "[no | that's] not quite [right | yet | it]",
+        "instead": "(no | nope | not that one | no not that one) <object>",
         "command": "(press | push) <object> | (look | point) (at | to) <object>",
         "object": "(this | that) [button | one] [<where>] "
                   "| [the] <colour> [button | one] [<where>] "

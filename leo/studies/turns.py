@@ -2,11 +2,11 @@
 
 The measure of docs/learner.md's table: over the trials up to the first one Leo does the
 task alone, the teacher's **examples** (lessons closed by "X is done", and refinements opened
-by "Not quite"), **leading** (actions the teacher asked for: "Press the red button" in a lesson,
-"Press this" after "Not quite", any command of a trial) and **answers** to Leo's questions,
-beside the questions Leo asked. Leo does the task alone in a trial where the
-teacher asked for it ("Do X"), led nothing, did not say "Not quite", and the ground truth (if
-the scenario has one) held at the end.
+by "Not quite" or "No, this one"), **leading** (actions the teacher asked for: "Press the red
+button" in a lesson, "Press this" after "Not quite", any command of a trial) and **answers** to
+Leo's questions, beside the questions Leo asked. Leo does the task alone in a trial where the
+teacher asked for it ("Do X"), led nothing, did not say "Not quite" (or "No, this one"), and
+the ground truth (if the scenario has one) held at the end.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from leo.vocabulary.dialog import (
     CanYou,
     DoTask,
     EndTask,
+    Instead,
     LookAt,
     NotQuite,
     ParseError,
@@ -58,7 +59,7 @@ def turns_to_alone(report: dict, task: str | None = None) -> TurnsToAlone:
     examples = leading = answers = questions = 0
     alone = None
     for trial, acts in zip(trials, spoken, strict=True):
-        trial_examples = sum(isinstance(a, EndTask | NotQuite) for a in acts)
+        trial_examples = sum(isinstance(a, EndTask | NotQuite | Instead) for a in acts)
         trial_leading = sum(_leads(a) for a in acts)
         examples += trial_examples
         leading += trial_leading

@@ -86,6 +86,14 @@ class NotQuite:
 
 
 @dataclass(frozen=True)
+class Instead:
+    """ "No, this one" (pointing), "Not that one, this one", "No, the red one": "Not quite",
+    and the object named is the one the robot should have acted on instead of the others."""
+
+    referent: Referent
+
+
+@dataclass(frozen=True)
 class Good:
     """ "Good!": positive feedback; the task is complete."""
 
@@ -161,8 +169,8 @@ class CanYou:
 
 
 DialogAct = (
-    BeginTask | EndTask | DoTask | CanYou | NotQuite | Good | Press | LookAt | PointAt | Label
-    | Answer | Refrain | DoAgain | LookAtMe
+    BeginTask | EndTask | DoTask | CanYou | NotQuite | Instead | Good | Press | LookAt | PointAt
+    | Label | Answer | Refrain | DoAgain | LookAtMe
 )
 """Every dialog act :func:`parse` can return."""
 
@@ -181,6 +189,9 @@ def phrase(act: DialogAct) -> str:
             return f"Can you {words[0].lower()}{words[1:]}?"
         case NotQuite():
             return "Not quite"
+        case Instead(referent):
+            words = referent.describe()
+            return f"No, {'this one' if words == 'this' else words}"
         case Good():
             return "Good!"
         case Press(referent):

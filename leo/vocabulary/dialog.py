@@ -34,6 +34,7 @@ from leo.vocabulary.acts import (
     DoTask,
     EndTask,
     Good,
+    Instead,
     Label,
     LookAt,
     LookAtMe,
@@ -59,7 +60,7 @@ from leo.vocabulary.phrasing import (
 
 __all__ = [
     "COLORS", "LOCATIONS", "TASK_NAME", "Answer", "BeginTask", "CanYou", "DialogAct", "DoAgain",
-    "DoTask", "EndTask", "Good", "Label", "LookAt", "LookAtMe", "NotQuite", "ParseError",
+    "DoTask", "EndTask", "Good", "Instead", "Label", "LookAt", "LookAtMe", "NotQuite", "ParseError",
     "PointAt", "Press", "RecognitionError", "Recognizer", "Referent", "Refrain", "Request",
     "UtteranceError", "parse", "phrase",
 ]
@@ -106,6 +107,8 @@ _GOOD = frozenset(
     }
 )
 _NOT_QUITE_TAILS = frozenset({(), ("right",), ("yet",), ("it",)})
+_INSTEAD_LEADS = frozenset({("no", "not", "that", "one"), ("not", "that", "one"), ("no",),
+                            ("nope",)})
 _GRAMMAR_WORDS = (_DEICTIC | _NOUNS | set(COLORS) | set(_LOCATION_WORDS) | set(_ORDINALS)
                   | {"task", "is", "it", "on"})
 _RESERVED_TASKS = (_GRAMMAR_WORDS | _ARTICLES | PRAISE_WORDS | NOT_QUITE_WORDS
@@ -221,6 +224,9 @@ def _act(words: list[str]) -> DialogAct:
     answer = _answer(words)
     if answer is not None:
         return answer
+    lead = next((n for n in (4, 3, 1) if tuple(words[:n]) in _INSTEAD_LEADS), None)
+    if lead is not None and words[lead:]:  # "No, this one", "Not that one, the red one"
+        return Instead(_referent(words[lead:]))
     if tuple(words) in _GOOD:
         return Good()
     if head in ("press", "push"):

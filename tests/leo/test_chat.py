@@ -250,3 +250,23 @@ def test_pointing_is_shown_details_only_when_verbose_and_counts_agree(verbose: b
     chat.show(Event(1.0, "leo", "detail", "hand to ear with the left hand, not leaning"))
     assert written == (["   1.00 s  leo      hand to ear with the left hand, not leaning"]
                        if verbose else [])
+
+
+def test_no_this_one_typed_to_leos_question_is_its_answer_and_sticks() -> None:
+    """"@1 No, this one" to "Should I press the green button?" (red, button 1, ON already):
+    the answer "no": Leo presses nothing and says red-on is already done, and on the same
+    table next time it neither asks again nor presses."""
+    written: list[str] = []
+    live = LiveSession(log=lambda event: chat.show(event))
+    chat = Chat(live, None, written.append)
+    chat.start((ButtonSpec("red", "OFF"), ButtonSpec("blue", "ON")))
+    for line in ("Let's learn red-on", "Press the red button", "red-on is done",
+                 ":buttons green:OFF,red:ON", "Do red-on", "@1 No, this one",
+                 ":buttons green:OFF,red:ON", "Do red-on"):
+        chat.handle(line)
+    leo = [line.split("  leo      ")[1] for line in written if "  leo      " in line]
+    trial_2 = leo[leo.index("Should I press the green button?"):]
+    assert trial_2.count("Should I press the green button?") == 1  # not asked in trial 3
+    assert trial_2.count("red-on is already done") == 2
+    assert not any(line.startswith("press button") for line in trial_2)
+    assert [e.button for e in live.events if e.kind == "action"] == [0]  # the lesson's press

@@ -6,6 +6,8 @@ import pytest
 from learning import Action, TaskLearner
 from learning.hypotheses.expansion import Example
 from learning.hypotheses.literal import literal
+from learning.questions.asking import label_query
+from learning.questions.question import Reply
 from learning.representation.executable import primitive_step
 from learning.representation.goal import GoalKind
 
@@ -128,3 +130,32 @@ def test_a_refused_press_is_never_chosen_in_that_world(buttons, teach, run):
     assert ("press", "q1") not in leo.task("on").choice(world).behaviour
     other = buttons("red:OFF", "green:OFF", "blue:OFF", prefix="r")
     assert ("press", "r1") in leo.task("on").choice(other).behaviour
+
+
+@pytest.mark.parametrize("pointed", [True, False])
+def test_a_correction_by_pointing_takes_the_mass_off_the_press(buttons, teach, run, pointed):
+    """As above, but the teacher says "No, this one" pointing at red, and nothing changes
+    state: the "no" to "Should I press the green button?" (what pointing away says, through
+    ``evidence``) takes the mass off pressing green; a bare "Not quite" (``pointed`` False)
+    leaves it. The trial then ends with nobody saying it was done."""
+    leo = TaskLearner()
+    teach(leo, "on", buttons("red:OFF", "blue:ON", prefix="a"), ["a0"])
+    world = buttons("green:OFF", "red:ON", prefix="w")
+    wrong = frozenset({("press", "w0")})
+    before = leo.task("on").choice(world).behaviours[wrong]
+    after, actions = run(leo.execute("on", world), world)
+    assert [a.target for a in actions] == ["w0"]
+    leo.not_quite(after)
+    if pointed:
+        leo.answer(label_query("on", "press", "w0", world), Reply(agree=False))
+    assert leo.abandon() == ["on"]
+    choice = leo.task("on").choice(world)
+    mass = choice.behaviours.get(wrong, 0.0)
+    assert before == pytest.approx(0.4507, abs=1e-4)
+    if not pointed:
+        assert mass == pytest.approx(before)
+        return
+    assert mass == pytest.approx(0.0161, abs=1e-4)  # from 0.4507
+    assert choice.behaviour == "done"  # nothing to press here: red is ON
+    _, again = run(leo.execute("on", world), world)
+    assert again == []

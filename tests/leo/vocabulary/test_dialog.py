@@ -12,6 +12,7 @@ from leo.vocabulary.dialog import (
     DoTask,
     EndTask,
     Good,
+    Instead,
     Label,
     LookAt,
     NotQuite,
@@ -50,6 +51,13 @@ THIS = Referent(deictic=True)
         ("Good job", Good()),
         ("Good job, Leo!", Good()),
         ("Well done", Good()),
+        ("No, this one", Instead(THIS)),
+        ("Not that one, this one!", Instead(THIS)),
+        ("No, not that one, that one", Instead(THIS)),
+        ("Nope, the red one", Instead(RED)),
+        ("No, the button on the right", Instead(Referent(location="right"))),
+        ("No, not that one", Answer(agree=False)),  # to a question, still "no"
+        ("No, only the red ones", Answer(agree=False, only=("color", "red"))),
     ],
 )
 def test_table_one_phrase_families(text, act):
@@ -150,6 +158,8 @@ def test_parse_and_recognition_errors_share_one_base():
         LookAt(THIS),
         PointAt(Referent(color="blue", location="middle")),
         Label("A", THIS),
+        Instead(THIS),
+        Instead(Referent(color="green", location="left")),
     ],
 )
 def test_phrase_round_trips(act):
