@@ -28,7 +28,7 @@ from learning.questions.question import Question, Reply
 from learning.representation.action import Action
 from learning.representation.executable import PrimitiveStep, SubtaskStep, primitive_step
 from learning.representation.world import World, features, snapshot
-from learning.storage import atomic, persistence
+from learning.storage import atomic, codec, persistence
 from learning.tasks.evidence import EvidenceTask
 from learning.tasks.task import Task
 
@@ -108,8 +108,8 @@ class TutelageLearner(ABC):
 
     def begin(self, name: str, world: World) -> None:
         """"Let's learn X": open a lesson; for a known X what follows is a new example of it."""
-        if len(name) > persistence.MAX_NAME:  # a task file could not hold it
-            raise TeachingError(f"a task's name has at most {persistence.MAX_NAME} characters, "
+        if len(name) > codec.MAX_NAME:  # a task file could not hold it
+            raise TeachingError(f"a task's name has at most {codec.MAX_NAME} characters, "
                                 f"not {len(name)}")
         if any(lesson.name == name for lesson in self._lessons):
             raise TeachingError(f"already teaching {name!r}; a task cannot contain itself")

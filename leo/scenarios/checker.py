@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from learning.storage.persistence import MAX_NAME
+from learning.storage.codec import MAX_NAME
 from leo.scenarios.locator import FieldPath
 from leo.scenarios.scenario import FEEDBACK, Scenario, Trial
 from leo.scenarios.toml import TomlChecker, shown

@@ -12,7 +12,9 @@ import pytest
 
 from learning import Action, TaskFileError, TaskLearner, TeachingError
 from learning.storage import atomic
-from learning.storage.persistence import FORMAT, VERSION, load_tasks, validate
+from learning.storage.codec import FORMAT, VERSION
+from learning.storage.persistence import load_tasks
+from learning.storage.schema import validate
 
 
 def teach_all(leo, buttons, teach, run):
