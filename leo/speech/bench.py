@@ -57,7 +57,30 @@ FAMILIES: dict[str, tuple[str, ...]] = {
               "This button is named button A"),
     "fillers": ("Okay, press the yellow button", "Now do buttons-on please"),
 }
-"""Phrases of every family of docs/dialog.md, with the session's tasks and labels."""
+"""Phrases of every family of docs/dialog.md in the grammar's own words, with the session's tasks
+and labels."""
+EVERYDAY: dict[str, tuple[str, ...]] = {
+    "press, everyday verbs": ("Turn on the red button", "Switch on the blue button",
+                              "Hit the red button", "Turn the green button on",
+                              "Tap the yellow button"),
+    "counts": ("Press the first button", "Press the second one", "Press the leftmost button",
+               "Press the rightmost one", "Press the last one", "Press the one on the left"),
+    "do it again": ("Do it again", "Do that again", "One more time"),
+    "look at me": ("Look at me", "Watch me"),
+    "no, this one": ("No, this one", "Nope, that one"),
+    "begin, called": ("Let's learn a new task called zorp-on",
+                      "Let's learn a new task called red-on"),
+    "end, done with": ("We're done with buttons-on", "We're done with red-on", "All done"),
+    "show me": ("Show me buttons-on", "Show me the red button"),
+    "praise": ("Nice", "Perfect", "Nice job", "Excellent"),
+    "not yet, almost": ("Not yet", "Almost", "Almost there"),
+    "answers, everyday": ("Yeah, sure", "Yes, of course", "No thank you"),
+    "call this one": ("Call this one A", "Call it B"),
+    "politeness": ("Could you please press the blue button", "Would you press the green button",
+                   "Please turn on the red button"),
+}
+"""Everyday phrasings of docs/dialog.md a person says aloud (its "Everyday phrasings"), which the
+speech grammar hears too."""
 OUT_OF_GRAMMAR = ("Do it", "What a lovely day", "Turn on the lights", "How are you today",
                   "Pick up the cup", "Let's learn two words", "Look the red button")
 """Things a teacher may say that are no act: each should be a failure, never an act."""
@@ -87,7 +110,8 @@ def sweep(voices: Sequence[Voice], snrs: Sequence[float | None] = SNRS,
     """Every phrase (and every out-of-grammar phrase) in every voice at every SNR."""
     recognizer = SpeechRecognizer(Vocabulary.of(TASKS, LABELS), settings)
     rng = np.random.default_rng(seed)
-    phrases = [(family, text) for family, texts in FAMILIES.items() for text in texts]
+    phrases = [(family, text) for families in (FAMILIES, EVERYDAY)
+               for family, texts in families.items() for text in texts]
     phrases += [("out of grammar", text) for text in OUT_OF_GRAMMAR]
     outcomes = []
     for voice in voices:
@@ -113,9 +137,13 @@ def _hear(recognizer: SpeechRecognizer, family: str, text: str, voice: Voice,
 
 
 def summary(outcomes: Iterable[Outcome]) -> dict:
-    """Shares right / failed / wrong per SNR and voice, and nonsense accepted per SNR."""
+    """Shares right / failed / wrong per SNR and voice, of the grammar's own words and of the
+    everyday phrasings apart (clean), and nonsense accepted per SNR."""
     outcomes = list(outcomes)
-    table: dict = {"by_snr": {}, "by_voice": {}, "out_of_grammar_accepted": {}}
+    table: dict = {"by_snr": {}, "by_voice": {}, "out_of_grammar_accepted": {}, "clean": {}}
+    clean = [o for o in outcomes if o.snr_db is None]
+    table["clean"]["grammar's words"] = _shares([o for o in clean if o.family in FAMILIES])
+    table["clean"]["everyday"] = _shares([o for o in clean if o.family in EVERYDAY])
     for snr in sorted({o.snr_db for o in outcomes}, key=lambda s: -1 if s is None else -s):
         shown = "clean" if snr is None else f"{snr:g} dB"
         table["by_snr"][shown] = _shares([o for o in outcomes

@@ -19,6 +19,8 @@ from leo.vocabulary.dialog import COLORS, TASK_NAME
 LETTERS = tuple("ABCDEFGH")
 """Labels the grammar always knows ("button A" to "button H"), beside the learned ones."""
 PLACES = ("far left", "left", "middle", "center", "centre", "right", "far right")
+COUNTS = ("first", "second", "third", "last", "second last", "leftmost", "rightmost")
+"""Counting words of a spoken button ("the second one", "the last red button")."""
 
 
 @dataclass(frozen=True)
@@ -66,36 +68,46 @@ def _rules(vocabulary: Vocabulary) -> dict[str, str]:
         "said": "[<lead>] <act> [<trail>]",
         "lead": "ok | okay | now | so | and | then | please | leo",
         "trail": "please | now | leo",
-        "act": "<begin> | <end> | <do> | <can> | <good> | <notquite> | <instead> | <command> "
-               "| <label> | <answer>",
+        "act": "<begin> | <end> | <done> | <do> | <again> | <can> | <good> | <notquite> "
+               "| <instead> | <command> | <attend> | <label> | <answer>",
         "task": _alternatives(tasks),
         "named": "[the task] <task>",
-        "begin": "(let's | let us) learn <named>",
-        "end": "<named> is (done | finished | complete)",
-        "do": "do <named>",
-        "can": "(can | could) you (<task> | <do> | <command>)",
-        "good": "good [job | work] | very good | well done | great [job]",
-        "notquite": "[no | that's] not quite [right | yet | it]",
+        "begin": "(let's | let us) learn (<named> | a new task called <task>)",
+        "end": "<named> is (done | finished | complete) | we're done with <task>",
+        "done": "all done | we're done",
+        "do": "do <named> | show me <task>",
+        "again": "do (it | that) again | one more time | once more",
+        "can": "(can | could | would | will) you [please] (<task> | <do> | <command>)",
+        "good": "(good | nice) [job | work] | very good | well done | great [job] | perfect "
+                "| excellent",
+        "notquite": "[no | that's] not (quite [right | yet | it] | yet) | almost [there]",
         "instead": "(no | nope | not that one | no not that one) <object>",
-        "command": "(press | push) <object> | (look | point) (at | to) <object>",
+        "command": "<press> <object> | (turn | switch) <object> (on | off) "
+                   "| (look | point) (at | to) <object> | show me <object>",
+        "press": "press | push | hit | tap | touch | (turn | switch) (on | off)",
+        "attend": "look at me | watch me",
         "object": "(this | that) [button | one] [<where>] "
                   "| [the] <colour> [button | one] [<where>] "
                   "| [the] <place> <colour> [button | one] "
                   "| [the] <place> (button | one) "
+                  "| [the] <count> [<colour>] (button | one) "
                   "| [the] button <name> "
                   "| [the] (button | one) <where>",
         "where": "(on | in | at) the <place> [side | end]",
         "place": _alternatives(PLACES),
+        "count": _alternatives(COUNTS),
         "colour": _alternatives(COLORS),
         "name": _alternatives(label.lower() for label in labels),
-        "label": "(this | that) [button | one] is [called | named] [button] <name>",
+        "label": "(this | that) [button | one] is [called | named] [button] <name> "
+                 "| call (this [button | one] | it) <name>",
         "answer": "<yes> [<yestail>] | <no> [<notail>] | [<yes> | <no>] <only> "
                   "| [<yes> | <no>] <matters> | that too",
         "yes": "yes | yeah | yep | yup | sure | correct | exactly",
         "yestail": "please | that too | that one too | too | it does | press it | do it "
-                   "| forget it",
+                   "| forget it | sure | of course",
         "no": "no | nope | nah",
-        "notail": "thanks | not that one | it doesn't | it does not | don't | keep it",
+        "notail": "thanks | thank you | not that one | it doesn't | it does not | don't "
+                  "| keep it",
         "only": "(only | just) the (<colour> | <place>) (ones | one | buttons | button)",
         "matters": "the <feature> (matters | does matter | is important | doesn't matter "
                    "| does not matter | is not important | isn't important)",
