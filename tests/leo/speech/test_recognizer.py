@@ -5,7 +5,18 @@ import pytest
 
 from leo.speech.grammar import Vocabulary
 from leo.speech.recognizer import SpeechRecognizer, _agreement
-from leo.vocabulary.dialog import BeginTask, Good, Press, RecognitionError, Referent, parse
+from leo.vocabulary.dialog import (
+    BeginTask,
+    DoAgain,
+    EndTask,
+    Good,
+    LookAtMe,
+    NotQuite,
+    Press,
+    RecognitionError,
+    Referent,
+    parse,
+)
 
 from .conftest import VOICE
 
@@ -19,6 +30,20 @@ def test_a_phrase_of_the_grammar_is_heard_as_its_act(recognizer, said, act) -> N
     hearing = recognizer.recognise(VOICE.speak(said).padded(0.3, 0.3), said)
     assert hearing.act == act == parse(said)
     assert hearing.error is None
+    assert hearing.confidence >= recognizer.settings.min_confidence
+
+
+@pytest.mark.parametrize(("said", "act"), [
+    ("Turn on the red button", Press(Referent(color="red"))),
+    ("Press the second one", Press(Referent(ordinal=2))),
+    ("Do it again", DoAgain()),
+    ("Look at me", LookAtMe()),
+    ("We're done with red-on", EndTask("red-on")),
+    ("Almost there", NotQuite()),
+])
+def test_an_everyday_phrasing_said_aloud_is_heard_as_its_act(recognizer, said, act) -> None:
+    hearing = recognizer.recognise(VOICE.speak(said).padded(0.3, 0.3), said)
+    assert hearing.act == act == parse(said)
     assert hearing.confidence >= recognizer.settings.min_confidence
 
 
