@@ -1,5 +1,6 @@
 """How well and how fast Leo hears: sentence accuracy over every phrase family of
-docs/dialog.md, in several voices and rates, at several SNRs; and decoding speed.
+docs/dialog.md (in the grammar's own words, and the everyday phrasings said aloud), in several
+voices and rates, at several SNRs; and decoding speed.
 
 A phrase is heard right when the recogniser's act equals ``parse`` of the words said (the act
 the grammar means; the words may differ, "good job" for "good work" is wrong, "center" for
