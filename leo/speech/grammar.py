@@ -74,10 +74,10 @@ def _rules(vocabulary: Vocabulary) -> dict[str, str]:
         "named": "[the task] <task>",
         "begin": "(let's | let us) learn (<named> | a new task called <task>)",
         "end": "<named> is (done | finished | complete) | we're done with <task>",
-        "done": "all done | we're done",
+        "done": "all done",
         "do": "do <named> | show me <task>",
         "again": "do (it | that) again | one more time | once more",
-        "can": "(can | could | would | will) you [please] (<task> | <do> | <command>)",
+        "can": "(can | could | would) you [please] (<task> | <do> | <command>)",
         "good": "(good | nice) [job | work] | very good | well done | great [job] | perfect "
                 "| excellent",
         "notquite": "[no | that's] not (quite [right | yet | it] | yet) | almost [there]",

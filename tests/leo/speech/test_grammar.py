@@ -119,5 +119,5 @@ def test_the_everyday_words_a_person_says_are_in_the_grammar(tmp_path: Path) -> 
                   "let's learn a new task called zorp-on"):
         assert _accepts(machine, heard), heard
     for unheard in ("u press the red button", "pls press this", "do it", "this one",
-                    "turn on", "look at", "the red"):
+                    "turn on", "look at", "the red", "we're done", "will you press this"):
         assert not _accepts(machine, unheard), unheard
