@@ -19,8 +19,8 @@ from leo.cli import main
 from leo.interaction.agent import Event
 from leo.interaction.live import LiveSession
 from leo.paths import plan_outputs
-from leo.scenarios.format import ButtonSpec
 from leo.sim.video import TITLE_SECONDS
+from leo.vocabulary.buttons import ButtonSpec
 
 TIMEOUT = 120
 

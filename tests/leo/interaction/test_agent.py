@@ -5,10 +5,11 @@ import pytest
 from control.dynamics import Dynamics
 from learning import TaskLearner
 from leo.interaction.agent import Agent, Event
-from leo.interaction.dialog import Recognizer
-from leo.scenarios.format import ButtonSpec, Utterance
 from leo.sim.body import Body
 from leo.sim.world import World
+from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.dialog import Recognizer
+from leo.vocabulary.utterance import Utterance
 
 BUTTONS = (ButtonSpec("red", "OFF"), ButtonSpec("green", "OFF"), ButtonSpec("blue", "ON"))
 

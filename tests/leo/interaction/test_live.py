@@ -10,7 +10,8 @@ from control.runner import CHUNK_STEPS
 from learning import TaskLearner
 from leo.cli import main
 from leo.interaction.live import MAX_TEXT, LiveSession, LiveSessionError, Turn
-from leo.scenarios.format import ButtonSpec, GoalSpec
+from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.goal import GoalSpec
 
 GOAL = GoalSpec(where={"type": "button"}, state="ON")
 

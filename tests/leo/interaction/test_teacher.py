@@ -3,8 +3,10 @@
 import numpy as np
 
 from leo.interaction.teacher import AutoTeacher, ScriptedTeacher, TeacherBody, TeacherView
-from leo.scenarios.format import ButtonSpec, GoalSpec, parse_scenario
+from leo.scenarios.format import parse_scenario
 from leo.sim.world import World
+from leo.vocabulary.buttons import ButtonSpec
+from leo.vocabulary.goal import GoalSpec
 
 GOAL = GoalSpec(where={"type": "button"}, state="ON")
 

@@ -6,7 +6,8 @@ import pytest
 
 from leo.cli import main
 from leo.interaction.live import MAX_TURNS
-from leo.scenarios.format import ScenarioError, load_scenario
+from leo.scenarios.errors import ScenarioError
+from leo.scenarios.format import load_scenario
 from leo.vocabulary.utterance import MAX_TEXT, MAX_UTTERANCES
 
 LESSON = """\

@@ -5,19 +5,19 @@ from pathlib import Path
 import pytest
 
 from leo.errors import LeoError
+from leo.scenarios.errors import ScenarioError
 from leo.scenarios.format import (
     DEFAULT_SCENARIO,
-    ButtonSpec,
-    GoalSpec,
-    Scenario,
-    ScenarioError,
-    Utterance,
     builtin_names,
     builtin_scenarios,
     load_scenario,
     parse_scenario,
 )
+from leo.scenarios.scenario import Scenario
+from leo.vocabulary.buttons import ButtonSpec
 from leo.vocabulary.dialog import BeginTask, ParseError, parse
+from leo.vocabulary.goal import GoalSpec
+from leo.vocabulary.utterance import Utterance
 
 BUILTINS = {
     "fig2-buttons-on",

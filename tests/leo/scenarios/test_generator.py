@@ -8,7 +8,7 @@ import random
 import pytest
 
 from leo.cli import main
-from leo.scenarios.format import MAX_BUTTONS, MIN_BUTTONS, ButtonSpec, GoalSpec, parse_scenario
+from leo.scenarios.format import parse_scenario
 from leo.scenarios.generator import (
     FAMILIES,
     PALETTE,
@@ -19,6 +19,8 @@ from leo.scenarios.generator import (
     generate,
     scenario_toml,
 )
+from leo.vocabulary.buttons import MAX_BUTTONS, MIN_BUTTONS, ButtonSpec
+from leo.vocabulary.goal import GoalSpec
 
 SEEDS = range(40)
 

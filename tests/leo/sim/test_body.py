@@ -6,9 +6,9 @@ import pytest
 from control import gestures as g
 from control.dynamics import Dynamics
 from control.runner import CHUNK_STEPS
-from leo.scenarios.format import ButtonSpec
 from leo.sim.body import SETTLE, Body
 from leo.sim.world import World
+from leo.vocabulary.buttons import ButtonSpec
 
 
 @pytest.fixture

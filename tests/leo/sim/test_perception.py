@@ -7,9 +7,9 @@ import pytest
 
 from control.runner import Contact, RunLog
 from leo.interaction.teacher import TeacherBody
-from leo.scenarios.format import ButtonSpec
 from leo.sim.perception import Perception, location_word, pressed_by_fingertip
 from leo.sim.world import World
+from leo.vocabulary.buttons import ButtonSpec
 
 FIVE = tuple(ButtonSpec(c, s) for c, s in [("red", "OFF"), ("green", "ON"), ("blue", "OFF"),
                                            ("red", "ON"), ("yellow", "OFF")])

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from leo.interaction.teacher import TeacherBody
-from leo.scenarios.format import ButtonSpec
 from leo.sim.render import FrameRenderer, RenderError, check_camera, parse_size
 from leo.sim.world import World
+from leo.vocabulary.buttons import ButtonSpec
 
 
 @pytest.mark.parametrize(("text", "size"), [("640x480", (640, 480)), ("320X240", (320, 240))])

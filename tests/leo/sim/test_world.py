@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from description.scene import PLUNGER_TRAVEL
-from leo.scenarios.format import ButtonSpec
 from leo.sim.world import FaultModel, World
+from leo.vocabulary.buttons import ButtonSpec
 
 
 def _world(**kwargs) -> World:

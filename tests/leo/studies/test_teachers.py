@@ -4,7 +4,6 @@ import random
 
 from learning.questions.question import Question
 from leo.interaction.teacher import TeacherView
-from leo.scenarios.format import ButtonSpec, GoalSpec
 from leo.scenarios.generator import Layout, Truth
 from leo.studies.teachers import (
     Demonstration,
@@ -16,7 +15,9 @@ from leo.studies.teachers import (
     predicted,
     truthful_answer,
 )
+from leo.vocabulary.buttons import ButtonSpec
 from leo.vocabulary.dialog import Answer, phrase
+from leo.vocabulary.goal import GoalSpec
 from leo.vocabulary.transcript import Event
 
 REDS = Truth("reds-on", GoalSpec({"color": "red"}, "ON"))

@@ -4,8 +4,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from leo.scenarios.format import ButtonSpec
 from leo.sim.world import World
+from leo.vocabulary.buttons import ButtonSpec
 from leo.web.meshes import geom_color, geom_mesh, wall_mesh
 from leo.web.scene import HIDDEN_GROUP, pick_button, pick_model
 
