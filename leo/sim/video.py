@@ -15,7 +15,7 @@ import copy
 import dataclasses
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -103,6 +103,19 @@ def load_font(size: int) -> Font:
     return ImageFont.load_default(size=size)
 
 
+def _longest(most: int, fits: Callable[[int], bool]) -> int:
+    """The largest ``n`` in 0..``most`` for which ``fits(n)``, by bisection: ``fits`` holds up to
+    some ``n`` and not beyond (a prefix of ``n`` characters or words, growing with ``n``)."""
+    low, high = 0, most
+    while low < high:
+        middle = (low + high + 1) // 2
+        if fits(middle):
+            low = middle
+        else:
+            high = middle - 1
+    return low
+
+
 class Typesetter:
     """Makes text fit a font and a width: unknown glyphs become ``MISSING``, long text is cut
     with an ellipsis (the top band's hypothesis at a word boundary). Every loop ends: each pass
@@ -127,13 +140,7 @@ class Typesetter:
         text = self.printable(text[: max(int(room) + 1, 0)])
         if whole and self.font.getlength(text) <= room:
             return text
-        low, high = 0, len(text)  # text[:low] + "…" fits; text[:high + 1] + "…" does not
-        while low < high:
-            middle = (low + high + 1) // 2
-            if self.font.getlength(text[:middle] + "…") <= room:
-                low = middle
-            else:
-                high = middle - 1
+        low = _longest(len(text), lambda n: self.font.getlength(text[:n] + "…") <= room)
         return text[:low] + "…" if low else ""
 
     def fit_words(self, text: str, room: float) -> str:
@@ -144,13 +151,8 @@ class Typesetter:
         if whole and self.font.getlength(text) <= room:
             return text
         words = text.split()[:-1] if not whole else text.split()  # the last may be cut short
-        low, high = 0, len(words) - whole  # words[:low] + " …" fits; words[:high + 1] does not
-        while low < high:
-            middle = (low + high + 1) // 2
-            if self.font.getlength(self._words(words[:middle])) <= room:
-                low = middle
-            else:
-                high = middle - 1
+        low = _longest(len(words) - whole,
+                       lambda n: self.font.getlength(self._words(words[:n])) <= room)
         return self._words(words[:low]) if low else self.fit(text, room)
 
     @staticmethod
